@@ -1,0 +1,1460 @@
+//! The C side of the export layer: every `unsafe` of the FMI 2.0 export lives in this module.
+//!
+//! [`export_fmi2!`](crate::export_fmi2) emits the 44 `fmi2*` symbols of Model Exchange and
+//! Co-Simulation; each is one line that calls the generic function of the same name here.
+//! These functions turn C pointers into Rust values (null pointers are refused with a logged
+//! message, never dereferenced), run the safe [`Instance`] method inside `catch_unwind`
+//! (a panic becomes `fmi2Fatal` with its message logged) and write the results back.
+//!
+//! # Safety
+//!
+//! The importer must keep the FMI 2.0 pointer contract: an `fmi2Component` comes from this
+//! FMU's `fmi2Instantiate` and is not used after `fmi2FreeInstance`; every array holds the
+//! number of elements its length argument says; strings are NUL-terminated. Within that
+//! contract nothing here is undefined behaviour; outside it, null pointers, foreign instance
+//! pointers (checked by a cookie) and unknown FMU state handles are detected and refused.
+
+use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::instance::{Instance, SavedState};
+use crate::logger::{LogSink, Logger};
+use crate::machine::Call;
+use crate::model::{Fmi2Model, InstanceInfo};
+use crate::status::{FmuKind, Status, StatusKind};
+use crate::uri::resource_dir_from_uri;
+
+/// `fmi2Component`.
+pub type Component = *mut c_void;
+/// `fmi2FMUstate`.
+pub type FmuState = *mut c_void;
+/// `fmi2Status`, `fmi2Type` and `fmi2StatusKind` are C enums: passed as `unsigned int`.
+pub type RawEnum = c_uint;
+/// `fmi2Boolean`.
+pub type RawBoolean = c_int;
+/// `fmi2ValueReference`.
+pub type ValueReference = c_uint;
+
+/// `fmi2CallbackLogger`.
+pub type LoggerCallback =
+    unsafe extern "C" fn(*mut c_void, *const c_char, RawEnum, *const c_char, *const c_char, ...);
+
+/// `fmi2CallbackFunctions` (field order and types as in `fmi2FunctionTypes.h`).
+#[repr(C)]
+pub struct CallbackFunctions {
+    /// `logger`, may be NULL.
+    pub logger: Option<LoggerCallback>,
+    /// `allocateMemory` (not used: `canNotUseMemoryManagementFunctions="true"`).
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    /// `freeMemory` (not used).
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    /// `stepFinished` (not used: no asynchronous steps).
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, RawEnum)>,
+    /// `componentEnvironment`, passed back to the logger untouched.
+    pub component_environment: *mut c_void,
+}
+
+/// `fmi2EventInfo`.
+#[repr(C)]
+pub struct EventInfoC {
+    /// `newDiscreteStatesNeeded`.
+    pub new_discrete_states_needed: RawBoolean,
+    /// `terminateSimulation`.
+    pub terminate_simulation: RawBoolean,
+    /// `nominalsOfContinuousStatesChanged`.
+    pub nominals_of_continuous_states_changed: RawBoolean,
+    /// `valuesOfContinuousStatesChanged`.
+    pub values_of_continuous_states_changed: RawBoolean,
+    /// `nextEventTimeDefined`.
+    pub next_event_time_defined: RawBoolean,
+    /// `nextEventTime`.
+    pub next_event_time: f64,
+}
+
+const COOKIE: u64 = 0x584d_4649_3252_5331; // "XMFI2RS1"
+const FREED: u64 = 0xdead_dead_dead_dead;
+
+/// What an `fmi2Component` points to: a cookie to detect foreign pointers, then the instance.
+struct Handle<M: Fmi2Model> {
+    cookie: u64,
+    instance: Instance<M>,
+}
+
+/// The importer's logger callback as a [`LogSink`].
+struct CLogSink {
+    callback: LoggerCallback,
+    environment: *mut c_void,
+}
+
+fn c_text(s: &str) -> CString {
+    CString::new(s.replace('\0', " ")).unwrap_or_default()
+}
+
+impl LogSink for CLogSink {
+    fn deliver(&mut self, instance_name: &str, status: Status, category: &str, message: &str) {
+        let name = c_text(instance_name);
+        let category = c_text(category);
+        let message = c_text(message);
+        // SAFETY: the callback is the importer's fmi2CallbackLogger; all strings are valid,
+        // NUL-terminated and outlive the call; "%s" consumes exactly one string argument.
+        unsafe {
+            (self.callback)(
+                self.environment,
+                name.as_ptr(),
+                status.raw(),
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_owned()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic payload".to_owned()
+    }
+}
+
+/// Resolves `c` to its instance, or `None` for NULL or a pointer this FMU did not create.
+///
+/// # Safety
+/// `c` is NULL or a pointer returned by `fmi2Instantiate` of this FMU and not yet freed.
+unsafe fn handle<'a, M: Fmi2Model>(c: Component) -> Option<&'a mut Handle<M>> {
+    if c.is_null() {
+        return None;
+    }
+    // SAFETY: by the contract above `c` points to a live Handle<M>; the cookie catches the
+    // common misuse of passing another FMU's component.
+    let h = unsafe { &mut *(c as *mut Handle<M>) };
+    (h.cookie == COOKIE).then_some(h)
+}
+
+/// Runs `f` on the instance behind `c`, turning a panic into `fmi2Fatal`.
+///
+/// # Safety
+/// As for [`handle`].
+unsafe fn with_instance<M: Fmi2Model>(
+    c: Component,
+    call: Call,
+    f: impl FnOnce(&mut Instance<M>) -> Status,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    let Some(h) = (unsafe { handle::<M>(c) }) else {
+        return Status::Error.raw();
+    };
+    match catch_unwind(AssertUnwindSafe(|| f(&mut h.instance))) {
+        Ok(status) => status.raw(),
+        Err(payload) => {
+            let text = panic_text(payload.as_ref());
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                h.instance.mark_fatal(call.name(), &text)
+            }));
+            Status::Fatal.raw()
+        }
+    }
+}
+
+/// A slice from a C array, or `Err` naming the argument if it is NULL with `n > 0`.
+///
+/// # Safety
+/// `ptr` is NULL or points to at least `n` valid elements.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if ptr.is_null() {
+        return Err(format!("{what} is NULL but its length is {n}"));
+    }
+    // SAFETY: non-null and, by contract, `n` elements long.
+    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+}
+
+/// A mutable slice from a C array, or `Err` naming the argument if it is NULL with `n > 0`.
+///
+/// # Safety
+/// `ptr` is NULL or points to at least `n` writable elements.
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if ptr.is_null() {
+        return Err(format!("{what} is NULL but its length is {n}"));
+    }
+    // SAFETY: non-null and, by contract, `n` writable elements long.
+    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+}
+
+/// A Rust string from a C string (`None` for NULL; invalid UTF-8 is replaced).
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
+unsafe fn text(p: *const c_char) -> Option<String> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-null and NUL-terminated by contract.
+    Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+}
+
+/// Writes `value` through `out` if it is not NULL; `false` if it is.
+///
+/// # Safety
+/// `out` is NULL or valid for writes.
+unsafe fn put<T>(out: *mut T, value: T) -> bool {
+    if out.is_null() {
+        return false;
+    }
+    // SAFETY: non-null and writable by contract.
+    unsafe { out.write(value) };
+    true
+}
+
+fn boolean(b: bool) -> RawBoolean {
+    RawBoolean::from(b)
+}
+
+/// `fmi2GetTypesPlatform`.
+pub extern "C" fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`.
+pub extern "C" fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2Instantiate`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn instantiate<M: Fmi2Model>(
+    instance_name: *const c_char,
+    fmu_type: RawEnum,
+    guid: *const c_char,
+    resource_location: *const c_char,
+    functions: *const CallbackFunctions,
+    _visible: RawBoolean,
+    logging_on: RawBoolean,
+) -> Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `functions` is NULL or a valid fmi2CallbackFunctions by contract.
+        let callbacks = unsafe { functions.as_ref() };
+        // SAFETY: NUL-terminated or NULL by contract.
+        let name = unsafe { text(instance_name) };
+        let sink: Option<Box<dyn LogSink>> = callbacks.and_then(|cb| {
+            cb.logger.map(|callback| {
+                Box::new(CLogSink {
+                    callback,
+                    environment: cb.component_environment,
+                }) as Box<dyn LogSink>
+            })
+        });
+        let mut log = Logger::new(
+            name.as_deref().unwrap_or("?"),
+            sink,
+            logging_on != 0,
+            M::LOG_CATEGORIES,
+        );
+        let Some(name) = name else {
+            log.error("fmi2Instantiate: instanceName is NULL");
+            return std::ptr::null_mut();
+        };
+        // SAFETY: as above.
+        let Some(guid) = (unsafe { text(guid) }) else {
+            log.error("fmi2Instantiate: fmuGUID is NULL");
+            return std::ptr::null_mut();
+        };
+        let Some(kind) = FmuKind::from_raw(fmu_type) else {
+            log.error(&format!("fmi2Instantiate: fmuType {fmu_type} is neither fmi2ModelExchange nor fmi2CoSimulation"));
+            return std::ptr::null_mut();
+        };
+        // SAFETY: as above.
+        let resource_dir = match unsafe { text(resource_location) } {
+            None => None,
+            Some(uri) => match resource_dir_from_uri(&uri) {
+                Ok(dir) => Some(dir),
+                Err(why) => {
+                    log.log(
+                        Status::Warning,
+                        "logStatusWarning",
+                        &format!("fmi2Instantiate: resource location ignored: {why}"),
+                    );
+                    None
+                }
+            },
+        };
+        let info = InstanceInfo {
+            instance_name: name,
+            kind,
+            resource_dir,
+        };
+        match Instance::<M>::instantiate(info, &guid, log) {
+            Ok(instance) => Box::into_raw(Box::new(Handle {
+                cookie: COOKIE,
+                instance,
+            })) as Component,
+            Err(_) => std::ptr::null_mut(),
+        }
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`: frees the instance and every FMU state it still owns.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn free_instance<M: Fmi2Model>(c: Component) {
+    // SAFETY: forwarded contract.
+    let Some(h) = (unsafe { handle::<M>(c) }) else {
+        return;
+    };
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        for address in h.instance.take_issued_states() {
+            // SAFETY: every registered address came from Box::into_raw of a SavedState<M>
+            // and is removed from the registry before it is freed.
+            drop(unsafe { Box::from_raw(address as *mut SavedState<M>) });
+        }
+        h.cookie = FREED;
+        // SAFETY: `c` came from Box::into_raw in `instantiate` and is freed exactly once.
+        drop(unsafe { Box::from_raw(c as *mut Handle<M>) });
+    }));
+}
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_debug_logging<M: Fmi2Model>(
+    c: Component,
+    logging_on: RawBoolean,
+    n_categories: usize,
+    categories: *const *const c_char,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SetDebugLogging, |inst| {
+            let list = match slice(categories, n_categories, "categories[]") {
+                Ok(l) => l,
+                Err(why) => return inst.refuse_call(Call::SetDebugLogging, &why),
+            };
+            let mut names = Vec::with_capacity(list.len());
+            for &p in list {
+                match text(p) {
+                    Some(s) => names.push(s),
+                    None => return inst.refuse_call(Call::SetDebugLogging, "a category is NULL"),
+                }
+            }
+            inst.set_debug_logging(logging_on != 0, &names)
+        })
+    }
+}
+
+/// `fmi2SetupExperiment`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn setup_experiment<M: Fmi2Model>(
+    c: Component,
+    tolerance_defined: RawBoolean,
+    tolerance: f64,
+    start_time: f64,
+    stop_time_defined: RawBoolean,
+    stop_time: f64,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SetupExperiment, |inst| {
+            inst.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start_time,
+                (stop_time_defined != 0).then_some(stop_time),
+            )
+        })
+    }
+}
+
+macro_rules! simple_call {
+    ($(#[$doc:meta])* $fn_name:ident, $call:ident, $method:ident) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// See the module documentation.
+        pub unsafe fn $fn_name<M: Fmi2Model>(c: Component) -> RawEnum {
+            // SAFETY: forwarded contract.
+            unsafe { with_instance::<M>(c, Call::$call, |inst| inst.$method()) }
+        }
+    };
+}
+
+simple_call!(
+    /// `fmi2EnterInitializationMode`.
+    enter_initialization_mode, EnterInitializationMode, enter_initialization_mode
+);
+simple_call!(
+    /// `fmi2ExitInitializationMode`.
+    exit_initialization_mode, ExitInitializationMode, exit_initialization_mode
+);
+simple_call!(
+    /// `fmi2Terminate`.
+    terminate, Terminate, terminate
+);
+simple_call!(
+    /// `fmi2Reset`.
+    reset, Reset, reset
+);
+simple_call!(
+    /// `fmi2EnterEventMode`.
+    enter_event_mode, EnterEventMode, enter_event_mode
+);
+simple_call!(
+    /// `fmi2EnterContinuousTimeMode`.
+    enter_continuous_time_mode, EnterContinuousTimeMode, enter_continuous_time_mode
+);
+simple_call!(
+    /// `fmi2CancelStep` (never allowed: no step is ever pending).
+    cancel_step, CancelStep, cancel_step
+);
+
+/// `fmi2GetReal`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real<M: Fmi2Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *mut f64,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::GetReal, |inst| {
+            match (slice(vr, nvr, "vr[]"), slice_mut(value, nvr, "value[]")) {
+                (Ok(vr), Ok(value)) => inst.get_real(vr, value),
+                (Err(why), _) | (_, Err(why)) => inst.refuse_call(Call::GetReal, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2GetInteger`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_integer<M: Fmi2Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *mut c_int,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::GetInteger, |inst| {
+            match (slice(vr, nvr, "vr[]"), slice_mut(value, nvr, "value[]")) {
+                (Ok(vr), Ok(value)) => inst.get_integer(vr, value),
+                (Err(why), _) | (_, Err(why)) => inst.refuse_call(Call::GetInteger, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2GetBoolean`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_boolean<M: Fmi2Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *mut RawBoolean,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::GetBoolean, |inst| {
+            match (slice(vr, nvr, "vr[]"), slice_mut(value, nvr, "value[]")) {
+                (Ok(vr), Ok(out)) => {
+                    let mut values = vec![false; vr.len()];
+                    let status = inst.get_boolean(vr, &mut values);
+                    for (o, v) in out.iter_mut().zip(values) {
+                        *o = boolean(v);
+                    }
+                    status
+                }
+                (Err(why), _) | (_, Err(why)) => inst.refuse_call(Call::GetBoolean, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2GetString`: the strings stay valid until the next call on the instance.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string<M: Fmi2Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *mut *const c_char,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::GetString, |inst| {
+            match (slice(vr, nvr, "vr[]"), slice_mut(value, nvr, "value[]")) {
+                (Ok(vr), Ok(out)) => match inst.get_string(vr) {
+                    Ok(strings) => {
+                        for (o, s) in out.iter_mut().zip(strings) {
+                            *o = s.as_ptr();
+                        }
+                        Status::Ok
+                    }
+                    Err(status) => status,
+                },
+                (Err(why), _) | (_, Err(why)) => inst.refuse_call(Call::GetString, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2SetReal`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_real<M: Fmi2Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *const f64,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SetReal, |inst| {
+            match (slice(vr, nvr, "vr[]"), slice(value, nvr, "value[]")) {
+                (Ok(vr), Ok(value)) => inst.set_real(vr, value),
+                (Err(why), _) | (_, Err(why)) => inst.refuse_call(Call::SetReal, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2SetInteger`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_integer<M: Fmi2Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *const c_int,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SetInteger, |inst| {
+            match (slice(vr, nvr, "vr[]"), slice(value, nvr, "value[]")) {
+                (Ok(vr), Ok(value)) => inst.set_integer(vr, value),
+                (Err(why), _) | (_, Err(why)) => inst.refuse_call(Call::SetInteger, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2SetBoolean`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_boolean<M: Fmi2Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *const RawBoolean,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SetBoolean, |inst| {
+            match (slice(vr, nvr, "vr[]"), slice(value, nvr, "value[]")) {
+                (Ok(vr), Ok(value)) => {
+                    let values: Vec<bool> = value.iter().map(|&b| b != 0).collect();
+                    inst.set_boolean(vr, &values)
+                }
+                (Err(why), _) | (_, Err(why)) => inst.refuse_call(Call::SetBoolean, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2SetString`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_string<M: Fmi2Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *const *const c_char,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SetString, |inst| {
+            match (slice(vr, nvr, "vr[]"), slice(value, nvr, "value[]")) {
+                (Ok(vr), Ok(value)) => {
+                    let mut values = Vec::with_capacity(value.len());
+                    for &p in value {
+                        match text(p) {
+                            Some(s) => values.push(s),
+                            None => {
+                                return inst.refuse_call(
+                                    Call::SetString,
+                                    "a value is NULL; nothing was set",
+                                );
+                            }
+                        }
+                    }
+                    inst.set_string(vr, &values)
+                }
+                (Err(why), _) | (_, Err(why)) => inst.refuse_call(Call::SetString, &why),
+            }
+        })
+    }
+}
+
+/// The saved state behind a handle this instance issued, or `None`.
+///
+/// # Safety
+/// Sound for any `state`: only addresses registered by this instance are dereferenced.
+unsafe fn owned_state<'a, M: Fmi2Model>(
+    inst: &Instance<M>,
+    state: FmuState,
+) -> Option<&'a mut SavedState<M>> {
+    if state.is_null() || !inst.owns_state(state as usize) {
+        return None;
+    }
+    // SAFETY: registered addresses are live Box<SavedState<M>> allocations of this instance.
+    Some(unsafe { &mut *(state as *mut SavedState<M>) })
+}
+
+/// Hands a new saved state to the importer and registers its handle.
+fn issue_state<M: Fmi2Model>(inst: &mut Instance<M>, saved: Box<SavedState<M>>) -> FmuState {
+    let ptr = Box::into_raw(saved) as FmuState;
+    inst.register_state(ptr as usize);
+    ptr
+}
+
+/// `fmi2GetFMUstate`: a new state, or the importer's existing one overwritten.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_fmu_state<M: Fmi2Model>(c: Component, state: *mut FmuState) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::GetFMUstate, |inst| {
+            if state.is_null() {
+                return inst.refuse_call(Call::GetFMUstate, "FMUstate is NULL");
+            }
+            if let Some(existing) = owned_state(inst, *state) {
+                return inst.overwrite_fmu_state(existing);
+            }
+            match inst.get_fmu_state() {
+                Ok(saved) => {
+                    *state = issue_state(inst, saved);
+                    Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// `fmi2SetFMUstate`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_fmu_state<M: Fmi2Model>(c: Component, state: FmuState) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SetFMUstate, |inst| {
+            match owned_state(inst, state) {
+                Some(saved) => inst.set_fmu_state(saved),
+                None => inst.refuse_call(
+                    Call::SetFMUstate,
+                    "FMUstate is not a live state of this instance",
+                ),
+            }
+        })
+    }
+}
+
+/// `fmi2FreeFMUstate`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn free_fmu_state<M: Fmi2Model>(c: Component, state: *mut FmuState) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::FreeFMUstate, |inst| {
+            if !inst.admit_state_call(Call::FreeFMUstate) {
+                return Status::Error;
+            }
+            if state.is_null() {
+                return inst.refuse_call(Call::FreeFMUstate, "FMUstate is NULL");
+            }
+            if (*state).is_null() {
+                return Status::Ok;
+            }
+            if !inst.unregister_state(*state as usize) {
+                return inst.refuse_call(
+                    Call::FreeFMUstate,
+                    "FMUstate is not a live state of this instance",
+                );
+            }
+            drop(Box::from_raw(*state as *mut SavedState<M>));
+            *state = std::ptr::null_mut();
+            Status::Ok
+        })
+    }
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialized_fmu_state_size<M: Fmi2Model>(
+    c: Component,
+    state: FmuState,
+    size: *mut usize,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SerializedFMUstateSize, |inst| {
+            if !inst.admit_state_call(Call::SerializedFMUstateSize) {
+                return Status::Error;
+            }
+            let Some(saved) = owned_state(inst, state) else {
+                return inst.refuse_call(
+                    Call::SerializedFMUstateSize,
+                    "FMUstate is not a live state of this instance",
+                );
+            };
+            match inst.serialize_state(saved) {
+                Ok(bytes) if put(size, bytes.len()) => Status::Ok,
+                Ok(_) => inst.refuse_call(Call::SerializedFMUstateSize, "size is NULL"),
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// `fmi2SerializeFMUstate`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialize_fmu_state<M: Fmi2Model>(
+    c: Component,
+    state: FmuState,
+    bytes: *mut c_char,
+    size: usize,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SerializeFMUstate, |inst| {
+            if !inst.admit_state_call(Call::SerializeFMUstate) {
+                return Status::Error;
+            }
+            let Some(saved) = owned_state(inst, state) else {
+                return inst.refuse_call(
+                    Call::SerializeFMUstate,
+                    "FMUstate is not a live state of this instance",
+                );
+            };
+            let data = match inst.serialize_state(saved) {
+                Ok(d) => d,
+                Err(status) => return status,
+            };
+            if size < data.len() {
+                return inst.refuse_call(
+                    Call::SerializeFMUstate,
+                    &format!(
+                        "buffer of {size} bytes is smaller than the state ({} bytes)",
+                        data.len()
+                    ),
+                );
+            }
+            match slice_mut(bytes as *mut u8, data.len(), "serializedState[]") {
+                Ok(out) => {
+                    out.copy_from_slice(&data);
+                    Status::Ok
+                }
+                Err(why) => inst.refuse_call(Call::SerializeFMUstate, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2DeSerializeFMUstate`: into the importer's existing state if it gives one.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn deserialize_fmu_state<M: Fmi2Model>(
+    c: Component,
+    bytes: *const c_char,
+    size: usize,
+    state: *mut FmuState,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::DeSerializeFMUstate, |inst| {
+            if !inst.admit_state_call(Call::DeSerializeFMUstate) {
+                return Status::Error;
+            }
+            if state.is_null() {
+                return inst.refuse_call(Call::DeSerializeFMUstate, "FMUstate is NULL");
+            }
+            let data = match slice(bytes as *const u8, size, "serializedState[]") {
+                Ok(d) => d,
+                Err(why) => return inst.refuse_call(Call::DeSerializeFMUstate, &why),
+            };
+            let saved = match inst.deserialize_state(data) {
+                Ok(s) => s,
+                Err(status) => return status,
+            };
+            match owned_state(inst, *state) {
+                Some(existing) => *existing = saved,
+                None => *state = issue_state(inst, Box::new(saved)),
+            }
+            Status::Ok
+        })
+    }
+}
+
+/// `fmi2GetDirectionalDerivative`.
+///
+/// # Safety
+/// See the module documentation.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn get_directional_derivative<M: Fmi2Model>(
+    c: Component,
+    unknown: *const ValueReference,
+    n_unknown: usize,
+    known: *const ValueReference,
+    n_known: usize,
+    dv_known: *const f64,
+    dv_unknown: *mut f64,
+) -> RawEnum {
+    let call = Call::GetDirectionalDerivative;
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, call, |inst| {
+            let args = (
+                slice(unknown, n_unknown, "vUnknown_ref[]"),
+                slice(known, n_known, "vKnown_ref[]"),
+                slice(dv_known, n_known, "dvKnown[]"),
+                slice_mut(dv_unknown, n_unknown, "dvUnknown[]"),
+            );
+            match args {
+                (Ok(u), Ok(k), Ok(dk), Ok(du)) => inst.get_directional_derivative(u, k, dk, du),
+                (Err(why), ..) | (_, Err(why), ..) | (_, _, Err(why), _) | (.., Err(why)) => {
+                    inst.refuse_call(call, &why)
+                }
+            }
+        })
+    }
+}
+
+/// `fmi2NewDiscreteStates`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn new_discrete_states<M: Fmi2Model>(c: Component, info: *mut EventInfoC) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::NewDiscreteStates, |inst| {
+            match inst.new_discrete_states() {
+                Ok(ev) => {
+                    let written = put(
+                        info,
+                        EventInfoC {
+                            new_discrete_states_needed: boolean(ev.new_discrete_states_needed),
+                            terminate_simulation: boolean(ev.terminate_simulation),
+                            nominals_of_continuous_states_changed: boolean(ev.nominals_changed),
+                            values_of_continuous_states_changed: boolean(ev.values_changed),
+                            next_event_time_defined: boolean(ev.next_event_time.is_some()),
+                            next_event_time: ev.next_event_time.unwrap_or(0.0),
+                        },
+                    );
+                    if written {
+                        Status::Ok
+                    } else {
+                        inst.refuse_call(Call::NewDiscreteStates, "fmi2eventInfo is NULL")
+                    }
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// `fmi2CompletedIntegratorStep`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn completed_integrator_step<M: Fmi2Model>(
+    c: Component,
+    _no_set_prior: RawBoolean,
+    enter_event_mode: *mut RawBoolean,
+    terminate_simulation: *mut RawBoolean,
+) -> RawEnum {
+    let call = Call::CompletedIntegratorStep;
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, call, |inst| {
+            if enter_event_mode.is_null() || terminate_simulation.is_null() {
+                return inst.refuse_call(call, "enterEventMode or terminateSimulation is NULL");
+            }
+            match inst.completed_integrator_step() {
+                Ok((event, stop)) => {
+                    put(enter_event_mode, boolean(event));
+                    put(terminate_simulation, boolean(stop));
+                    Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// `fmi2SetTime`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_time<M: Fmi2Model>(c: Component, time: f64) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe { with_instance::<M>(c, Call::SetTime, |inst| inst.set_time(time)) }
+}
+
+/// `fmi2SetContinuousStates`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_continuous_states<M: Fmi2Model>(
+    c: Component,
+    x: *const f64,
+    nx: usize,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SetContinuousStates, |inst| {
+            match slice(x, nx, "x[]") {
+                Ok(x) => inst.set_continuous_states(x),
+                Err(why) => inst.refuse_call(Call::SetContinuousStates, &why),
+            }
+        })
+    }
+}
+
+macro_rules! state_vector_call {
+    ($(#[$doc:meta])* $fn_name:ident, $call:ident, $method:ident, $what:literal) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// See the module documentation.
+        pub unsafe fn $fn_name<M: Fmi2Model>(c: Component, x: *mut f64, n: usize) -> RawEnum {
+            // SAFETY: forwarded contract.
+            unsafe {
+                with_instance::<M>(c, Call::$call, |inst| match slice_mut(x, n, $what) {
+                    Ok(x) => inst.$method(x),
+                    Err(why) => inst.refuse_call(Call::$call, &why),
+                })
+            }
+        }
+    };
+}
+
+state_vector_call!(
+    /// `fmi2GetDerivatives`.
+    get_derivatives, GetDerivatives, get_derivatives, "derivatives[]"
+);
+state_vector_call!(
+    /// `fmi2GetEventIndicators`.
+    get_event_indicators, GetEventIndicators, get_event_indicators, "eventIndicators[]"
+);
+state_vector_call!(
+    /// `fmi2GetContinuousStates`.
+    get_continuous_states, GetContinuousStates, get_continuous_states, "x[]"
+);
+state_vector_call!(
+    /// `fmi2GetNominalsOfContinuousStates`.
+    get_nominals_of_continuous_states, GetNominalsOfContinuousStates, get_nominals, "x_nominal[]"
+);
+
+/// `fmi2SetRealInputDerivatives` (refused: inputs are not interpolated).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_real_input_derivatives<M: Fmi2Model>(
+    c: Component,
+    _vr: *const ValueReference,
+    _nvr: usize,
+    _order: *const c_int,
+    _value: *const f64,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::SetRealInputDerivatives, |inst| {
+            inst.set_real_input_derivatives()
+        })
+    }
+}
+
+/// `fmi2GetRealOutputDerivatives` (refused: no output derivatives).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real_output_derivatives<M: Fmi2Model>(
+    c: Component,
+    _vr: *const ValueReference,
+    _nvr: usize,
+    _order: *const c_int,
+    _value: *mut f64,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, Call::GetRealOutputDerivatives, |inst| {
+            inst.get_real_output_derivatives()
+        })
+    }
+}
+
+/// `fmi2DoStep`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn do_step<M: Fmi2Model>(
+    c: Component,
+    t: f64,
+    h: f64,
+    _no_set_prior: RawBoolean,
+) -> RawEnum {
+    // SAFETY: forwarded contract.
+    unsafe { with_instance::<M>(c, Call::DoStep, |inst| inst.do_step(t, h)) }
+}
+
+macro_rules! status_call {
+    ($(#[$doc:meta])* $fn_name:ident, $call:ident, $method:ident, $out:ty, $convert:expr) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// See the module documentation.
+        pub unsafe fn $fn_name<M: Fmi2Model>(c: Component, kind: RawEnum, value: *mut $out) -> RawEnum {
+            // SAFETY: forwarded contract.
+            unsafe {
+                with_instance::<M>(c, Call::$call, |inst| {
+                    let Some(kind) = StatusKind::from_raw(kind) else {
+                        return inst.refuse_call(Call::$call, &format!("{kind} is not an fmi2StatusKind"));
+                    };
+                    if value.is_null() {
+                        return inst.refuse_call(Call::$call, "value is NULL");
+                    }
+                    match inst.$method(kind) {
+                        Ok(v) => {
+                            put(value, $convert(v));
+                            Status::Ok
+                        }
+                        Err(status) => status,
+                    }
+                })
+            }
+        }
+    };
+}
+
+status_call!(
+    /// `fmi2GetStatus`.
+    get_status, GetStatus, get_status, RawEnum, |s: Status| s.raw()
+);
+status_call!(
+    /// `fmi2GetRealStatus`.
+    get_real_status, GetRealStatus, get_real_status, f64, |v: f64| v
+);
+status_call!(
+    /// `fmi2GetIntegerStatus`.
+    get_integer_status, GetIntegerStatus, get_integer_status, c_int, |v: i32| v
+);
+status_call!(
+    /// `fmi2GetBooleanStatus`.
+    get_boolean_status, GetBooleanStatus, get_boolean_status, RawBoolean, boolean
+);
+status_call!(
+    /// `fmi2GetStringStatus`.
+    get_string_status, GetStringStatus, get_string_status, *const c_char, |_: &str| std::ptr::null()
+);
+
+/// Emits the 44 FMI 2.0 symbols of Model Exchange and Co-Simulation for a model type.
+///
+/// Invoke it once, in the cdylib crate of an FMU, behind the feature that builds the FMU
+/// (two FMUs linked into one binary would otherwise share `fmi2DoStep`). Each symbol is one
+/// line forwarding to this module; each is also checked at compile time against the function
+/// types of [`abi`](crate::abi), which a C test checks against the standard's headers.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        const _: () = {
+            use ::std::ffi::{c_char, c_int, c_uint, c_void};
+            use $crate::abi;
+            use $crate::ffi as f;
+            type Fmu = $model;
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                f::get_types_platform()
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                f::get_version()
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetDebugLogging(
+                c: *mut c_void,
+                on: c_int,
+                n: usize,
+                cat: *const *const c_char,
+            ) -> c_uint {
+                unsafe { f::set_debug_logging::<Fmu>(c, on, n, cat) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2Instantiate(
+                name: *const c_char,
+                kind: c_uint,
+                guid: *const c_char,
+                res: *const c_char,
+                cb: *const f::CallbackFunctions,
+                visible: c_int,
+                log: c_int,
+            ) -> *mut c_void {
+                unsafe { f::instantiate::<Fmu>(name, kind, guid, res, cb, visible, log) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2FreeInstance(c: *mut c_void) {
+                unsafe { f::free_instance::<Fmu>(c) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetupExperiment(
+                c: *mut c_void,
+                tol_def: c_int,
+                tol: f64,
+                start: f64,
+                stop_def: c_int,
+                stop: f64,
+            ) -> c_uint {
+                unsafe { f::setup_experiment::<Fmu>(c, tol_def, tol, start, stop_def, stop) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> c_uint {
+                unsafe { f::enter_initialization_mode::<Fmu>(c) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> c_uint {
+                unsafe { f::exit_initialization_mode::<Fmu>(c) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2Terminate(c: *mut c_void) -> c_uint {
+                unsafe { f::terminate::<Fmu>(c) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2Reset(c: *mut c_void) -> c_uint {
+                unsafe { f::reset::<Fmu>(c) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetReal(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *mut f64,
+            ) -> c_uint {
+                unsafe { f::get_real::<Fmu>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetInteger(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *mut c_int,
+            ) -> c_uint {
+                unsafe { f::get_integer::<Fmu>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetBoolean(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *mut c_int,
+            ) -> c_uint {
+                unsafe { f::get_boolean::<Fmu>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetString(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *mut *const c_char,
+            ) -> c_uint {
+                unsafe { f::get_string::<Fmu>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetReal(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *const f64,
+            ) -> c_uint {
+                unsafe { f::set_real::<Fmu>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetInteger(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *const c_int,
+            ) -> c_uint {
+                unsafe { f::set_integer::<Fmu>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetBoolean(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *const c_int,
+            ) -> c_uint {
+                unsafe { f::set_boolean::<Fmu>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetString(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                v: *const *const c_char,
+            ) -> c_uint {
+                unsafe { f::set_string::<Fmu>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetFMUstate(c: *mut c_void, s: *mut *mut c_void) -> c_uint {
+                unsafe { f::get_fmu_state::<Fmu>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetFMUstate(c: *mut c_void, s: *mut c_void) -> c_uint {
+                unsafe { f::set_fmu_state::<Fmu>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2FreeFMUstate(c: *mut c_void, s: *mut *mut c_void) -> c_uint {
+                unsafe { f::free_fmu_state::<Fmu>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SerializedFMUstateSize(
+                c: *mut c_void,
+                s: *mut c_void,
+                size: *mut usize,
+            ) -> c_uint {
+                unsafe { f::serialized_fmu_state_size::<Fmu>(c, s, size) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SerializeFMUstate(
+                c: *mut c_void,
+                s: *mut c_void,
+                b: *mut c_char,
+                size: usize,
+            ) -> c_uint {
+                unsafe { f::serialize_fmu_state::<Fmu>(c, s, b, size) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2DeSerializeFMUstate(
+                c: *mut c_void,
+                b: *const c_char,
+                size: usize,
+                s: *mut *mut c_void,
+            ) -> c_uint {
+                unsafe { f::deserialize_fmu_state::<Fmu>(c, b, size, s) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetDirectionalDerivative(
+                c: *mut c_void,
+                u: *const c_uint,
+                nu: usize,
+                k: *const c_uint,
+                nk: usize,
+                dk: *const f64,
+                du: *mut f64,
+            ) -> c_uint {
+                unsafe { f::get_directional_derivative::<Fmu>(c, u, nu, k, nk, dk, du) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2EnterEventMode(c: *mut c_void) -> c_uint {
+                unsafe { f::enter_event_mode::<Fmu>(c) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2NewDiscreteStates(
+                c: *mut c_void,
+                ev: *mut f::EventInfoC,
+            ) -> c_uint {
+                unsafe { f::new_discrete_states::<Fmu>(c, ev) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2EnterContinuousTimeMode(c: *mut c_void) -> c_uint {
+                unsafe { f::enter_continuous_time_mode::<Fmu>(c) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2CompletedIntegratorStep(
+                c: *mut c_void,
+                no_set: c_int,
+                ev: *mut c_int,
+                stop: *mut c_int,
+            ) -> c_uint {
+                unsafe { f::completed_integrator_step::<Fmu>(c, no_set, ev, stop) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetTime(c: *mut c_void, t: f64) -> c_uint {
+                unsafe { f::set_time::<Fmu>(c, t) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetContinuousStates(
+                c: *mut c_void,
+                x: *const f64,
+                n: usize,
+            ) -> c_uint {
+                unsafe { f::set_continuous_states::<Fmu>(c, x, n) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetDerivatives(c: *mut c_void, dx: *mut f64, n: usize) -> c_uint {
+                unsafe { f::get_derivatives::<Fmu>(c, dx, n) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetEventIndicators(
+                c: *mut c_void,
+                z: *mut f64,
+                n: usize,
+            ) -> c_uint {
+                unsafe { f::get_event_indicators::<Fmu>(c, z, n) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetContinuousStates(
+                c: *mut c_void,
+                x: *mut f64,
+                n: usize,
+            ) -> c_uint {
+                unsafe { f::get_continuous_states::<Fmu>(c, x, n) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: *mut c_void,
+                x: *mut f64,
+                n: usize,
+            ) -> c_uint {
+                unsafe { f::get_nominals_of_continuous_states::<Fmu>(c, x, n) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2SetRealInputDerivatives(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                o: *const c_int,
+                v: *const f64,
+            ) -> c_uint {
+                unsafe { f::set_real_input_derivatives::<Fmu>(c, vr, n, o, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetRealOutputDerivatives(
+                c: *mut c_void,
+                vr: *const c_uint,
+                n: usize,
+                o: *const c_int,
+                v: *mut f64,
+            ) -> c_uint {
+                unsafe { f::get_real_output_derivatives::<Fmu>(c, vr, n, o, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2DoStep(c: *mut c_void, t: f64, h: f64, no_set: c_int) -> c_uint {
+                unsafe { f::do_step::<Fmu>(c, t, h, no_set) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2CancelStep(c: *mut c_void) -> c_uint {
+                unsafe { f::cancel_step::<Fmu>(c) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetStatus(c: *mut c_void, k: c_uint, v: *mut c_uint) -> c_uint {
+                unsafe { f::get_status::<Fmu>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetRealStatus(c: *mut c_void, k: c_uint, v: *mut f64) -> c_uint {
+                unsafe { f::get_real_status::<Fmu>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetIntegerStatus(
+                c: *mut c_void,
+                k: c_uint,
+                v: *mut c_int,
+            ) -> c_uint {
+                unsafe { f::get_integer_status::<Fmu>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetBooleanStatus(
+                c: *mut c_void,
+                k: c_uint,
+                v: *mut c_int,
+            ) -> c_uint {
+                unsafe { f::get_boolean_status::<Fmu>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            #[allow(clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn fmi2GetStringStatus(
+                c: *mut c_void,
+                k: c_uint,
+                v: *mut *const c_char,
+            ) -> c_uint {
+                unsafe { f::get_string_status::<Fmu>(c, k, v) }
+            }
+
+            $crate::abi_check!();
+        };
+    };
+}

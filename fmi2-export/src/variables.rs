@@ -1,0 +1,406 @@
+//! The variable table of a model: the Rust side of `ModelVariables` in `modelDescription.xml`.
+//!
+//! The export layer checks every get and set against this table (value reference, type,
+//! causality and variability rules of FMI 2.0 section 2.2.7, finiteness, `min`/`max`) so a
+//! model only ever sees valid requests. A test in each FMU crate compares the table with
+//! the hand-written XML.
+
+use crate::machine::MachineState;
+
+/// The base type of a scalar variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VarType {
+    /// `Real` (f64).
+    Real,
+    /// `Integer` (i32).
+    Integer,
+    /// `Boolean` (fmi2Boolean).
+    Boolean,
+    /// `String`.
+    String,
+}
+
+impl VarType {
+    /// The XML element name of the type.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Real => "Real",
+            Self::Integer => "Integer",
+            Self::Boolean => "Boolean",
+            Self::String => "String",
+        }
+    }
+}
+
+/// The `causality` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[allow(missing_docs)] // the variants are the XML values
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+impl Causality {
+    /// The XML value.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Parameter => "parameter",
+            Self::CalculatedParameter => "calculatedParameter",
+            Self::Input => "input",
+            Self::Output => "output",
+            Self::Local => "local",
+            Self::Independent => "independent",
+        }
+    }
+}
+
+/// The `variability` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[allow(missing_docs)] // the variants are the XML values
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    /// The XML value.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Constant => "constant",
+            Self::Fixed => "fixed",
+            Self::Tunable => "tunable",
+            Self::Discrete => "discrete",
+            Self::Continuous => "continuous",
+        }
+    }
+}
+
+/// The `initial` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[allow(missing_docs)] // the variants are the XML values
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+impl Initial {
+    /// The XML value.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Exact => "exact",
+            Self::Approx => "approx",
+            Self::Calculated => "calculated",
+        }
+    }
+}
+
+/// A start value of one of the four base types.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(missing_docs)] // one variant per base type
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+/// One scalar variable as the model description declares it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VariableSpec {
+    /// Variable name (structured naming convention).
+    pub name: &'static str,
+    /// Value reference, unique within the base type.
+    pub vr: u32,
+    /// Base type.
+    pub var_type: VarType,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// Explicit `initial`, or `None` for the default of the causality/variability pair.
+    pub initial: Option<Initial>,
+    /// Start value, where the XML has one.
+    pub start: Option<Start>,
+    /// Lower bound (Real and Integer), checked on every set.
+    pub min: Option<f64>,
+    /// Upper bound (Real and Integer), checked on every set.
+    pub max: Option<f64>,
+    /// Unit name as declared in `UnitDefinitions`.
+    pub unit: Option<&'static str>,
+    /// One-line description.
+    pub description: &'static str,
+    /// For a state derivative: the value reference of its state (the XML `derivative`).
+    pub derivative_of: Option<u32>,
+}
+
+impl VariableSpec {
+    /// A Real variable with no start, bounds, unit or description: the base the builders refine.
+    pub const fn real(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        variability: Variability,
+    ) -> Self {
+        Self {
+            name,
+            vr,
+            var_type: VarType::Real,
+            causality,
+            variability,
+            initial: None,
+            start: None,
+            min: None,
+            max: None,
+            unit: None,
+            description: "",
+            derivative_of: None,
+        }
+    }
+
+    /// The same variable with another base type.
+    pub const fn of_type(mut self, var_type: VarType) -> Self {
+        self.var_type = var_type;
+        self
+    }
+
+    /// The same variable with a start value.
+    pub const fn start(mut self, start: Start) -> Self {
+        self.start = Some(start);
+        self
+    }
+
+    /// The same variable with bounds.
+    pub const fn bounds(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+
+    /// The same variable with a unit.
+    pub const fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+
+    /// The same variable with a description.
+    pub const fn describe(mut self, description: &'static str) -> Self {
+        self.description = description;
+        self
+    }
+
+    /// The same variable with an explicit `initial`.
+    pub const fn initial(mut self, initial: Initial) -> Self {
+        self.initial = Some(initial);
+        self
+    }
+
+    /// The same variable declared as the derivative of the state with value reference `state_vr`.
+    pub const fn derivative_of(mut self, state_vr: u32) -> Self {
+        self.derivative_of = Some(state_vr);
+        self
+    }
+
+    /// The `initial` in force: the explicit one or the default of FMI 2.0 table 2.2.7.
+    pub fn effective_initial(&self) -> Option<Initial> {
+        if self.initial.is_some() {
+            return self.initial;
+        }
+        match (self.causality, self.variability) {
+            (Causality::Parameter, _) => Some(Initial::Exact),
+            (Causality::CalculatedParameter, _) => Some(Initial::Calculated),
+            (Causality::Input, _) | (Causality::Independent, _) => None,
+            (_, Variability::Constant) => Some(Initial::Exact),
+            _ => Some(Initial::Calculated),
+        }
+    }
+
+    /// Why this variable cannot be set in `state`, or `None` if it can (FMI 2.0 section 2.2.7).
+    pub fn set_refusal(&self, state: MachineState) -> Option<&'static str> {
+        if self.variability == Variability::Constant {
+            return Some("it is a constant");
+        }
+        let initial = self.effective_initial();
+        let input = self.causality == Causality::Input;
+        let allowed = match state {
+            MachineState::Instantiated => {
+                input || matches!(initial, Some(Initial::Exact) | Some(Initial::Approx))
+            }
+            MachineState::InitializationMode => input || initial == Some(Initial::Exact),
+            MachineState::EventMode | MachineState::StepComplete => {
+                input
+                    || (self.causality == Causality::Parameter
+                        && self.variability == Variability::Tunable)
+            }
+            MachineState::ContinuousTimeMode => {
+                input && self.variability == Variability::Continuous
+            }
+            _ => false,
+        };
+        if allowed {
+            None
+        } else {
+            Some(match state {
+                MachineState::Instantiated | MachineState::InitializationMode => {
+                    "only inputs and variables with initial=\"exact\" (or \"approx\" before initialization) can be set now"
+                }
+                MachineState::ContinuousTimeMode => {
+                    "only continuous inputs can be set in continuous-time mode"
+                }
+                _ => "only inputs and tunable parameters can be set after initialization",
+            })
+        }
+    }
+
+    /// Why `value` is not acceptable for this Real or Integer variable, or `None` if it is.
+    pub fn value_refusal(&self, value: f64) -> Option<String> {
+        if !value.is_finite() {
+            return Some(format!("{value} is not a finite number"));
+        }
+        if let Some(min) = self.min
+            && value < min
+        {
+            return Some(format!("{value} is below min = {min}"));
+        }
+        if let Some(max) = self.max
+            && value > max
+        {
+            return Some(format!("{value} is above max = {max}"));
+        }
+        None
+    }
+}
+
+/// A model's variables, with look-up by type and value reference.
+#[derive(Debug, Clone, Copy)]
+pub struct VariableTable {
+    /// All variables in model-description order.
+    pub variables: &'static [VariableSpec],
+}
+
+impl VariableTable {
+    /// The variable with this type and value reference.
+    pub fn find(&self, var_type: VarType, vr: u32) -> Option<&'static VariableSpec> {
+        self.variables
+            .iter()
+            .find(|v| v.var_type == var_type && v.vr == vr)
+    }
+
+    /// The variable with this name.
+    pub fn by_name(&self, name: &str) -> Option<&'static VariableSpec> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// Problems of the table itself: duplicate names or value references, start values of the
+    /// wrong type or out of bounds. Empty for a sound table; every FMU crate tests this.
+    pub fn problems(&self) -> Vec<String> {
+        let mut problems = Vec::new();
+        for (i, a) in self.variables.iter().enumerate() {
+            for b in &self.variables[..i] {
+                if a.name == b.name {
+                    problems.push(format!("duplicate name {}", a.name));
+                }
+                if a.var_type == b.var_type && a.vr == b.vr {
+                    problems.push(format!(
+                        "{} and {} share value reference {}",
+                        a.name, b.name, a.vr
+                    ));
+                }
+            }
+            let start_type_ok = match (a.start, a.var_type) {
+                (None, _) => true,
+                (Some(Start::Real(x)), VarType::Real) => a.value_refusal(x).is_none(),
+                (Some(Start::Integer(x)), VarType::Integer) => {
+                    a.value_refusal(f64::from(x)).is_none()
+                }
+                (Some(Start::Boolean(_)), VarType::Boolean) => true,
+                (Some(Start::String(_)), VarType::String) => true,
+                _ => false,
+            };
+            if !start_type_ok {
+                problems.push(format!(
+                    "{}: start value of the wrong type or out of bounds",
+                    a.name
+                ));
+            }
+            if a.effective_initial() == Some(Initial::Calculated) && a.start.is_some() {
+                problems.push(format!(
+                    "{}: initial=calculated must not have a start value",
+                    a.name
+                ));
+            }
+            let needs_start = a.causality == Causality::Input
+                || matches!(
+                    a.effective_initial(),
+                    Some(Initial::Exact) | Some(Initial::Approx)
+                );
+            if needs_start && a.start.is_none() {
+                problems.push(format!("{}: needs a start value", a.name));
+            }
+        }
+        problems
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const P: VariableSpec = VariableSpec::real("m", 1, Causality::Parameter, Variability::Fixed)
+        .start(Start::Real(8.2))
+        .bounds(0.1, 100.0);
+    const IN: VariableSpec =
+        VariableSpec::real("delta_lat", 2, Causality::Input, Variability::Continuous)
+            .start(Start::Real(0.0));
+    const TUNE: VariableSpec =
+        VariableSpec::real("eff", 3, Causality::Parameter, Variability::Tunable)
+            .start(Start::Real(1.0));
+    const OUT: VariableSpec =
+        VariableSpec::real("phi", 4, Causality::Output, Variability::Continuous);
+
+    #[test]
+    fn fixed_parameters_can_only_be_set_before_initialization_ends() {
+        assert!(P.set_refusal(MachineState::Instantiated).is_none());
+        assert!(P.set_refusal(MachineState::InitializationMode).is_none());
+        assert!(P.set_refusal(MachineState::StepComplete).is_some());
+        assert!(TUNE.set_refusal(MachineState::StepComplete).is_none());
+        assert!(TUNE.set_refusal(MachineState::ContinuousTimeMode).is_some());
+    }
+
+    #[test]
+    fn inputs_are_settable_everywhere_but_outputs_never() {
+        for s in [
+            MachineState::Instantiated,
+            MachineState::InitializationMode,
+            MachineState::StepComplete,
+            MachineState::ContinuousTimeMode,
+        ] {
+            assert!(IN.set_refusal(s).is_none(), "{s:?}");
+            assert!(OUT.set_refusal(s).is_some(), "{s:?}");
+        }
+    }
+
+    #[test]
+    fn non_finite_and_out_of_range_values_are_refused() {
+        assert!(P.value_refusal(f64::NAN).is_some());
+        assert!(P.value_refusal(f64::INFINITY).is_some());
+        assert!(P.value_refusal(0.0).is_some());
+        assert!(P.value_refusal(101.0).is_some());
+        assert!(P.value_refusal(9.0).is_none());
+    }
+
+    #[test]
+    fn a_sound_table_has_no_problems_and_a_broken_one_has() {
+        static GOOD: [VariableSpec; 4] = [P, IN, TUNE, OUT];
+        assert!(VariableTable { variables: &GOOD }.problems().is_empty());
+        static BAD: [VariableSpec; 2] = [P, P];
+        assert_eq!(VariableTable { variables: &BAD }.problems().len(), 2);
+    }
+}
