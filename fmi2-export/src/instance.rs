@@ -12,7 +12,7 @@ use crate::logger::{Logger, status_category};
 use crate::machine::{Call, MachineState};
 use crate::model::{Fmi2Model, InstanceInfo, ModelError};
 use crate::status::{FmuKind, Status, StatusKind};
-use crate::variables::{VarType, VariableSpec};
+use crate::variables::VarType;
 
 /// Relative tolerance of the check of `currentCommunicationPoint` against the FMU's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
@@ -338,26 +338,31 @@ impl<M: Fmi2Model> Instance<M> {
         }
     }
 
-    /// Finds the variables of `vrs` with type `ty`, or says which value reference is unknown.
-    fn lookup(&self, ty: VarType, vrs: &[u32]) -> Result<Vec<&'static VariableSpec>, String> {
+    /// Checks that every value reference of `vrs` names a variable of type `ty`.
+    fn lookup(&self, ty: VarType, vrs: &[u32]) -> Result<(), String> {
         let table = M::variables();
-        vrs.iter()
-            .map(|&vr| {
-                table
-                    .find(ty, vr)
-                    .ok_or_else(|| format!("no {} variable has value reference {vr}", ty.name()))
-            })
-            .collect()
+        match vrs.iter().find(|&&vr| table.find(ty, vr).is_none()) {
+            Some(vr) => Err(format!(
+                "no {} variable has value reference {vr}",
+                ty.name()
+            )),
+            None => Ok(()),
+        }
     }
 
-    /// Checks that every variable of `vrs` may be set now.
+    /// Checks that every variable of `vrs` may be set now and, for numbers, that each value
+    /// is finite and within its bounds.
     fn check_settable(
         &self,
         ty: VarType,
         vrs: &[u32],
-    ) -> Result<Vec<&'static VariableSpec>, String> {
-        let specs = self.lookup(ty, vrs)?;
-        for spec in &specs {
+        numbers: Option<&[f64]>,
+    ) -> Result<(), String> {
+        let table = M::variables();
+        for (k, &vr) in vrs.iter().enumerate() {
+            let spec = table
+                .find(ty, vr)
+                .ok_or_else(|| format!("no {} variable has value reference {vr}", ty.name()))?;
             if let Some(why) = spec.set_refusal(self.machine) {
                 return Err(format!(
                     "cannot set {} (causality {}, variability {}) in state {}: {why}",
@@ -367,8 +372,16 @@ impl<M: Fmi2Model> Instance<M> {
                     self.machine.name()
                 ));
             }
+            if let Some(v) = numbers.and_then(|n| n.get(k))
+                && let Some(why) = spec.value_refusal(*v)
+            {
+                return Err(format!(
+                    "{} = {v} refused: {why}; nothing was set",
+                    spec.name
+                ));
+            }
         }
-        Ok(specs)
+        Ok(())
     }
 
     /// `fmi2GetReal`.
@@ -442,17 +455,8 @@ impl<M: Fmi2Model> Instance<M> {
         if !self.admit(call) {
             return Status::Error;
         }
-        let specs = match self.check_settable(VarType::Real, vrs) {
-            Ok(s) => s,
-            Err(why) => return self.refuse(call, &why),
-        };
-        for (spec, &v) in specs.iter().zip(values) {
-            if let Some(why) = spec.value_refusal(v) {
-                return self.refuse(
-                    call,
-                    &format!("{} = {v} refused: {why}; nothing was set", spec.name),
-                );
-            }
+        if let Err(why) = self.check_settable(VarType::Real, vrs, Some(values)) {
+            return self.refuse(call, &why);
         }
         self.model.set_real(vrs, values);
         Status::Ok
@@ -464,17 +468,9 @@ impl<M: Fmi2Model> Instance<M> {
         if !self.admit(call) {
             return Status::Error;
         }
-        let specs = match self.check_settable(VarType::Integer, vrs) {
-            Ok(s) => s,
-            Err(why) => return self.refuse(call, &why),
-        };
-        for (spec, &v) in specs.iter().zip(values) {
-            if let Some(why) = spec.value_refusal(f64::from(v)) {
-                return self.refuse(
-                    call,
-                    &format!("{} = {v} refused: {why}; nothing was set", spec.name),
-                );
-            }
+        let numbers: Vec<f64> = values.iter().map(|&v| f64::from(v)).collect();
+        if let Err(why) = self.check_settable(VarType::Integer, vrs, Some(&numbers)) {
+            return self.refuse(call, &why);
         }
         self.model.set_integer(vrs, values);
         Status::Ok
@@ -486,7 +482,7 @@ impl<M: Fmi2Model> Instance<M> {
         if !self.admit(call) {
             return Status::Error;
         }
-        if let Err(why) = self.check_settable(VarType::Boolean, vrs) {
+        if let Err(why) = self.check_settable(VarType::Boolean, vrs, None) {
             return self.refuse(call, &why);
         }
         self.model.set_boolean(vrs, values);
@@ -499,7 +495,7 @@ impl<M: Fmi2Model> Instance<M> {
         if !self.admit(call) {
             return Status::Error;
         }
-        if let Err(why) = self.check_settable(VarType::String, vrs) {
+        if let Err(why) = self.check_settable(VarType::String, vrs, None) {
             return self.refuse(call, &why);
         }
         self.model.set_string(vrs, values);

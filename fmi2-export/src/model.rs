@@ -57,7 +57,7 @@ pub trait Fmi2Model: Clone + Serialize + DeserializeOwned + 'static {
     const N_EVENT_INDICATORS: usize = 0;
 
     /// The model's variables, as declared in its model description.
-    fn variables() -> VariableTable;
+    fn variables() -> &'static VariableTable;
 
     /// A new model with every variable at its start value.
     fn instantiate(info: &InstanceInfo) -> Result<Self, ModelError>;

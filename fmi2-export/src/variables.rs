@@ -278,24 +278,67 @@ impl VariableSpec {
     }
 }
 
-/// A model's variables, with look-up by type and value reference.
-#[derive(Debug, Clone, Copy)]
+/// A model's variables, with constant-time look-up by type and value reference.
+#[derive(Debug, Clone)]
 pub struct VariableTable {
-    /// All variables in model-description order.
-    pub variables: &'static [VariableSpec],
+    variables: Vec<VariableSpec>,
+    /// For each base type, position + 1 of the variable with each value reference (0: none).
+    index: [Vec<u32>; 4],
+}
+
+fn type_slot(t: VarType) -> usize {
+    match t {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    }
 }
 
 impl VariableTable {
+    /// A table of `variables` in model-description order.
+    pub fn new(variables: Vec<VariableSpec>) -> Self {
+        let mut index: [Vec<u32>; 4] = Default::default();
+        for (i, v) in variables.iter().enumerate() {
+            let slot = &mut index[type_slot(v.var_type)];
+            let vr = v.vr as usize;
+            if vr < 1 << 20 {
+                if slot.len() <= vr {
+                    slot.resize(vr + 1, 0);
+                }
+                if slot[vr] == 0 {
+                    slot[vr] = i as u32 + 1;
+                }
+            }
+        }
+        Self { variables, index }
+    }
+
+    /// All variables in model-description order.
+    pub fn variables(&self) -> &[VariableSpec] {
+        &self.variables
+    }
+
     /// The variable with this type and value reference.
-    pub fn find(&self, var_type: VarType, vr: u32) -> Option<&'static VariableSpec> {
-        self.variables
-            .iter()
-            .find(|v| v.var_type == var_type && v.vr == vr)
+    pub fn find(&self, var_type: VarType, vr: u32) -> Option<&VariableSpec> {
+        let slot = &self.index[type_slot(var_type)];
+        match slot.get(vr as usize) {
+            Some(&i) if i > 0 => self.variables.get(i as usize - 1),
+            _ => None,
+        }
     }
 
     /// The variable with this name.
-    pub fn by_name(&self, name: &str) -> Option<&'static VariableSpec> {
+    pub fn by_name(&self, name: &str) -> Option<&VariableSpec> {
         self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The 1-based position of a variable in `ModelVariables` (the index `ModelStructure` uses).
+    pub fn position(&self, name: &str) -> Option<usize> {
+        self.variables
+            .iter()
+            .position(|v| v.name == name)
+            .map(|i| i + 1)
     }
 
     /// Problems of the table itself: duplicate names or value references, start values of the
@@ -343,6 +386,12 @@ impl VariableTable {
                 );
             if needs_start && a.start.is_none() {
                 problems.push(format!("{}: needs a start value", a.name));
+            }
+            if a.vr >= 1 << 20 {
+                problems.push(format!(
+                    "{}: value reference {} is too large for the index",
+                    a.name, a.vr
+                ));
             }
         }
         problems
@@ -398,9 +447,13 @@ mod tests {
 
     #[test]
     fn a_sound_table_has_no_problems_and_a_broken_one_has() {
-        static GOOD: [VariableSpec; 4] = [P, IN, TUNE, OUT];
-        assert!(VariableTable { variables: &GOOD }.problems().is_empty());
-        static BAD: [VariableSpec; 2] = [P, P];
-        assert_eq!(VariableTable { variables: &BAD }.problems().len(), 2);
+        let good = VariableTable::new(vec![P, IN, TUNE, OUT]);
+        assert!(good.problems().is_empty());
+        assert_eq!(good.find(VarType::Real, 3).map(|v| v.name), Some("eff"));
+        assert!(good.find(VarType::Real, 99).is_none());
+        assert!(good.find(VarType::Integer, 1).is_none());
+        assert_eq!(good.position("phi"), Some(4));
+        let bad = VariableTable::new(vec![P, P]);
+        assert_eq!(bad.problems().len(), 2);
     }
 }
