@@ -1,0 +1,406 @@
+//! heli.fmu: the plant behind the FMI 2.0 interface (Co-Simulation and Model Exchange).
+//!
+//! The plant is trimmed when initialization ends (or earlier, if an importer reads a
+//! calculated parameter during initialization); the trim and reference derivatives are
+//! published as calculated parameters. In Model Exchange the turbulence and sensor noise
+//! are off: wind comes only from the wind inputs.
+
+pub mod variables;
+
+use fmi2_export::{Fmi2Model, FmuKind, InstanceInfo, Logger, ModelError, VarType, VariableTable};
+use serde::{Deserialize, Serialize};
+
+use crate::params::Params;
+use crate::plant::{Plant, PlantConfig};
+use crate::sensors::NoiseScales;
+use crate::state::*;
+use crate::yaw_gyro::YawGyro;
+use variables::{ConfigField, ExtraOutput, Slot, VARIABLES};
+
+/// The GUID of `modelDescription/heli/modelDescription.xml`.
+pub const GUID: &str = "{6c1a0f1e-58b2-4e0c-9d1a-7e3b2a6f0c01}";
+
+/// The FMU model: parameters and inputs as set by the importer, and the plant once trimmed.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct HeliFmu {
+    kind: FmuKind,
+    params: Params,
+    gyro: YawGyro,
+    config: PlantConfig,
+    controls: Controls,
+    faults: Faults,
+    wind_ned: [f64; 3],
+    start_time: f64,
+    plant: Option<Plant>,
+    outputs_stale: bool,
+}
+
+impl HeliFmu {
+    fn is_me(&self) -> bool {
+        self.kind == FmuKind::ModelExchange
+    }
+
+    /// The trimmed plant, building it from the current parameters if needed.
+    fn plant(&mut self, log: &mut Logger) -> Result<&mut Plant, ModelError> {
+        if self.plant.is_none() {
+            let mut config = self.config.clone();
+            if self.is_me() {
+                config.turbulence_w20 = 0.0;
+                config.sensor_noise = 0.0;
+                config.imu_suspension = false;
+            }
+            let plant = Plant::new(self.params.clone(), self.gyro, config, self.faults)
+                .map_err(|e| ModelError::Failed(format!("trim failed: {e}")))?;
+            let t = plant.trim_point();
+            log.debug("logTrim", || {
+                format!(
+                    "trimmed at {} m/s: phi {:.4} rad, theta {:.4} rad, collective {:.4} rad, throttle {:.3}, residual {:.1e}",
+                    t.speed, t.phi, t.theta, t.actuators.col, t.actuators.throttle, t.residual
+                )
+            });
+            self.plant = Some(plant);
+            self.outputs_stale = true;
+        }
+        self.plant
+            .as_mut()
+            .ok_or_else(|| ModelError::Failed("the plant could not be built".into()))
+    }
+
+    /// Brings the plant's inputs and outputs up to date with what the importer set.
+    fn sync(&mut self, log: &mut Logger) -> Result<&mut Plant, ModelError> {
+        let (controls, faults, wind, stale, me, start) = (
+            self.controls,
+            self.faults,
+            self.wind_ned,
+            self.outputs_stale,
+            self.is_me(),
+            self.start_time,
+        );
+        let fresh = self.plant.is_none();
+        let plant = self.plant(log)?;
+        if fresh {
+            plant.set_time(start);
+        }
+        plant.controls = controls;
+        plant.faults = faults;
+        plant.wind_ned = wind;
+        if stale || fresh {
+            plant.refresh_outputs(!me);
+        }
+        self.outputs_stale = false;
+        self.plant
+            .as_mut()
+            .ok_or_else(|| ModelError::Failed("the plant could not be built".into()))
+    }
+
+    fn config_real(&mut self, field: ConfigField) -> Option<&mut f64> {
+        let c = &mut self.config;
+        Some(match field {
+            ConfigField::TrimSpeed => &mut c.trim_speed,
+            ConfigField::Altitude => &mut c.altitude,
+            ConfigField::TurbulenceW20 => &mut c.turbulence_w20,
+            ConfigField::TurbulenceVMin => &mut c.turbulence_v_min,
+            ConfigField::SensorNoise => &mut c.sensor_noise,
+            ConfigField::IntegrationStep => &mut c.integration_step,
+            ConfigField::GyroKp => &mut self.gyro.kp,
+            ConfigField::GyroKi => &mut self.gyro.ki,
+            ConfigField::NoiseScale(i) => noise_scale(&mut c.noise_scales, i)?,
+            ConfigField::Seed | ConfigField::ImuSuspension | ConfigField::GyroOn => return None,
+        })
+    }
+
+    fn read_real(&mut self, slot: Slot, log: &mut Logger) -> Result<f64, ModelError> {
+        Ok(match slot {
+            Slot::Control(i) => self.controls.to_array()[i],
+            Slot::Fault(i) => fault_array(&self.faults)[i],
+            Slot::Wind(i) => self.wind_ned[i],
+            Slot::Config(field) => self.config_real(field).map(|v| *v).unwrap_or(0.0),
+            Slot::Vehicle(i) => self.params.get(i).unwrap_or(0.0),
+            Slot::Sensed(i) => self.sync(log)?.outputs().sensed[i],
+            Slot::Truth(i) => self.sync(log)?.outputs().truth[i],
+            Slot::State(i) => self.sync(log)?.state()[i],
+            Slot::Derivative(i) => {
+                let plant = self.sync(log)?;
+                let mut dx = [0.0; N_PLANT];
+                plant.plant_derivatives(&mut dx);
+                dx[i]
+            }
+            Slot::Extra(e) => extra(self.sync(log)?, e),
+            Slot::Trim(i) => trim_value(self.plant(log)?, i),
+            Slot::Reference(i) => self
+                .plant(log)?
+                .reference_derivatives()
+                .get(i)
+                .map(|d| d.value)
+                .unwrap_or(0.0),
+        })
+    }
+}
+
+fn noise_scale(s: &mut NoiseScales, i: usize) -> Option<&mut f64> {
+    Some(match i {
+        0 => &mut s.velocity,
+        1 => &mut s.attitude,
+        2 => &mut s.rate,
+        3 => &mut s.flapping,
+        4 => &mut s.acceleration,
+        5 => &mut s.angular_acceleration,
+        6 => &mut s.flapping_rate,
+        _ => return None,
+    })
+}
+
+fn fault_array(f: &Faults) -> [f64; 6] {
+    [
+        f.eff_lon,
+        f.eff_lat,
+        f.eff_col,
+        f.eff_ped,
+        f.hub_stiffness,
+        f.engine_power,
+    ]
+}
+
+fn fault_mut(f: &mut Faults, i: usize) -> Option<&mut f64> {
+    Some(match i {
+        0 => &mut f.eff_lon,
+        1 => &mut f.eff_lat,
+        2 => &mut f.eff_col,
+        3 => &mut f.eff_ped,
+        4 => &mut f.hub_stiffness,
+        5 => &mut f.engine_power,
+        _ => return None,
+    })
+}
+
+fn extra(plant: &Plant, e: ExtraOutput) -> f64 {
+    let o = plant.outputs();
+    let af = &o.airframe;
+    match e {
+        ExtraOutput::Thrust => af.thrust,
+        ExtraOutput::MainRotorTorque => af.main_torque,
+        ExtraOutput::TailRotorThrust => -af.tail_force,
+        ExtraOutput::EnginePower => af.engine_power,
+        ExtraOutput::Throttle => o.actuators.throttle,
+        ExtraOutput::ServoLon => o.actuators.lon,
+        ExtraOutput::ServoLat => o.actuators.lat,
+        ExtraOutput::ServoCol => o.actuators.col,
+        ExtraOutput::ServoTail => o.actuators.tail,
+        ExtraOutput::GustU => o.gust[0],
+        ExtraOutput::GustV => o.gust[1],
+        ExtraOutput::GustW => o.gust[2],
+        ExtraOutput::Airspeed => af.airspeed,
+        ExtraOutput::InflowRatio => af.lambda0,
+    }
+}
+
+fn trim_value(plant: &Plant, i: usize) -> f64 {
+    let t = plant.trim_point();
+    let a = t.actuators;
+    let values = [
+        a.lon,
+        a.lat,
+        a.col,
+        a.tail,
+        a.throttle,
+        t.velocity[0],
+        t.velocity[1],
+        t.velocity[2],
+        t.phi,
+        t.theta,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        t.flapping[0],
+        t.flapping[1],
+        t.airframe.thrust,
+        t.airframe.engine_power,
+    ];
+    values.get(i).copied().unwrap_or(0.0)
+}
+
+fn step_failure(e: crate::plant::StepError) -> ModelError {
+    ModelError::Discard(e.to_string())
+}
+
+impl Fmi2Model for HeliFmu {
+    const MODEL_IDENTIFIER: &'static str = "heli";
+    const GUID: &'static str = GUID;
+    const SUPPORTS_MODEL_EXCHANGE: bool = true;
+    const SUPPORTS_CO_SIMULATION: bool = true;
+    const LOG_CATEGORIES: &'static [&'static str] = &["logTrim"];
+    const N_STATES: usize = N_PLANT;
+
+    fn variables() -> &'static VariableTable {
+        &VARIABLES.table
+    }
+
+    fn instantiate(info: &InstanceInfo) -> Result<Self, ModelError> {
+        Ok(Self {
+            kind: info.kind,
+            params: Params::default(),
+            gyro: YawGyro::default(),
+            config: PlantConfig::default(),
+            controls: Controls::default(),
+            faults: Faults::default(),
+            wind_ned: [0.0; 3],
+            start_time: 0.0,
+            plant: None,
+            outputs_stale: true,
+        })
+    }
+
+    fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        _stop_time: Option<f64>,
+        _tolerance: Option<f64>,
+    ) {
+        self.start_time = start_time;
+    }
+
+    fn exit_initialization_mode(&mut self, log: &mut Logger) -> Result<(), ModelError> {
+        self.sync(log).map(|_| ())
+    }
+
+    fn get_real(
+        &mut self,
+        vrs: &[u32],
+        values: &mut [f64],
+        log: &mut Logger,
+    ) -> Result<(), ModelError> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let slot = VARIABLES
+                .slot(VarType::Real, *vr)
+                .ok_or_else(|| ModelError::Failed(format!("no Real variable {vr}")))?;
+            *out = self.read_real(slot, log)?;
+        }
+        Ok(())
+    }
+
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) {
+        for (vr, &v) in vrs.iter().zip(values) {
+            let Some(slot) = VARIABLES.slot(VarType::Real, *vr) else {
+                continue;
+            };
+            match slot {
+                Slot::Control(i) => {
+                    let mut c = self.controls.to_array();
+                    c[i] = v;
+                    self.controls = Controls::from_array(c);
+                }
+                Slot::Fault(i) => {
+                    if let Some(f) = fault_mut(&mut self.faults, i) {
+                        *f = v;
+                    }
+                }
+                Slot::Wind(i) => self.wind_ned[i] = v,
+                Slot::Config(field) => {
+                    if let Some(c) = self.config_real(field) {
+                        *c = v;
+                    }
+                    self.plant = None;
+                }
+                Slot::Vehicle(i) => {
+                    if let Some(p) = self.params.get_mut(i) {
+                        *p = v;
+                    }
+                    self.plant = None;
+                }
+                // Outputs, states, derivatives and calculated parameters are refused by the
+                // export layer before they get here.
+                _ => {}
+            }
+        }
+        self.outputs_stale = true;
+    }
+
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), ModelError> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = match VARIABLES.slot(VarType::Integer, *vr) {
+                Some(Slot::Config(ConfigField::Seed)) => self.config.seed as i32,
+                _ => return Err(ModelError::Failed(format!("no Integer variable {vr}"))),
+            };
+        }
+        Ok(())
+    }
+
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {
+        for (vr, &v) in vrs.iter().zip(values) {
+            if let Some(Slot::Config(ConfigField::Seed)) = VARIABLES.slot(VarType::Integer, *vr) {
+                self.config.seed = v.max(0) as u64;
+                self.plant = None;
+            }
+        }
+    }
+
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), ModelError> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = match VARIABLES.slot(VarType::Boolean, *vr) {
+                Some(Slot::Config(ConfigField::ImuSuspension)) => self.config.imu_suspension,
+                Some(Slot::Config(ConfigField::GyroOn)) => self.gyro.on,
+                _ => return Err(ModelError::Failed(format!("no Boolean variable {vr}"))),
+            };
+        }
+        Ok(())
+    }
+
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) {
+        for (vr, &v) in vrs.iter().zip(values) {
+            match VARIABLES.slot(VarType::Boolean, *vr) {
+                Some(Slot::Config(ConfigField::ImuSuspension)) => self.config.imu_suspension = v,
+                Some(Slot::Config(ConfigField::GyroOn)) => self.gyro.on = v,
+                _ => continue,
+            }
+            self.plant = None;
+        }
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64, log: &mut Logger) -> Result<(), ModelError> {
+        let plant = self.sync(log)?;
+        plant.step(h).map_err(step_failure)
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.start_time = t;
+        if let Some(plant) = self.plant.as_mut() {
+            plant.set_time(t);
+        }
+        self.outputs_stale = true;
+    }
+
+    fn get_continuous_states(&mut self, x: &mut [f64]) {
+        if let Some(plant) = self.plant.as_ref() {
+            x.copy_from_slice(plant.state());
+        }
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        if let Some(plant) = self.plant.as_mut() {
+            let mut state = [0.0; N_PLANT];
+            state.copy_from_slice(x);
+            let t = plant.time();
+            plant.set_state(&state, t);
+        }
+        self.outputs_stale = true;
+    }
+
+    fn get_derivatives(&mut self, dx: &mut [f64], log: &mut Logger) -> Result<(), ModelError> {
+        let plant = self.sync(log)?;
+        let mut d = [0.0; N_PLANT];
+        plant.plant_derivatives(&mut d);
+        if let Some(i) = d.iter().position(|v| !v.is_finite()) {
+            return Err(ModelError::Failed(format!(
+                "derivative of {} is {} at the states set",
+                STATE_NAMES[i], d[i]
+            )));
+        }
+        dx.copy_from_slice(&d);
+        Ok(())
+    }
+
+    fn get_nominals_of_continuous_states(&mut self, x: &mut [f64]) {
+        x.copy_from_slice(&STATE_NOMINALS);
+    }
+}

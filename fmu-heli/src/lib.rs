@@ -1,0 +1,29 @@
+//! The MIT X-Cell .60 miniature helicopter: the nonlinear model of Kantue (2011) chapter 2,
+//! after Gavrilets, Mettler and Feron (2003), as a plain Rust library and (feature
+//! `fmi-export`) an FMI 2.0 Co-Simulation and Model Exchange FMU.
+#![forbid(unsafe_code)]
+
+pub mod aero;
+pub mod dynamics;
+pub mod engine;
+pub mod fmu;
+pub mod frames;
+pub mod linearize;
+pub mod modes;
+pub mod params;
+pub mod plant;
+pub mod rng;
+pub mod sensors;
+pub mod servo;
+pub mod state;
+pub mod trim;
+pub mod turbulence;
+pub mod yaw_gyro;
+
+pub use dynamics::{Airframe, Helicopter};
+pub use params::Params;
+pub use state::{Actuators, Controls, Faults, PlantState, Wind};
+pub use trim::{TrimError, TrimPoint, trim};
+
+#[cfg(feature = "fmi-export")]
+fmi2_export::export_fmi2!(fmu::HeliFmu);
