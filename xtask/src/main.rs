@@ -1,0 +1,40 @@
+//! `cargo xtask <task>`: the project's documented commands.
+//!
+//! - `package`: release cdylibs of every FMU, zipped to `target/fmu/<name>.fmu`.
+//! - `setup`: the Python virtual environment `.venv` with the pinned test requirements.
+//! - `demo`: the main job (package, then the scenario the README names).
+//! - `test`: everything CI runs (format, lints, Rust tests, Python tests).
+
+mod docs;
+mod package;
+mod python;
+mod tasks;
+
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("package") => tasks::package(),
+        Some("setup") => python::setup().map(|_| ()),
+        Some("demo") => tasks::demo(&args[1..]),
+        Some("test") => tasks::test(&args[1..]),
+        _ => {
+            eprintln!(
+                "usage: cargo xtask <package | setup | demo [--out DIR] | test [--quick]>\n\
+                 package  build the FMUs into target/fmu/\n\
+                 setup    create .venv with the pinned Python requirements\n\
+                 demo     package and run the main scenario (results under out/)\n\
+                 test     format check, clippy, Rust and Python tests (what CI runs)"
+            );
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,105 @@
+//! Packaging an FMU crate's release cdylib with its model description (DESIGN 2 layout).
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+use crate::docs;
+
+/// An FMU crate of the workspace.
+#[derive(Debug, Clone, Copy)]
+pub struct FmuCrate {
+    /// The FMU's name and `modelIdentifier`.
+    pub name: &'static str,
+    /// The Cargo package.
+    pub package: &'static str,
+    /// The library name (the cdylib is `lib<lib>.so`).
+    pub lib: &'static str,
+}
+
+/// Every FMU the project builds.
+pub const FMUS: &[FmuCrate] = &[FmuCrate {
+    name: "heli",
+    package: "fmu-heli",
+    lib: "fmu_heli",
+}];
+
+/// What can go wrong while packaging.
+#[derive(Debug, thiserror::Error)]
+pub enum PackageError {
+    /// A file is missing or unreadable.
+    #[error("{path}: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// The archive could not be written.
+    #[error("writing {path}: {message}")]
+    Write {
+        /// The archive.
+        path: PathBuf,
+        /// What failed.
+        message: String,
+    },
+    /// The model description does not name the binary's model identifier.
+    #[error("{0}")]
+    Mismatch(String),
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, PackageError> {
+    std::fs::read(path).map_err(|source| PackageError::Read {
+        path: path.to_owned(),
+        source,
+    })
+}
+
+/// Writes `target/fmu/<name>.fmu` from the release cdylib and `modelDescription/<name>/`.
+pub fn package_fmu(root: &Path, fmu: &FmuCrate) -> Result<PathBuf, PackageError> {
+    let source_dir = root.join("modelDescription").join(fmu.name);
+    let md_path = source_dir.join("modelDescription.xml");
+    let md = read(&md_path)?;
+    let md_text = String::from_utf8_lossy(&md);
+    let identifier = format!("modelIdentifier=\"{}\"", fmu.name);
+    if !md_text.contains(&identifier) {
+        return Err(PackageError::Mismatch(format!(
+            "{} does not declare {identifier}",
+            md_path.display()
+        )));
+    }
+    let binary = read(&root.join("target/release").join(format!("lib{}.so", fmu.lib)))?;
+    let about = read(&source_dir.join("about.html"))?;
+    let html = docs::render(fmu.name, &md_text, &String::from_utf8_lossy(&about))
+        .map_err(|e| PackageError::Mismatch(format!("{}: {e}", md_path.display())))?;
+
+    let out_dir = root.join("target/fmu");
+    let out = out_dir.join(format!("{}.fmu", fmu.name));
+    let write_err = |message: String| PackageError::Write {
+        path: out.clone(),
+        message,
+    };
+    std::fs::create_dir_all(&out_dir).map_err(|e| write_err(e.to_string()))?;
+    let file = std::fs::File::create(&out).map_err(|e| write_err(e.to_string()))?;
+    let mut zip = ZipWriter::new(file);
+    // Fixed timestamps and permissions: the same sources give the same archive.
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default())
+        .unix_permissions(0o644);
+    let entries: [(String, &[u8]); 3] = [
+        ("modelDescription.xml".into(), &md),
+        (format!("binaries/linux64/{}.so", fmu.name), &binary),
+        ("documentation/index.html".into(), html.as_bytes()),
+    ];
+    for (name, data) in entries {
+        zip.start_file(name, options).map_err(|e| write_err(e.to_string()))?;
+        zip.write_all(data).map_err(|e| write_err(e.to_string()))?;
+    }
+    zip.add_directory("resources/", options)
+        .map_err(|e| write_err(e.to_string()))?;
+    zip.finish().map_err(|e| write_err(e.to_string()))?;
+    Ok(out)
+}

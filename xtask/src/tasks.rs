@@ -1,0 +1,131 @@
+//! The tasks behind the subcommands.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::package::{FMUS, package_fmu};
+use crate::python;
+
+/// What can go wrong in a task.
+#[derive(Debug, thiserror::Error)]
+pub enum TaskError {
+    /// A command could not be started.
+    #[error("cannot run {command}: {source}")]
+    Spawn {
+        /// The command line.
+        command: String,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// A command ran and failed.
+    #[error("{command} failed ({status})")]
+    Failed {
+        /// The command line.
+        command: String,
+        /// Its exit status.
+        status: std::process::ExitStatus,
+    },
+    /// File handling failed.
+    #[error("{what}: {source}")]
+    Io {
+        /// What was being done.
+        what: String,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// Packaging failed.
+    #[error(transparent)]
+    Package(#[from] crate::package::PackageError),
+    /// A prerequisite is missing.
+    #[error("{0}")]
+    Missing(String),
+}
+
+/// The workspace root (the parent of this crate's directory).
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// Runs a command in the workspace root, failing on a non-zero exit.
+pub fn run(cmd: &mut Command) -> Result<(), TaskError> {
+    let line = format!("{cmd:?}");
+    eprintln!("xtask: {line}");
+    let status = cmd
+        .current_dir(root())
+        .status()
+        .map_err(|source| TaskError::Spawn {
+            command: line.clone(),
+            source,
+        })?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(TaskError::Failed { command: line, status })
+    }
+}
+
+fn cargo() -> Command {
+    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+}
+
+/// `cargo xtask package`.
+pub fn package() -> Result<(), TaskError> {
+    for fmu in FMUS {
+        run(cargo().args([
+            "build",
+            "--release",
+            "--package",
+            fmu.package,
+            "--lib",
+            "--features",
+            "fmi-export",
+        ]))?;
+        let path = package_fmu(&root(), fmu)?;
+        eprintln!("xtask: wrote {}", path.display());
+    }
+    Ok(())
+}
+
+fn out_dir(args: &[String]) -> PathBuf {
+    args.iter()
+        .position(|a| a == "--out")
+        .and_then(|i| args.get(i + 1))
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("out").join("demo"))
+}
+
+/// `cargo xtask demo`: the README's main job.
+pub fn demo(args: &[String]) -> Result<(), TaskError> {
+    let py = python::setup()?;
+    package()?;
+    let out = out_dir(args);
+    std::fs::create_dir_all(&out).map_err(|source| TaskError::Io {
+        what: format!("creating {}", out.display()),
+        source,
+    })?;
+    run(Command::new(&py)
+        .arg("tests/python/demo_hover_3211.py")
+        .arg("--fmu")
+        .arg(root().join("target/fmu/heli.fmu"))
+        .arg("--out")
+        .arg(&out))?;
+    eprintln!("xtask: results in {}", out.display());
+    Ok(())
+}
+
+/// `cargo xtask test`: what CI runs. `--quick` skips format and lint checks.
+pub fn test(args: &[String]) -> Result<(), TaskError> {
+    let quick = args.iter().any(|a| a == "--quick");
+    if !quick {
+        run(cargo().args(["fmt", "--all", "--", "--check"]))?;
+        run(cargo().args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]))?;
+    }
+    let py = python::setup()?;
+    package()?;
+    run(cargo().args(["test", "--workspace", "--release"]))?;
+    run(Command::new(&py).args(["-m", "pytest", "-q", "tests/python"]))?;
+    Ok(())
+}
