@@ -11,6 +11,7 @@ use crate::aero::tail_rotor::{TailRotorInput, tail_rotor, wake_factor};
 use crate::engine::{engine_torque, governor_integrator_rate, governor_throttle, rotor_speed_rate};
 use crate::frames::{apply_transposed, earth_to_body, euler_rates};
 use crate::params::Params;
+use crate::rigid_body::{MassProperties, rigid_body_rates};
 use crate::servo::{S9402, S9450, SERVO_STATES};
 use crate::state::*;
 use crate::yaw_gyro::YawGyro;
@@ -163,21 +164,13 @@ pub fn airframe(
         vf.yaw_moment + tr.yaw_moment - q_e,
     ];
 
-    let (sf, cf) = s.phi.sin_cos();
-    let (st, ct) = s.theta.sin_cos();
-    let g = p.g;
-    let m = p.m;
-    // Body-axis equations of section 2.3.1; gravity in v̇ is g sinφ cosθ (printed g sinθ cosφ).
-    let velocity_rates = [
-        v * rr - qr * w - g * st + force[0] / m,
-        w * pr - u * rr + g * sf * ct + force[1] / m,
-        u * qr - v * pr + g * cf * ct + force[2] / m,
-    ];
-    let rate_rates = [
-        (qr * rr * (p.Iyy - p.Izz) + moment[0]) / p.Ixx,
-        (pr * rr * (p.Izz - p.Ixx) + moment[1]) / p.Iyy,
-        (pr * qr * (p.Ixx - p.Iyy) + moment[2]) / p.Izz,
-    ];
+    let mass = MassProperties {
+        m: p.m,
+        inertia: [p.Ixx, p.Iyy, p.Izz],
+        g: p.g,
+    };
+    let (velocity_rates, rate_rates) =
+        rigid_body_rates(&mass, s.velocity, s.rates, s.phi, s.theta, force, moment);
     let omega_rate = rotor_speed_rate(p, q_e, mr.torque, tr.torque, rate_rates[2]);
 
     Airframe {

@@ -12,6 +12,8 @@ pub mod linearize;
 pub mod modes;
 pub mod params;
 pub mod plant;
+pub mod report;
+pub mod rigid_body;
 pub mod rng;
 pub mod sensors;
 pub mod servo;
@@ -23,7 +25,7 @@ pub mod yaw_gyro;
 pub use dynamics::{Airframe, Helicopter};
 pub use params::Params;
 pub use state::{Actuators, Controls, Faults, PlantState, Wind};
-pub use trim::{TrimError, TrimPoint, trim};
+pub use trim::{TrimError, TrimPoint, solve_trim, trim};
 
 #[cfg(feature = "fmi-export")]
 fmi2_export::export_fmi2!(fmu::HeliFmu);

@@ -184,48 +184,62 @@ fn initial_guess(p: &Params) -> Vector {
     Vector::from_column_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.1, p.delta_r_trim, 0.5])
 }
 
-/// Checks the physical limits of a converged solution.
-fn feasibility(speed: f64, z: &Vector, af: &Airframe) -> Result<(), TrimError> {
-    let fail = |reason: String| Err(TrimError::Infeasible { speed, reason });
-    if z[8] > 1.0 {
-        return fail(format!(
-            "the engine would need throttle {:.2} > 1 (power {:.0} W at the rotor shaft)",
-            z[8], af.engine_power
-        ));
+impl TrimPoint {
+    /// The first physical limit the trim exceeds, if any: throttle within [0, 1], thrust
+    /// below C_Tmax, attitude within 35°, flapping within 0.3 rad, blade pitch within travel.
+    pub fn limit_violation(&self) -> Option<String> {
+        let a = &self.actuators;
+        let af = &self.airframe;
+        if a.throttle > 1.0 {
+            return Some(format!(
+                "the engine would need throttle {:.3} > 1 ({:.0} W at the rotor shaft, more than P_eng_max)",
+                a.throttle, af.engine_power
+            ));
+        }
+        if a.throttle < 0.0 {
+            return Some(format!(
+                "the engine would need negative throttle {:.3}",
+                a.throttle
+            ));
+        }
+        if af.ct_limited {
+            return Some("the main rotor is at its thrust limit C_Tmax".into());
+        }
+        if self.phi.abs() > 0.6 || self.theta.abs() > 0.6 {
+            return Some(format!(
+                "attitude phi = {:.1} deg, theta = {:.1} deg is beyond 35 deg",
+                self.phi.to_degrees(),
+                self.theta.to_degrees()
+            ));
+        }
+        if self.flapping[0].abs() > 0.3 || self.flapping[1].abs() > 0.3 {
+            return Some(format!(
+                "flapping a1 = {:.3}, b1 = {:.3} rad exceeds 0.3 rad",
+                self.flapping[0], self.flapping[1]
+            ));
+        }
+        if a.col.abs() > 0.35 || a.tail.abs() > 0.6 {
+            return Some(format!(
+                "blade pitch beyond its travel (collective {:.3} rad, tail {:.3} rad)",
+                a.col, a.tail
+            ));
+        }
+        None
     }
-    if z[8] < 0.0 {
-        return fail(format!(
-            "the engine would need negative throttle {:.2}",
-            z[8]
-        ));
-    }
-    if af.ct_limited {
-        return fail("the main rotor is at its thrust limit C_Tmax".into());
-    }
-    if z[0].abs() > 0.6 || z[1].abs() > 0.6 {
-        return fail(format!(
-            "attitude φ = {:.1}°, θ = {:.1}° is beyond 35°",
-            z[0].to_degrees(),
-            z[1].to_degrees()
-        ));
-    }
-    if z[2].abs() > 0.3 || z[3].abs() > 0.3 {
-        return fail(format!(
-            "flapping a1 = {:.3}, b1 = {:.3} rad exceeds 0.3 rad",
-            z[2], z[3]
-        ));
-    }
-    if z[6].abs() > 0.35 || z[7].abs() > 0.6 {
-        return fail(format!(
-            "blade pitch beyond its travel (collective {:.3} rad, tail {:.3} rad)",
-            z[6], z[7]
-        ));
-    }
-    Ok(())
 }
 
-/// Trims the helicopter at `speed` (m/s) in level, straight flight with the given faults.
+/// Trims the helicopter at `speed` (m/s) in level, straight flight with the given faults, and
+/// refuses a solution that exceeds a physical limit ([`TrimPoint::limit_violation`]).
 pub fn trim(p: &Params, speed: f64, faults: &Faults) -> Result<TrimPoint, TrimError> {
+    let t = solve_trim(p, speed, faults)?;
+    match t.limit_violation() {
+        Some(reason) => Err(TrimError::Infeasible { speed, reason }),
+        None => Ok(t),
+    }
+}
+
+/// Solves the trim equations at `speed` (m/s) without checking physical limits.
+pub fn solve_trim(p: &Params, speed: f64, faults: &Faults) -> Result<TrimPoint, TrimError> {
     let problems = p.problems();
     if !problems.is_empty() {
         return Err(TrimError::BadParameters(problems.join("; ")));
@@ -259,7 +273,6 @@ pub fn trim(p: &Params, speed: f64, faults: &Faults) -> Result<TrimPoint, TrimEr
         z = sol;
     }
     let (r, af) = residual(p, speed, faults, &z);
-    feasibility(speed, &z, &af)?;
     let body = body_state(p, speed, &z);
     Ok(TrimPoint {
         speed,
