@@ -260,8 +260,11 @@ pub fn solve_trim(p: &Params, speed: f64, faults: &Faults) -> Result<TrimPoint, 
                 "the main rotor reached its thrust limit: too heavy for C_Tmax".to_string()
             } else if sol[8] > 1.0 {
                 "the required throttle exceeds 1: not enough engine power".to_string()
+            } else if faults.engine_power * p.P_eng_max <= p.P_eng_idle {
+                "the engine delivers no power (fault_engine_power or P_eng_max)".to_string()
             } else {
-                "check mass, inertia and rotor parameters".to_string()
+                "check mass, inertia, rotor and engine parameters and the faults in force"
+                    .to_string()
             };
             return Err(TrimError::NotConverged {
                 speed: v,
