@@ -434,7 +434,11 @@ impl Plant {
     /// Advances the plant by `h` seconds in equal RK4 steps no longer than the configured
     /// integration step, then samples the sensors. On error nothing changes.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        let n = (h / self.config.integration_step).ceil().max(1.0) as usize;
+        // A master's step is n h_int up to rounding ((n+1) h - n h is not h in floating
+        // point): allow for it rather than add an extra tiny substep.
+        let n = (h / self.config.integration_step * (1.0 - 1e-9))
+            .ceil()
+            .max(1.0) as usize;
         let dt = h / n as f64;
         let mut y = [0.0; N_ALL];
         y[..N_PLANT].copy_from_slice(&self.x);
