@@ -17,7 +17,9 @@ struct Row {
 }
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 fn attrs(e: &quick_xml::events::BytesStart<'_>) -> Result<Vec<(String, String)>, String> {
@@ -25,7 +27,10 @@ fn attrs(e: &quick_xml::events::BytesStart<'_>) -> Result<Vec<(String, String)>,
         .map(|a| {
             let a = a.map_err(|e| e.to_string())?;
             let key = a.key.as_ref().to_owned();
-            let value = a.normalized_value(quick_xml::XmlVersion::Explicit1_0).map_err(|e| e.to_string())?.into_owned();
+            let value = a
+                .normalized_value(quick_xml::XmlVersion::Explicit1_0)
+                .map_err(|e| e.to_string())?
+                .into_owned();
             Ok((key, value))
         })
         .collect()

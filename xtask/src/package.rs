@@ -70,7 +70,11 @@ pub fn package_fmu(root: &Path, fmu: &FmuCrate) -> Result<PathBuf, PackageError>
             md_path.display()
         )));
     }
-    let binary = read(&root.join("target/release").join(format!("lib{}.so", fmu.lib)))?;
+    let binary = read(
+        &root
+            .join("target/release")
+            .join(format!("lib{}.so", fmu.lib)),
+    )?;
     let about = read(&source_dir.join("about.html"))?;
     let html = docs::render(fmu.name, &md_text, &String::from_utf8_lossy(&about))
         .map_err(|e| PackageError::Mismatch(format!("{}: {e}", md_path.display())))?;
@@ -95,7 +99,8 @@ pub fn package_fmu(root: &Path, fmu: &FmuCrate) -> Result<PathBuf, PackageError>
         ("documentation/index.html".into(), html.as_bytes()),
     ];
     for (name, data) in entries {
-        zip.start_file(name, options).map_err(|e| write_err(e.to_string()))?;
+        zip.start_file(name, options)
+            .map_err(|e| write_err(e.to_string()))?;
         zip.write_all(data).map_err(|e| write_err(e.to_string()))?;
     }
     zip.add_directory("resources/", options)

@@ -22,13 +22,22 @@ pub fn setup() -> Result<PathBuf, TaskError> {
             ))
         })?;
     }
-    let wanted = std::fs::read_to_string(root().join(REQUIREMENTS)).map_err(|source| TaskError::Io {
-        what: format!("reading {REQUIREMENTS}"),
-        source,
-    })?;
+    let wanted =
+        std::fs::read_to_string(root().join(REQUIREMENTS)).map_err(|source| TaskError::Io {
+            what: format!("reading {REQUIREMENTS}"),
+            source,
+        })?;
     let stamp = venv.join("installed-requirements.txt");
     if std::fs::read_to_string(&stamp).ok().as_deref() != Some(wanted.as_str()) {
-        run(Command::new(&python).args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r", REQUIREMENTS]))?;
+        run(Command::new(&python).args([
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--disable-pip-version-check",
+            "-r",
+            REQUIREMENTS,
+        ]))?;
         std::fs::write(&stamp, &wanted).map_err(|source| TaskError::Io {
             what: "recording the installed requirements".into(),
             source,

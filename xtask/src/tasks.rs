@@ -63,7 +63,10 @@ pub fn run(cmd: &mut Command) -> Result<(), TaskError> {
     if status.success() {
         Ok(())
     } else {
-        Err(TaskError::Failed { command: line, status })
+        Err(TaskError::Failed {
+            command: line,
+            status,
+        })
     }
 }
 
@@ -121,7 +124,14 @@ pub fn test(args: &[String]) -> Result<(), TaskError> {
     let quick = args.iter().any(|a| a == "--quick");
     if !quick {
         run(cargo().args(["fmt", "--all", "--", "--check"]))?;
-        run(cargo().args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]))?;
+        run(cargo().args([
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ]))?;
     }
     let py = python::setup()?;
     package()?;
