@@ -3,11 +3,12 @@
 //! - `package`: release cdylibs of every FMU, zipped to `target/fmu/<name>.fmu`.
 //! - `setup`: the Python virtual environment `.venv` with the pinned test requirements.
 //! - `demo`: the main job (package, then the scenario the README names).
-//! - `test`: everything CI runs (format, lints, Rust tests, Python tests).
+//! - `test`: everything CI runs (system packages, format, lints, Rust tests, Python tests).
 
 mod docs;
 mod package;
 mod python;
+mod system;
 mod tasks;
 
 use std::process::ExitCode;

@@ -122,6 +122,7 @@ pub fn demo(args: &[String]) -> Result<(), TaskError> {
 /// `cargo xtask test`: what CI runs. `--quick` skips format and lint checks.
 pub fn test(args: &[String]) -> Result<(), TaskError> {
     let quick = args.iter().any(|a| a == "--quick");
+    crate::system::ensure_packages()?;
     if !quick {
         run(cargo().args(["fmt", "--all", "--", "--check"]))?;
         run(cargo().args([

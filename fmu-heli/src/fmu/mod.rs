@@ -66,16 +66,10 @@ impl HeliFmu {
             .ok_or_else(|| ModelError::Failed("the plant could not be built".into()))
     }
 
-    /// Brings the plant's inputs and outputs up to date with what the importer set.
-    fn sync(&mut self, log: &mut Logger) -> Result<&mut Plant, ModelError> {
-        let (controls, faults, wind, stale, me, start) = (
-            self.controls,
-            self.faults,
-            self.wind_ned,
-            self.outputs_stale,
-            self.is_me(),
-            self.start_time,
-        );
+    /// The plant with the inputs the importer set (trimmed first if needed).
+    fn with_inputs(&mut self, log: &mut Logger) -> Result<&mut Plant, ModelError> {
+        let (controls, faults, wind, start) =
+            (self.controls, self.faults, self.wind_ned, self.start_time);
         let fresh = self.plant.is_none();
         let plant = self.plant(log)?;
         if fresh {
@@ -84,13 +78,18 @@ impl HeliFmu {
         plant.controls = controls;
         plant.faults = faults;
         plant.wind_ned = wind;
-        if stale || fresh {
+        Ok(plant)
+    }
+
+    /// The plant with its inputs and outputs up to date (for reading).
+    fn sync(&mut self, log: &mut Logger) -> Result<&mut Plant, ModelError> {
+        let (stale, me) = (self.outputs_stale, self.is_me());
+        self.outputs_stale = false;
+        let plant = self.with_inputs(log)?;
+        if stale {
             plant.refresh_outputs(!me);
         }
-        self.outputs_stale = false;
-        self.plant
-            .as_mut()
-            .ok_or_else(|| ModelError::Failed("the plant could not be built".into()))
+        Ok(plant)
     }
 
     fn config_real(&mut self, field: ConfigField) -> Option<&mut f64> {
@@ -358,8 +357,10 @@ impl Fmi2Model for HeliFmu {
     }
 
     fn do_step(&mut self, _t: f64, h: f64, log: &mut Logger) -> Result<(), ModelError> {
-        let plant = self.sync(log)?;
-        plant.step(h).map_err(step_failure)
+        // The step samples the outputs at its end; refreshing them before it would be waste.
+        self.with_inputs(log)?.step(h).map_err(step_failure)?;
+        self.outputs_stale = false;
+        Ok(())
     }
 
     fn set_time(&mut self, t: f64) {
