@@ -350,6 +350,19 @@ impl<M: Fmi2Model> Instance<M> {
         }
     }
 
+    /// Checks that an array of values has one element per value reference (the C interface
+    /// passes one length for both; the safe one must not hand the model unequal slices).
+    fn check_len(&mut self, call: Call, what: &str, n_vrs: usize, n_values: usize) -> bool {
+        if n_vrs != n_values {
+            self.refuse(
+                call,
+                &format!("{n_vrs} value references but {n_values} {what}; nothing was done"),
+            );
+            return false;
+        }
+        true
+    }
+
     /// Checks that every variable of `vrs` may be set now and, for numbers, that each value
     /// is finite and within its bounds.
     fn check_settable(
@@ -387,7 +400,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// `fmi2GetReal`.
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
         let call = Call::GetReal;
-        if !self.admit(call) {
+        if !self.admit(call) || !self.check_len(call, "values", vrs.len(), values.len()) {
             return Status::Error;
         }
         if let Err(why) = self.lookup(VarType::Real, vrs) {
@@ -402,7 +415,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// `fmi2GetInteger`.
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
         let call = Call::GetInteger;
-        if !self.admit(call) {
+        if !self.admit(call) || !self.check_len(call, "values", vrs.len(), values.len()) {
             return Status::Error;
         }
         if let Err(why) = self.lookup(VarType::Integer, vrs) {
@@ -417,7 +430,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// `fmi2GetBoolean`.
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Status {
         let call = Call::GetBoolean;
-        if !self.admit(call) {
+        if !self.admit(call) || !self.check_len(call, "values", vrs.len(), values.len()) {
             return Status::Error;
         }
         if let Err(why) = self.lookup(VarType::Boolean, vrs) {
@@ -452,7 +465,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// `fmi2SetReal`: all values are checked before any is applied.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
         let call = Call::SetReal;
-        if !self.admit(call) {
+        if !self.admit(call) || !self.check_len(call, "values", vrs.len(), values.len()) {
             return Status::Error;
         }
         if let Err(why) = self.check_settable(VarType::Real, vrs, Some(values)) {
@@ -465,7 +478,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// `fmi2SetInteger`: all values are checked before any is applied.
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
         let call = Call::SetInteger;
-        if !self.admit(call) {
+        if !self.admit(call) || !self.check_len(call, "values", vrs.len(), values.len()) {
             return Status::Error;
         }
         let numbers: Vec<f64> = values.iter().map(|&v| f64::from(v)).collect();
@@ -479,7 +492,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// `fmi2SetBoolean`.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
         let call = Call::SetBoolean;
-        if !self.admit(call) {
+        if !self.admit(call) || !self.check_len(call, "values", vrs.len(), values.len()) {
             return Status::Error;
         }
         if let Err(why) = self.check_settable(VarType::Boolean, vrs, None) {
@@ -492,7 +505,7 @@ impl<M: Fmi2Model> Instance<M> {
     /// `fmi2SetString`.
     pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Status {
         let call = Call::SetString;
-        if !self.admit(call) {
+        if !self.admit(call) || !self.check_len(call, "values", vrs.len(), values.len()) {
             return Status::Error;
         }
         if let Err(why) = self.check_settable(VarType::String, vrs, None) {
@@ -533,8 +546,31 @@ impl<M: Fmi2Model> Instance<M> {
 
     /// `fmi2SetFMUstate`.
     pub fn set_fmu_state(&mut self, saved: &SavedState<M>) -> Status {
-        if !self.admit(Call::SetFMUstate) {
+        let call = Call::SetFMUstate;
+        if !self.admit(call) {
             return Status::Error;
+        }
+        // A state of the other interface (same FMU and GUID, so it deserializes) would put
+        // this instance into a state its state machine does not have.
+        let foreign = match saved.machine {
+            MachineState::EventMode | MachineState::ContinuousTimeMode => {
+                self.info.kind != FmuKind::ModelExchange
+            }
+            MachineState::StepComplete | MachineState::StepFailed => {
+                self.info.kind != FmuKind::CoSimulation
+            }
+            MachineState::Fatal => true,
+            _ => false,
+        };
+        if foreign {
+            return self.refuse(
+                call,
+                &format!(
+                    "the FMU state was saved in state {}, which a {} instance cannot enter",
+                    saved.machine.name(),
+                    self.info.kind.name()
+                ),
+            );
         }
         self.model = saved.model.clone();
         self.machine = saved.machine;
@@ -629,7 +665,10 @@ impl<M: Fmi2Model> Instance<M> {
         dv_unknown: &mut [f64],
     ) -> Status {
         let call = Call::GetDirectionalDerivative;
-        if !self.admit(call) {
+        if !self.admit(call)
+            || !self.check_len(call, "seed values", knowns.len(), dv_known.len())
+            || !self.check_len(call, "result values", unknowns.len(), dv_unknown.len())
+        {
             return Status::Error;
         }
         if let Err(why) = self
