@@ -100,7 +100,7 @@ fn out_dir(args: &[String]) -> PathBuf {
         .unwrap_or_else(|| root().join("out").join("demo"))
 }
 
-/// `cargo xtask demo`: the README's main job.
+/// `cargo xtask demo [--out DIR] [--noisy]`: the README's main job.
 pub fn demo(args: &[String]) -> Result<(), TaskError> {
     let py = python::setup()?;
     package()?;
@@ -109,12 +109,16 @@ pub fn demo(args: &[String]) -> Result<(), TaskError> {
         what: format!("creating {}", out.display()),
         source,
     })?;
-    run(Command::new(&py)
-        .arg("tests/python/demo_hover_3211.py")
+    let mut cmd = Command::new(&py);
+    cmd.arg("tests/python/demo_hover_3211.py")
         .arg("--fmu")
         .arg(root().join("target/fmu/heli.fmu"))
         .arg("--out")
-        .arg(&out))?;
+        .arg(&out);
+    if args.iter().any(|a| a == "--noisy") {
+        cmd.arg("--noisy");
+    }
+    run(&mut cmd)?;
     eprintln!("xtask: results in {}", out.display());
     Ok(())
 }
