@@ -22,6 +22,29 @@ pub const SENSED_UNITS: [&str; N_SENSED] = [
     "m/s2", "m/s2", "rad/s2", "rad/s2", "rad/s2", "rad/s", "rad/s",
 ];
 
+/// What each sensed signal is.
+pub const SENSED_DESCRIPTIONS: [&str; N_SENSED] = [
+    "body velocity u (GPS-derived)",
+    "body velocity v (GPS-derived)",
+    "body velocity w (GPS-derived)",
+    "roll angle phi (attitude estimate)",
+    "pitch angle theta (attitude estimate)",
+    "heading psi (attitude estimate)",
+    "roll rate p (rate gyro)",
+    "pitch rate q (rate gyro)",
+    "yaw rate r (rate gyro)",
+    "longitudinal flapping a1, positive disc back",
+    "lateral flapping b1, positive disc right",
+    "body-axis acceleration du/dt as in thesis 4.5.6 (not the specific force an accelerometer reads)",
+    "body-axis acceleration dv/dt as in thesis 4.5.6 (not the specific force an accelerometer reads)",
+    "body-axis acceleration dw/dt as in thesis 4.5.6 (not the specific force an accelerometer reads)",
+    "roll acceleration dp/dt",
+    "pitch acceleration dq/dt",
+    "yaw acceleration dr/dt",
+    "longitudinal flapping rate da1/dt",
+    "lateral flapping rate db1/dt",
+];
+
 /// Reference magnitudes that set the additive noise of each group of signals.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct NoiseScales {

@@ -224,15 +224,15 @@
       <Real unit="rad/s" min="0" max="1000" start="0.1"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="seed" valueReference="100" description="seed of turbulence and sensor noise: same seed, same result, bit for bit" causality="parameter" variability="fixed">
+    <ScalarVariable name="seed" valueReference="120" description="seed of turbulence and sensor noise: same seed, same result, bit for bit" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="imu_suspension" valueReference="100" description="rate gyros on the resonant avionics suspension (f_p_s, f_q_s, f_r_s, xi_s)" causality="parameter" variability="fixed">
+    <ScalarVariable name="imu_suspension" valueReference="121" description="rate gyros on the resonant avionics suspension (f_p_s, f_q_s, f_r_s, xi_s); Co-Simulation only" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="gyro_on" valueReference="101" description="heading-lock gyro in the loop; off, delta_ped drives the tail servo directly" causality="parameter" variability="fixed">
+    <ScalarVariable name="gyro_on" valueReference="122" description="heading-lock gyro in the loop; off, delta_ped drives the tail servo directly" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 33 -->
@@ -428,155 +428,155 @@
       <Real unit="1" min="0.1" max="100" start="2.5"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="u" valueReference="300" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u" valueReference="300" description="sensed body velocity u (GPS-derived); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="v" valueReference="301" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v" valueReference="301" description="sensed body velocity v (GPS-derived); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="w" valueReference="302" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w" valueReference="302" description="sensed body velocity w (GPS-derived); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="phi" valueReference="303" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi" valueReference="303" description="sensed roll angle phi (attitude estimate); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="theta" valueReference="304" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta" valueReference="304" description="sensed pitch angle theta (attitude estimate); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="psi" valueReference="305" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi" valueReference="305" description="sensed heading psi (attitude estimate); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="p" valueReference="306" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p" valueReference="306" description="sensed roll rate p (rate gyro); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="q" valueReference="307" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q" valueReference="307" description="sensed pitch rate q (rate gyro); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="r" valueReference="308" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r" valueReference="308" description="sensed yaw rate r (rate gyro); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="a1" valueReference="309" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="a1" valueReference="309" description="sensed longitudinal flapping a1, positive disc back; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="b1" valueReference="310" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="b1" valueReference="310" description="sensed lateral flapping b1, positive disc right; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="ax" valueReference="311" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ax" valueReference="311" description="sensed body-axis acceleration du/dt as in thesis 4.5.6 (not the specific force an accelerometer reads); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="ay" valueReference="312" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ay" valueReference="312" description="sensed body-axis acceleration dv/dt as in thesis 4.5.6 (not the specific force an accelerometer reads); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="az" valueReference="313" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="az" valueReference="313" description="sensed body-axis acceleration dw/dt as in thesis 4.5.6 (not the specific force an accelerometer reads); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="p_dot" valueReference="314" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p_dot" valueReference="314" description="sensed roll acceleration dp/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="q_dot" valueReference="315" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_dot" valueReference="315" description="sensed pitch acceleration dq/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="r_dot" valueReference="316" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_dot" valueReference="316" description="sensed yaw acceleration dr/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="a1_dot" valueReference="317" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="a1_dot" valueReference="317" description="sensed longitudinal flapping rate da1/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="b1_dot" valueReference="318" description="sensed signal (noise, and suspension on the rates, as configured)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="b1_dot" valueReference="318" description="sensed lateral flapping rate db1/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="truth.u" valueReference="400" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.u" valueReference="400" description="noise-free body velocity u (GPS-derived)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="truth.v" valueReference="401" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.v" valueReference="401" description="noise-free body velocity v (GPS-derived)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="truth.w" valueReference="402" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.w" valueReference="402" description="noise-free body velocity w (GPS-derived)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="truth.phi" valueReference="403" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.phi" valueReference="403" description="noise-free roll angle phi (attitude estimate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="truth.theta" valueReference="404" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.theta" valueReference="404" description="noise-free pitch angle theta (attitude estimate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="truth.psi" valueReference="405" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.psi" valueReference="405" description="noise-free heading psi (attitude estimate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="truth.p" valueReference="406" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.p" valueReference="406" description="noise-free roll rate p (rate gyro)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="truth.q" valueReference="407" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.q" valueReference="407" description="noise-free pitch rate q (rate gyro)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="truth.r" valueReference="408" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.r" valueReference="408" description="noise-free yaw rate r (rate gyro)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="truth.a1" valueReference="409" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.a1" valueReference="409" description="noise-free longitudinal flapping a1, positive disc back" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="truth.b1" valueReference="410" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.b1" valueReference="410" description="noise-free lateral flapping b1, positive disc right" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="truth.ax" valueReference="411" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.ax" valueReference="411" description="noise-free body-axis acceleration du/dt as in thesis 4.5.6 (not the specific force an accelerometer reads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="truth.ay" valueReference="412" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.ay" valueReference="412" description="noise-free body-axis acceleration dv/dt as in thesis 4.5.6 (not the specific force an accelerometer reads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="truth.az" valueReference="413" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.az" valueReference="413" description="noise-free body-axis acceleration dw/dt as in thesis 4.5.6 (not the specific force an accelerometer reads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="truth.p_dot" valueReference="414" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.p_dot" valueReference="414" description="noise-free roll acceleration dp/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="truth.q_dot" valueReference="415" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.q_dot" valueReference="415" description="noise-free pitch acceleration dq/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="truth.r_dot" valueReference="416" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.r_dot" valueReference="416" description="noise-free yaw acceleration dr/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="truth.a1_dot" valueReference="417" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.a1_dot" valueReference="417" description="noise-free longitudinal flapping rate da1/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="truth.b1_dot" valueReference="418" description="noise-free value of the sensed signal" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="truth.b1_dot" valueReference="418" description="noise-free lateral flapping rate db1/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 119 -->

@@ -16,6 +16,8 @@ pub struct XmlVariable {
     pub causality: String,
     /// `variability` (default continuous).
     pub variability: String,
+    /// `description` (empty when absent).
+    pub description: String,
     /// `initial`, if given.
     pub initial: Option<String>,
     /// Element name: Real, Integer, Boolean or String.
@@ -139,6 +141,7 @@ impl ModelDescriptionFacts {
                             .unwrap_or(u32::MAX),
                         causality: attr(&a, "causality").unwrap_or_else(|| "local".into()),
                         variability: attr(&a, "variability").unwrap_or_else(|| "continuous".into()),
+                        description: attr(&a, "description").unwrap_or_default(),
                         initial: attr(&a, "initial"),
                         ..XmlVariable::default()
                     };

@@ -40,7 +40,7 @@ fn header_matches_the_rust_model() {
         assert_eq!(cap(elem, "providesDirectionalDerivative"), None, "{elem}");
     }
     assert_eq!(cap("CoSimulation", "canInterpolateInputs"), Some("false"));
-    assert!(HeliFmu::SUPPORTS_MODEL_EXCHANGE && HeliFmu::SUPPORTS_CO_SIMULATION);
+    const { assert!(HeliFmu::SUPPORTS_MODEL_EXCHANGE && HeliFmu::SUPPORTS_CO_SIMULATION) };
     let mut categories: Vec<&str> = fmi2_export::logger::STANDARD_CATEGORIES.to_vec();
     categories.extend_from_slice(HeliFmu::LOG_CATEGORIES);
     assert_eq!(f.log_categories, categories);
@@ -63,6 +63,7 @@ fn every_variable_agrees_with_the_rust_table() {
         assert_eq!(x.kind, r.var_type.name(), "{at}: type");
         assert_eq!(x.causality, r.causality.name(), "{at}: causality");
         assert_eq!(x.variability, r.variability.name(), "{at}: variability");
+        assert_eq!(x.description, r.description, "{at}: description");
         let xml_initial = x
             .initial
             .clone()

@@ -10,7 +10,7 @@ use fmi2_export::{Causality, Initial, Start, VarType, Variability, VariableSpec,
 
 use crate::linearize::DERIVATIVES;
 use crate::params::PARAM_META;
-use crate::sensors::{N_SENSED, SENSED, SENSED_UNITS};
+use crate::sensors::{N_SENSED, SENSED, SENSED_DESCRIPTIONS, SENSED_UNITS};
 use crate::state::{N_PLANT, STATE_NAMES};
 
 /// Where a variable's value lives.
@@ -142,7 +142,8 @@ pub const TRIM_NAMES: [(&str, &str, &str); 18] = [
     ("trim.power", "W", "engine power at trim"),
 ];
 
-/// Value reference blocks: inputs 1.., scenario 100.., vehicle 200.., sensed 300..,
+/// Value reference blocks, unique across types: inputs 1.., scenario 100.. (Integer and
+/// Boolean ones from 120), vehicle 200.., sensed 300..,
 /// truth 400.., other outputs 500.., local states 600.., derivatives 700.., trim 800..,
 /// reference derivatives 900...
 pub mod vr {
@@ -426,7 +427,7 @@ fn build() -> HeliVariables {
         );
     }
     b.push(
-        real("seed", vr::CONFIG, Parameter, Fixed)
+        real("seed", vr::CONFIG + 20, Parameter, Fixed)
             .of_type(VarType::Integer)
             .start(Start::Integer(1))
             .bounds(0.0, f64::from(i32::MAX))
@@ -434,14 +435,14 @@ fn build() -> HeliVariables {
         Slot::Config(ConfigField::Seed),
     );
     b.push(
-        real("imu_suspension", vr::CONFIG, Parameter, Fixed)
+        real("imu_suspension", vr::CONFIG + 21, Parameter, Fixed)
             .of_type(VarType::Boolean)
             .start(Start::Boolean(false))
-            .describe("rate gyros on the resonant avionics suspension (f_p_s, f_q_s, f_r_s, xi_s)"),
+            .describe("rate gyros on the resonant avionics suspension (f_p_s, f_q_s, f_r_s, xi_s); Co-Simulation only"),
         Slot::Config(ConfigField::ImuSuspension),
     );
     b.push(
-        real("gyro_on", vr::CONFIG + 1, Parameter, Fixed)
+        real("gyro_on", vr::CONFIG + 22, Parameter, Fixed)
             .of_type(VarType::Boolean)
             .start(Start::Boolean(true))
             .describe(
@@ -463,7 +464,10 @@ fn build() -> HeliVariables {
         b.push(
             real(SENSED[i], vr::SENSED + i as u32, Output, Continuous)
                 .unit(SENSED_UNITS[i])
-                .describe("sensed signal (noise, and suspension on the rates, as configured)"),
+                .describe(leak(format!(
+                    "sensed {}; Co-Simulation adds the configured sensor noise",
+                    SENSED_DESCRIPTIONS[i]
+                ))),
             Slot::Sensed(i),
         );
     }
@@ -477,7 +481,7 @@ fn build() -> HeliVariables {
         b.push(
             real(name, vr::TRUTH + i as u32, Output, Continuous)
                 .unit(SENSED_UNITS[i])
-                .describe("noise-free value of the sensed signal"),
+                .describe(leak(format!("noise-free {}", SENSED_DESCRIPTIONS[i]))),
             slot,
         );
     }
