@@ -76,9 +76,35 @@ fn reduced_rates(
     ]
 }
 
-/// Perturbation of the central differences for a variable of magnitude `x`.
-fn step(x: f64) -> f64 {
+/// Perturbation of the central differences for a state of magnitude `x`.
+fn state_step(_: usize, x: f64) -> f64 {
     1e-6 * x.abs().max(1.0)
+}
+
+/// Perturbation of the central differences for a control (rad or throttle).
+fn input_step(_: usize, _: f64) -> f64 {
+    1e-7
+}
+
+/// The Jacobian ∂f/∂x (R×N) of `f` at `x0` by central differences, perturbing component k
+/// by `step(k, x0[k])`.
+pub fn central_jacobian<const N: usize, const R: usize>(
+    f: impl Fn(&[f64; N]) -> [f64; R],
+    x0: &[f64; N],
+    step: impl Fn(usize, f64) -> f64,
+) -> DMatrix<f64> {
+    let mut j = DMatrix::zeros(R, N);
+    for k in 0..N {
+        let h = step(k, x0[k]);
+        let (mut xp, mut xm) = (*x0, *x0);
+        xp[k] += h;
+        xm[k] -= h;
+        let (fp, fm) = (f(&xp), f(&xm));
+        for i in 0..R {
+            j[(i, k)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+    }
+    j
 }
 
 /// Linearizes the reduced model at `trim`: rotor speed, servos, gyro and governor are held
@@ -98,31 +124,20 @@ pub fn linearize_reduced(heli: &Helicopter, trim: &TrimPoint, faults: &Faults) -
         trim.flapping[1],
     ];
     let u0 = [0.0; NU];
-    let mut a = SMatrix::<f64, NX, NX>::zeros();
-    let mut b = SMatrix::<f64, NX, NU>::zeros();
-    for k in 0..NX {
-        let h = step(x0[k]);
-        let (mut xp, mut xm) = (x0, x0);
-        xp[k] += h;
-        xm[k] -= h;
-        let fp = reduced_rates(heli, &xp, &u0, trim, faults);
-        let fm = reduced_rates(heli, &xm, &u0, trim, faults);
-        for i in 0..NX {
-            a[(i, k)] = (fp[i] - fm[i]) / (2.0 * h);
-        }
+    let a = central_jacobian(
+        |x| reduced_rates(heli, x, &u0, trim, faults),
+        &x0,
+        state_step,
+    );
+    let b = central_jacobian(
+        |u| reduced_rates(heli, &x0, u, trim, faults),
+        &u0,
+        input_step,
+    );
+    ReducedModel {
+        a: SMatrix::from_fn(|i, j| a[(i, j)]),
+        b: SMatrix::from_fn(|i, j| b[(i, j)]),
     }
-    for k in 0..NU {
-        let h = 1e-7;
-        let (mut up, mut um) = (u0, u0);
-        up[k] += h;
-        um[k] -= h;
-        let fp = reduced_rates(heli, &x0, &up, trim, faults);
-        let fm = reduced_rates(heli, &x0, &um, trim, faults);
-        for i in 0..NX {
-            b[(i, k)] = (fp[i] - fm[i]) / (2.0 * h);
-        }
-    }
-    ReducedModel { a, b }
 }
 
 /// Linearizes the full 29-state plant (servos, gyro, governor, rotor speed) about `x0` with
@@ -132,8 +147,6 @@ pub fn linearize_full(
     x0: &PlantState,
     faults: &Faults,
 ) -> (DMatrix<f64>, DMatrix<f64>) {
-    let mut a = DMatrix::zeros(N_PLANT, N_PLANT);
-    let mut b = DMatrix::zeros(N_PLANT, NU);
     let wind = Wind::default();
     let eval = |x: &PlantState, c: &Controls| {
         let mut dx = [0.0; N_PLANT];
@@ -141,30 +154,12 @@ pub fn linearize_full(
         dx
     };
     let c0 = Controls::default();
-    for k in 0..N_PLANT {
-        let h = step(x0[k]);
-        let (mut xp, mut xm) = (*x0, *x0);
-        xp[k] += h;
-        xm[k] -= h;
-        let (fp, fm) = (eval(&xp, &c0), eval(&xm, &c0));
-        for i in 0..N_PLANT {
-            a[(i, k)] = (fp[i] - fm[i]) / (2.0 * h);
-        }
-    }
-    for k in 0..NU {
-        let h = 1e-7;
-        let mut up = c0.to_array();
-        let mut um = c0.to_array();
-        up[k] += h;
-        um[k] -= h;
-        let (fp, fm) = (
-            eval(x0, &Controls::from_array(up)),
-            eval(x0, &Controls::from_array(um)),
-        );
-        for i in 0..N_PLANT {
-            b[(i, k)] = (fp[i] - fm[i]) / (2.0 * h);
-        }
-    }
+    let a = central_jacobian(|x| eval(x, &c0), x0, state_step);
+    let b = central_jacobian(
+        |u| eval(x0, &Controls::from_array(*u)),
+        &c0.to_array(),
+        input_step,
+    );
     (a, b)
 }
 

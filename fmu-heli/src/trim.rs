@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{Airframe, BodyState, airframe};
 use crate::frames::{apply, earth_to_body};
+use crate::linearize::central_jacobian;
 use crate::params::Params;
 use crate::servo::{S9402, S9450, SERVO_STATES};
 use crate::state::*;
@@ -124,18 +125,13 @@ fn residual(p: &Params, speed: f64, faults: &Faults, z: &Vector) -> (Vector, Air
 }
 
 fn jacobian(p: &Params, speed: f64, faults: &Faults, z: &Vector) -> Matrix {
-    let mut j = Matrix::zeros();
-    for k in 0..N {
-        let h = 1e-7 * z[k].abs().max(1.0);
-        let mut zp = *z;
-        let mut zm = *z;
-        zp[k] += h;
-        zm[k] -= h;
-        let col =
-            (residual(p, speed, faults, &zp).0 - residual(p, speed, faults, &zm).0) / (2.0 * h);
-        j.set_column(k, &col);
-    }
-    j
+    let z0: [f64; N] = (*z).into();
+    let j = central_jacobian(
+        |z: &[f64; N]| residual(p, speed, faults, &Vector::from(*z)).0.into(),
+        &z0,
+        |_, x| 1e-7 * x.abs().max(1.0),
+    );
+    Matrix::from_fn(|r, c| j[(r, c)])
 }
 
 /// Levenberg-Marquardt from `z`; returns the solution, its residual and the iterations.
