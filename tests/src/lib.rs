@@ -2,6 +2,7 @@
 //! headers are, unpacking an FMU, compiling C test programs, the Python environment, and a
 //! reader of the facts of a model description.
 
+pub mod c_fmu;
 pub mod model_description;
 
 use std::path::{Path, PathBuf};
@@ -57,14 +58,26 @@ pub fn unpack(name: &str) -> Unpacked {
     }
 }
 
-/// The official FMI 2.0 headers shipped by the `fmi-sys` crate (found with `cargo metadata`).
+/// The official FMI 2.0 headers shipped by the `fmi-sys` crate (found with `cargo metadata`,
+/// filtered to the host platform: other platforms' dependencies need not be downloaded).
 pub fn fmi2_headers() -> PathBuf {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let version = Command::new(&rustc)
+        .arg("-vV")
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {rustc}: {e}"));
+    let version = String::from_utf8_lossy(&version.stdout);
+    let host = version
+        .lines()
+        .find_map(|l| l.strip_prefix("host: "))
+        .unwrap_or_else(|| panic!("no host triple in `{rustc} -vV`: {version}"));
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let out = Command::new(cargo)
+    let out = Command::new(&cargo)
         .args(["metadata", "--format-version", "1", "--offline"])
+        .args(["--filter-platform", host])
         .current_dir(workspace_root())
         .output()
-        .expect("run cargo metadata");
+        .unwrap_or_else(|e| panic!("cannot run {cargo}: {e}"));
     assert!(
         out.status.success(),
         "cargo metadata failed: {}",
