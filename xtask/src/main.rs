@@ -25,7 +25,7 @@ fn main() -> ExitCode {
                 "usage: cargo xtask <package | setup | demo [--out DIR] | test [--quick]>\n\
                  package  build the FMUs into target/fmu/\n\
                  setup    create .venv with the pinned Python requirements\n\
-                 demo     package and run the main scenario (results under out/)\n\
+                 demo     package and fly the main scenario through cosim (results in out/demo)\n\
                  test     format check, clippy, Rust and Python tests (what CI runs)"
             );
             return ExitCode::from(2);

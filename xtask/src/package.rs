@@ -108,3 +108,64 @@ pub fn package_fmu(root: &Path, fmu: &FmuCrate) -> Result<PathBuf, PackageError>
     zip.finish().map_err(|e| write_err(e.to_string()))?;
     Ok(out)
 }
+
+/// Writes `target/ssp/<system>.ssp` for `systems/<system>/SystemStructure.ssd`: the SSD at the
+/// root and every FMU it references as `resources/<name>.fmu`, taken from `target/fmu/`.
+pub fn package_system(root: &Path, system: &str) -> Result<PathBuf, PackageError> {
+    let ssd_path = root
+        .join("systems")
+        .join(system)
+        .join("SystemStructure.ssd");
+    let ssd = read(&ssd_path)?;
+    let text = String::from_utf8_lossy(&ssd).into_owned();
+    let mut fmus = Vec::new();
+    for part in text.split("source=\"").skip(1) {
+        let source = part.split('"').next().unwrap_or_default();
+        let name = source.strip_prefix("resources/").ok_or_else(|| {
+            PackageError::Mismatch(format!(
+                "{}: component source \"{source}\" is not under resources/",
+                ssd_path.display()
+            ))
+        })?;
+        if !fmus.iter().any(|(n, _): &(String, Vec<u8>)| n == name) {
+            fmus.push((name.to_owned(), read(&root.join("target/fmu").join(name))?));
+        }
+    }
+    let out_dir = root.join("target/ssp");
+    let out = out_dir.join(format!("{system}.ssp"));
+    let write_err = |message: String| PackageError::Write {
+        path: out.clone(),
+        message,
+    };
+    std::fs::create_dir_all(&out_dir).map_err(|e| write_err(e.to_string()))?;
+    let file = std::fs::File::create(&out).map_err(|e| write_err(e.to_string()))?;
+    let mut zip = ZipWriter::new(file);
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default())
+        .unix_permissions(0o644);
+    zip.start_file("SystemStructure.ssd", options)
+        .map_err(|e| write_err(e.to_string()))?;
+    zip.write_all(&ssd).map_err(|e| write_err(e.to_string()))?;
+    for (name, data) in &fmus {
+        zip.start_file(format!("resources/{name}"), options)
+            .map_err(|e| write_err(e.to_string()))?;
+        zip.write_all(data).map_err(|e| write_err(e.to_string()))?;
+    }
+    zip.finish().map_err(|e| write_err(e.to_string()))?;
+    Ok(out)
+}
+
+/// The systems kept in the repository (`systems/<name>/SystemStructure.ssd`), sorted.
+pub fn systems(root: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(root.join("systems"))
+        .map(|d| {
+            d.flatten()
+                .filter(|e| e.path().join("SystemStructure.ssd").exists())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    names.sort();
+    names
+}

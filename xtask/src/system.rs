@@ -1,13 +1,16 @@
 //! System packages the tests need beyond the Rust toolchain, installed from Debian's
 //! archive when missing: libclang-dev (rust-fmi's `fmi-sys` runs bindgen on the FMI
-//! headers) and python3-venv (the pinned Python environment).
+//! headers), python3-venv (the pinned Python environment) and fonts-dejavu-core (the font
+//! cosim's plots are labelled with).
 
 use std::process::Command;
 
 use crate::tasks::{TaskError, run};
 
 /// Debian packages the test suite needs.
-const PACKAGES: &[&str] = &["libclang-dev", "python3-venv"];
+pub const TEST_PACKAGES: &[&str] = &["libclang-dev", "python3-venv", "fonts-dejavu-core"];
+/// Debian packages the demo needs (the plots' font).
+pub const DEMO_PACKAGES: &[&str] = &["fonts-dejavu-core"];
 
 fn installed(package: &str) -> Option<bool> {
     let out = Command::new("dpkg-query")
@@ -36,8 +39,8 @@ fn is_root() -> bool {
 
 /// Installs the missing packages with apt-get (as root, or through `sudo -n`); on a
 /// machine without dpkg it assumes the user provides them.
-pub fn ensure_packages() -> Result<(), TaskError> {
-    let missing: Vec<&str> = PACKAGES
+pub fn ensure_packages(packages: &[&str]) -> Result<(), TaskError> {
+    let missing: Vec<&str> = packages
         .iter()
         .copied()
         .filter(|p| match installed(p) {

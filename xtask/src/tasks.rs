@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::package::{FMUS, package_fmu};
+use crate::package::{FMUS, package_fmu, package_system, systems};
 use crate::python;
 
 /// What can go wrong in a task.
@@ -89,6 +89,10 @@ pub fn package() -> Result<(), TaskError> {
         let path = package_fmu(&root(), fmu)?;
         eprintln!("xtask: wrote {}", path.display());
     }
+    for system in systems(&root()) {
+        let path = package_system(&root(), &system)?;
+        eprintln!("xtask: wrote {}", path.display());
+    }
     Ok(())
 }
 
@@ -100,25 +104,27 @@ fn out_dir(args: &[String]) -> PathBuf {
         .unwrap_or_else(|| root().join("out").join("demo"))
 }
 
-/// `cargo xtask demo [--out DIR] [--noisy]`: the README's main job.
+/// `cargo xtask demo [--out DIR]`: the README's main job, an open-loop identification
+/// flight at hover through `cosim` (thesis 4.6, noisy case).
 pub fn demo(args: &[String]) -> Result<(), TaskError> {
-    let py = python::setup()?;
+    crate::system::ensure_packages(crate::system::DEMO_PACKAGES)?;
     package()?;
+    run(cargo().args([
+        "build",
+        "--release",
+        "--package",
+        "master",
+        "--bin",
+        "cosim",
+    ]))?;
     let out = out_dir(args);
-    std::fs::create_dir_all(&out).map_err(|source| TaskError::Io {
-        what: format!("creating {}", out.display()),
-        source,
-    })?;
-    let mut cmd = Command::new(&py);
-    cmd.arg("tests/python/demo_hover_3211.py")
-        .arg("--fmu")
-        .arg(root().join("target/fmu/heli.fmu"))
+    run(Command::new(root().join("target/release/cosim"))
+        .arg("run")
+        .arg(root().join("target/ssp/heli.ssp"))
+        .arg("--scenario")
+        .arg(root().join("scenarios/hover_identification.toml"))
         .arg("--out")
-        .arg(&out);
-    if args.iter().any(|a| a == "--noisy") {
-        cmd.arg("--noisy");
-    }
-    run(&mut cmd)?;
+        .arg(&out))?;
     eprintln!("xtask: results in {}", out.display());
     Ok(())
 }
@@ -126,7 +132,7 @@ pub fn demo(args: &[String]) -> Result<(), TaskError> {
 /// `cargo xtask test`: what CI runs. `--quick` skips format and lint checks.
 pub fn test(args: &[String]) -> Result<(), TaskError> {
     let quick = args.iter().any(|a| a == "--quick");
-    crate::system::ensure_packages()?;
+    crate::system::ensure_packages(crate::system::TEST_PACKAGES)?;
     if !quick {
         run(cargo().args(["fmt", "--all", "--", "--check"]))?;
         run(cargo().args([

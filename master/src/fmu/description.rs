@@ -1,0 +1,339 @@
+//! What the master needs from a `modelDescription.xml`: identity, Co-Simulation
+//! capabilities, variables and output dependencies, with line numbers in every error.
+
+use crate::xml::{self, Element, XmlError};
+
+/// Base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum VarType {
+    /// `Real`.
+    Real,
+    /// `Integer`.
+    Integer,
+    /// `Boolean`.
+    Boolean,
+    /// `String`.
+    String,
+    /// `Enumeration` (handled as Integer).
+    Enumeration,
+}
+
+impl VarType {
+    /// The XML element name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Real => "Real",
+            Self::Integer => "Integer",
+            Self::Boolean => "Boolean",
+            Self::String => "String",
+            Self::Enumeration => "Enumeration",
+        }
+    }
+}
+
+/// One `ScalarVariable`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Variable {
+    /// `name`.
+    pub name: String,
+    /// `valueReference`.
+    pub vr: u32,
+    /// Base type.
+    pub var_type: VarType,
+    /// `causality` (default local).
+    pub causality: String,
+    /// `variability` (default continuous).
+    pub variability: String,
+    /// `initial`, if given.
+    pub initial: Option<String>,
+    /// `start`, as written.
+    pub start: Option<String>,
+    /// `unit`.
+    pub unit: Option<String>,
+    /// `description`.
+    pub description: Option<String>,
+    /// 1-based index in `ModelVariables`.
+    pub index: usize,
+}
+
+/// The Co-Simulation element.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+pub struct CoSimulation {
+    /// `modelIdentifier`: the binary's name.
+    pub model_identifier: String,
+    /// `canHandleVariableCommunicationStepSize`.
+    pub variable_step: bool,
+    /// `canGetAndSetFMUstate`.
+    pub can_get_and_set_state: bool,
+    /// `canSerializeFMUstate`.
+    pub can_serialize_state: bool,
+    /// `providesDirectionalDerivative`.
+    pub directional_derivatives: bool,
+}
+
+/// `DefaultExperiment`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct DefaultExperiment {
+    /// `startTime`.
+    pub start: Option<f64>,
+    /// `stopTime`.
+    pub stop: Option<f64>,
+    /// `stepSize`.
+    pub step: Option<f64>,
+    /// `tolerance`.
+    pub tolerance: Option<f64>,
+}
+
+/// A model description.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+pub struct ModelDescription {
+    /// `fmiVersion`.
+    pub fmi_version: String,
+    /// `modelName`.
+    pub model_name: String,
+    /// `guid`.
+    pub guid: String,
+    /// `description`.
+    pub description: Option<String>,
+    /// The Co-Simulation interface, if declared.
+    pub co_simulation: Option<CoSimulation>,
+    /// Whether Model Exchange is declared.
+    pub model_exchange: bool,
+    /// Variables in order.
+    pub variables: Vec<Variable>,
+    /// Per output (by variable index): the indices it depends on; `None` = all knowns.
+    pub output_dependencies: Vec<(usize, Option<Vec<usize>>)>,
+    /// `DefaultExperiment`.
+    pub default_experiment: Option<DefaultExperiment>,
+}
+
+/// Why a model description cannot be used.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DescriptionError {
+    /// Not well-formed XML.
+    #[error("line {line}: {message}")]
+    Xml {
+        /// Line of the problem.
+        line: usize,
+        /// The parser's message.
+        message: String,
+    },
+    /// Well-formed but not a usable FMI 2.0 model description.
+    #[error("line {line}: {message}")]
+    Content {
+        /// Line of the problem.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+fn content(el: &Element, message: String) -> DescriptionError {
+    DescriptionError::Content {
+        line: el.line,
+        message,
+    }
+}
+
+fn xml_error(e: XmlError) -> DescriptionError {
+    DescriptionError::Content {
+        line: e.line,
+        message: e.message,
+    }
+}
+
+fn variable(sv: &Element, index: usize) -> Result<Variable, DescriptionError> {
+    let name = sv
+        .attr("name")
+        .ok_or_else(|| content(sv, "a ScalarVariable has no name".into()))?
+        .to_owned();
+    let vr = sv
+        .attr("valueReference")
+        .and_then(|v| v.trim().parse().ok())
+        .ok_or_else(|| content(sv, format!("variable {name} has no valid valueReference")))?;
+    let typed = sv
+        .children
+        .iter()
+        .find(|c| {
+            matches!(
+                c.name.as_str(),
+                "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
+            )
+        })
+        .ok_or_else(|| content(sv, format!("variable {name} has no type element")))?;
+    let var_type = match typed.name.as_str() {
+        "Real" => VarType::Real,
+        "Integer" => VarType::Integer,
+        "Boolean" => VarType::Boolean,
+        "String" => VarType::String,
+        _ => VarType::Enumeration,
+    };
+    let text = |k: &str| sv.attr(k).map(str::to_owned);
+    Ok(Variable {
+        name,
+        vr,
+        var_type,
+        causality: text("causality").unwrap_or_else(|| "local".into()),
+        variability: text("variability").unwrap_or_else(|| "continuous".into()),
+        initial: text("initial"),
+        start: typed.attr("start").map(str::to_owned),
+        unit: typed.attr("unit").map(str::to_owned),
+        description: text("description"),
+        index,
+    })
+}
+
+impl ModelDescription {
+    /// Parses `text`; errors carry the line they refer to.
+    pub fn parse(text: &str) -> Result<Self, DescriptionError> {
+        let root = xml::parse(text).map_err(|e| DescriptionError::Xml {
+            line: e.line,
+            message: e.message,
+        })?;
+        if root.name != "fmiModelDescription" {
+            return Err(content(
+                &root,
+                format!(
+                    "the root element is <{}>, not <fmiModelDescription>",
+                    root.name
+                ),
+            ));
+        }
+        let attr = |k: &str| root.attr(k).map(str::to_owned);
+        let mut md = Self {
+            fmi_version: attr("fmiVersion").unwrap_or_default(),
+            model_name: attr("modelName").unwrap_or_default(),
+            guid: attr("guid")
+                .ok_or_else(|| content(&root, "fmiModelDescription has no guid".into()))?,
+            description: attr("description"),
+            model_exchange: root.child("ModelExchange").is_some(),
+            ..Self::default()
+        };
+        if let Some(cs) = root.child("CoSimulation") {
+            md.co_simulation = Some(CoSimulation {
+                model_identifier: cs
+                    .attr("modelIdentifier")
+                    .ok_or_else(|| content(cs, "CoSimulation has no modelIdentifier".into()))?
+                    .to_owned(),
+                variable_step: cs.flag("canHandleVariableCommunicationStepSize"),
+                can_get_and_set_state: cs.flag("canGetAndSetFMUstate"),
+                can_serialize_state: cs.flag("canSerializeFMUstate"),
+                directional_derivatives: cs.flag("providesDirectionalDerivative"),
+            });
+        }
+        if let Some(de) = root.child("DefaultExperiment") {
+            md.default_experiment = Some(DefaultExperiment {
+                start: de.number("startTime").map_err(xml_error)?,
+                stop: de.number("stopTime").map_err(xml_error)?,
+                step: de.number("stepSize").map_err(xml_error)?,
+                tolerance: de.number("tolerance").map_err(xml_error)?,
+            });
+        }
+        for (i, sv) in root.nested("ModelVariables", "ScalarVariable").enumerate() {
+            md.variables.push(variable(sv, i + 1)?);
+        }
+        let n = md.variables.len();
+        if let Some(structure) = root.child("ModelStructure") {
+            for u in structure.nested("Outputs", "Unknown") {
+                let index: usize = u
+                    .attr("index")
+                    .and_then(|v| v.trim().parse().ok())
+                    .filter(|i| (1..=n).contains(i))
+                    .ok_or_else(|| {
+                        content(u, format!("an Outputs/Unknown has no index within 1..{n}"))
+                    })?;
+                let deps = match u.attr("dependencies") {
+                    None => None,
+                    Some(d) => Some(
+                        d.split_whitespace()
+                            .map(|x| x.parse::<usize>())
+                            .collect::<Result<Vec<_>, _>>()
+                            .map_err(|_| {
+                                content(u, format!("dependencies \"{d}\" are not indices"))
+                            })?,
+                    ),
+                };
+                md.output_dependencies.push((index, deps));
+            }
+        }
+        Ok(md)
+    }
+
+    /// The variable with this name.
+    pub fn variable(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// Whether output `output` depends directly on input `input` (per ModelStructure; an
+    /// output without a dependency list depends on every input).
+    pub fn feedthrough(&self, output: &Variable, input: &Variable) -> bool {
+        match self
+            .output_dependencies
+            .iter()
+            .find(|(i, _)| *i == output.index)
+        {
+            Some((_, Some(deps))) => deps.contains(&input.index),
+            Some((_, None)) => true,
+            None => true,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="m" guid="{1}">
+  <CoSimulation modelIdentifier="m" canHandleVariableCommunicationStepSize="true"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="1" causality="input"><Real start="0"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="2" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="z" valueReference="3" causality="output"><Real/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="2" dependencies="1"/><Unknown index="3" dependencies=""/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn reads_variables_capabilities_and_feedthrough() {
+        let md = ModelDescription::parse(GOOD).expect("parses");
+        assert_eq!(md.guid, "{1}");
+        assert_eq!(
+            md.co_simulation
+                .as_ref()
+                .map(|c| c.model_identifier.as_str()),
+            Some("m")
+        );
+        let (u, y, z) = (
+            md.variable("u").expect("u"),
+            md.variable("y").expect("y"),
+            md.variable("z").expect("z"),
+        );
+        assert!(md.feedthrough(y, u));
+        assert!(!md.feedthrough(z, u));
+    }
+
+    #[test]
+    fn a_truncated_file_names_its_line() {
+        let cut = &GOOD[..GOOD.find("<ScalarVariable name=\"z\"").expect("z")];
+        match ModelDescription::parse(cut) {
+            Err(DescriptionError::Xml { line, .. }) => assert!(line >= 6, "line {line}"),
+            other => panic!("expected an XML error, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn missing_guid_and_bad_value_reference_are_content_errors() {
+        let no_guid = GOOD.replace(" guid=\"{1}\"", "");
+        assert!(matches!(
+            ModelDescription::parse(&no_guid),
+            Err(DescriptionError::Content { line: 2, .. })
+        ));
+        let bad_vr = GOOD.replace("valueReference=\"2\"", "valueReference=\"two\"");
+        let err = ModelDescription::parse(&bad_vr).expect_err("refused");
+        assert!(
+            err.to_string().contains("line 6") && err.to_string().contains("y"),
+            "{err}"
+        );
+    }
+}

@@ -1,0 +1,17 @@
+//! cosim: an FMI 2.0 Co-Simulation master driven by SSP 1.0 system descriptions and TOML
+//! scenarios, for any conformant linux64 FMUs.
+//!
+//! [`fmu`] opens FMUs (all import-side `unsafe` is in [`fmu::import`]); [`ssp`] and
+//! [`scenario`] read what to run; [`system`] resolves and checks it; [`engine`] runs it;
+//! [`record`], [`plot`] and [`report`] write what came out.
+
+pub mod engine;
+pub mod error;
+pub mod fmu;
+pub mod plot;
+pub mod record;
+pub mod report;
+pub mod scenario;
+pub mod ssp;
+pub mod system;
+pub mod xml;

@@ -1,0 +1,133 @@
+//! PNG plots of recorded signals against time (plotters, with a TrueType font found on
+//! the system: Debian's fonts-dejavu-core).
+
+use std::path::Path;
+use std::sync::OnceLock;
+
+use plotters::prelude::*;
+
+use crate::error::CosimError;
+use crate::scenario::Plot;
+
+/// Fonts looked for, in order.
+const FONT_PATHS: &[&str] = &[
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+];
+
+static FONT: OnceLock<Result<(), String>> = OnceLock::new();
+
+/// Registers a system font once; `Err` says why plots cannot have text.
+fn font() -> Result<(), String> {
+    FONT.get_or_init(|| {
+        let bytes = FONT_PATHS
+            .iter()
+            .find_map(|p| std::fs::read(p).ok())
+            .ok_or_else(|| {
+                format!(
+                    "no TrueType font found (looked in {}); install fonts-dejavu-core",
+                    FONT_PATHS.join(", ")
+                )
+            })?;
+        let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+        plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
+            .map_err(|_| "the font could not be registered".to_string())
+    })
+    .clone()
+}
+
+const COLOURS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+];
+
+/// The file name of a plot: its `file`, or its title in lower case with `_` for the rest.
+pub fn file_name(plot: &Plot) -> String {
+    plot.file.clone().unwrap_or_else(|| {
+        let mut slug = String::new();
+        for c in plot.title.chars() {
+            if c.is_ascii_alphanumeric() {
+                slug.push(c.to_ascii_lowercase());
+            } else if !slug.ends_with('_') {
+                slug.push('_');
+            }
+        }
+        format!("{}.png", slug.trim_matches('_'))
+    })
+}
+
+fn draw_err(path: &Path, e: impl std::fmt::Display) -> CosimError {
+    CosimError::Output(format!("{}: {e}", path.display()))
+}
+
+/// Draws `series` (name, values) against `times` into `path`.
+pub fn draw(
+    path: &Path,
+    plot: &Plot,
+    times: &[f64],
+    series: &[(&str, &[f64])],
+) -> Result<(), CosimError> {
+    font().map_err(|e| draw_err(path, e))?;
+    let (t0, t1) = match (times.first(), times.last()) {
+        (Some(&a), Some(&b)) if b > a => (a, b),
+        (Some(&a), _) => (a, a + 1.0),
+        _ => (0.0, 1.0),
+    };
+    let finite = series
+        .iter()
+        .flat_map(|(_, v)| v.iter().copied())
+        .filter(|v| v.is_finite());
+    let (lo, hi) = finite.fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let (lo, hi) = if lo > hi {
+        (-1.0, 1.0)
+    } else if hi - lo < 1e-12 * (1.0 + hi.abs()) {
+        (lo - 1.0, hi + 1.0)
+    } else {
+        let pad = 0.05 * (hi - lo);
+        (lo - pad, hi + pad)
+    };
+    let root = BitMapBackend::new(path, (1000, 450)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| draw_err(path, e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(&plot.title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(t0..t1, lo..hi)
+        .map_err(|e| draw_err(path, e))?;
+    chart
+        .configure_mesh()
+        .x_desc("time [s]")
+        .y_desc(plot.y_label.clone().unwrap_or_default())
+        .draw()
+        .map_err(|e| draw_err(path, e))?;
+    for (k, (name, values)) in series.iter().enumerate() {
+        let colour = COLOURS[k % COLOURS.len()];
+        let points = times
+            .iter()
+            .copied()
+            .zip(values.iter().copied())
+            .filter(|(_, v)| v.is_finite());
+        chart
+            .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+            .map_err(|e| draw_err(path, e))?
+            .label(*name)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+            });
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(|e| draw_err(path, e))?;
+    root.present().map_err(|e| draw_err(path, e))
+}
