@@ -179,6 +179,39 @@ struct Runtime {
     writes: Vec<Write>,
     reads: Vec<Read>,
     time: Duration,
+    /// Value references of the Real writes, and a buffer for their values (one
+    /// fmi2SetReal per step, no allocation).
+    real_write_vrs: Vec<u32>,
+    real_write_values: Vec<f64>,
+    /// Value references and slots of the Real reads, and a buffer (one fmi2GetReal).
+    real_read_vrs: Vec<u32>,
+    real_read_slots: Vec<usize>,
+    real_read_values: Vec<f64>,
+}
+
+impl Runtime {
+    fn new(instance: Instance, writes: Vec<Write>, reads: Vec<Read>) -> Self {
+        let real_write_vrs: Vec<u32> = writes
+            .iter()
+            .filter(|w| w.var_type == VarType::Real)
+            .map(|w| w.vr)
+            .collect();
+        let real_reads: Vec<&Read> = reads
+            .iter()
+            .filter(|r| r.var_type == VarType::Real)
+            .collect();
+        Self {
+            real_write_values: vec![0.0; real_write_vrs.len()],
+            real_write_vrs,
+            real_read_vrs: real_reads.iter().map(|r| r.vr).collect(),
+            real_read_slots: real_reads.iter().map(|r| r.slot).collect(),
+            real_read_values: vec![0.0; real_reads.len()],
+            instance,
+            writes,
+            reads,
+            time: Duration::ZERO,
+        }
+    }
 }
 
 /// A system prepared to run: resolved, with its scenario checked against it.
@@ -547,12 +580,7 @@ impl Simulation {
                 .enter_initialization_mode()
                 .map_err(|e| setup(&c.name, e))?;
             let (writes, reads) = &self.plan[ci];
-            runtimes.push(Runtime {
-                instance,
-                writes: writes.clone(),
-                reads: reads.clone(),
-                time: Duration::ZERO,
-            });
+            runtimes.push(Runtime::new(instance, writes.clone(), reads.clone()));
         }
         if !s.fmpy_compat {
             // Inputs at t0, then initial outputs propagated to a fixed point.
@@ -618,8 +646,7 @@ impl Simulation {
         own: bool,
     ) -> Result<(), CallError> {
         let started = Instant::now();
-        let mut real_vrs = Vec::new();
-        let mut real_values = Vec::new();
+        let mut k = 0;
         for w in &rt.writes {
             // Standard: what the connection delivers now; FMPy-compatible: the input
             // connector's own value, which connections update after each step.
@@ -635,8 +662,8 @@ impl Simulation {
             values[w.slot] = v;
             match w.var_type {
                 VarType::Real => {
-                    real_vrs.push(w.vr);
-                    real_values.push(v);
+                    rt.real_write_values[k] = v;
+                    k += 1;
                 }
                 VarType::Integer | VarType::Enumeration => {
                     rt.instance.set_integer(&[w.vr], &[v.round() as i32])?;
@@ -647,8 +674,9 @@ impl Simulation {
                 VarType::String => {}
             }
         }
-        if !real_vrs.is_empty() {
-            rt.instance.set_real(&real_vrs, &real_values)?;
+        if !rt.real_write_vrs.is_empty() {
+            rt.instance
+                .set_real(&rt.real_write_vrs, &rt.real_write_values)?;
         }
         rt.time += started.elapsed();
         Ok(())
@@ -847,17 +875,11 @@ fn step(rt: &mut Runtime, t: f64, h: f64) -> Result<Option<Vec<String>>, CallErr
 /// Reads a component's outputs into their slots.
 fn read_outputs(rt: &mut Runtime, values: &mut [f64]) -> Result<(), CallError> {
     let started = Instant::now();
-    let reals: Vec<&Read> = rt
-        .reads
-        .iter()
-        .filter(|r| r.var_type == VarType::Real)
-        .collect();
-    if !reals.is_empty() {
-        let vrs: Vec<u32> = reals.iter().map(|r| r.vr).collect();
-        let mut out = vec![0.0; vrs.len()];
-        rt.instance.get_real(&vrs, &mut out)?;
-        for (r, v) in reals.iter().zip(out) {
-            values[r.slot] = v;
+    if !rt.real_read_vrs.is_empty() {
+        rt.instance
+            .get_real(&rt.real_read_vrs, &mut rt.real_read_values)?;
+        for (&slot, &v) in rt.real_read_slots.iter().zip(&rt.real_read_values) {
+            values[slot] = v;
         }
     }
     for r in rt.reads.iter().filter(|r| r.var_type != VarType::Real) {

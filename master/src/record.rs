@@ -20,6 +20,8 @@ pub struct CsvSink {
     /// Kept columns, in `keep` order.
     pub kept: Vec<Vec<f64>>,
     rows: u64,
+    line: Vec<u8>,
+    float: ryu::Buffer,
 }
 
 fn write_err(path: &Path, e: std::io::Error) -> CosimError {
@@ -38,6 +40,8 @@ impl CsvSink {
             times: Vec::new(),
             kept: vec![Vec::new(); keep.len()],
             rows: 0,
+            line: Vec::new(),
+            float: ryu::Buffer::new(),
         })
     }
 
@@ -74,14 +78,17 @@ impl RowSink for CsvSink {
     }
 
     fn row(&mut self, time: f64, values: &[f64]) -> Result<(), CosimError> {
-        let mut line = format!("{time:?}");
-        for v in values {
-            line.push(',');
-            line.push_str(&format!("{v:?}"));
+        // Shortest round-trip form (ryu), into one reused buffer: no allocation per row.
+        self.line.clear();
+        self.line
+            .extend_from_slice(self.float.format(time).as_bytes());
+        for &v in values {
+            self.line.push(b',');
+            self.line.extend_from_slice(self.float.format(v).as_bytes());
         }
-        line.push('\n');
+        self.line.push(b'\n');
         self.out
-            .write_all(line.as_bytes())
+            .write_all(&self.line)
             .map_err(|e| write_err(&self.path, e))?;
         self.times.push(time);
         for ((_, index), col) in self.keep.iter().zip(&mut self.kept) {
