@@ -553,8 +553,9 @@ impl Simulation {
         let mut runtimes = Vec::new();
         for (ci, c) in self.system.components.iter().enumerate() {
             let mut instance = c.fmu.instantiate(&c.name, self.options.fmu_logging)?;
+            // FMPy's simulate_ssp gives no stop time (and may step past it by rounding).
             instance
-                .setup_experiment(None, s.start, Some(s.stop))
+                .setup_experiment(None, s.start, (!s.fmpy_compat).then_some(s.stop))
                 .map_err(|e| setup(&c.name, e))?;
             let md = c.fmu.description();
             for (vi, value, origin) in &c.parameters {
@@ -623,8 +624,16 @@ impl Simulation {
         Ok(runtimes)
     }
 
+    /// Sets the signalled system connectors for time `t`: each starts from 0 (what an
+    /// unconnected connector delivers) and takes its signals in file order, so a windowed
+    /// signal leaves 0 behind when its window ends.
     fn apply_system_signals(&self, values: &mut [f64], t: f64) {
+        let mut started: Vec<usize> = Vec::new();
         for &(slot, si) in &self.system_signals {
+            if !started.contains(&slot) {
+                values[slot] = 0.0;
+                started.push(slot);
+            }
             values[slot] = self.signals()[si].apply(t, values[slot]);
         }
     }
@@ -651,9 +660,9 @@ impl Simulation {
             // Standard: what the connection delivers now; FMPy-compatible: the input
             // connector's own value, which connections update after each step.
             let base = match (own, w.source) {
-                (true, _) => values[w.slot],
+                (true, Some(_)) => values[w.slot],
                 (false, Some(src)) => values[src],
-                (false, None) => w.start_value,
+                (_, None) => w.start_value,
             };
             let mut v = base;
             for &si in &w.signals {

@@ -2,7 +2,9 @@
 //! headers are, unpacking an FMU, compiling C test programs, the Python environment, and a
 //! reader of the facts of a model description.
 
+pub mod c_faulty;
 pub mod c_fmu;
+pub mod cosim;
 pub mod model_description;
 
 use std::path::{Path, PathBuf};
