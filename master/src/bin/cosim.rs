@@ -4,7 +4,7 @@
 //! failed or stopped early (results up to that point are written), 5 results could not be
 //! written.
 
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -18,6 +18,20 @@ use master::record::CsvSink;
 use master::report::Summary;
 use master::scenario::{Algorithm, Scenario};
 use master::system::ResolvedSystem;
+
+/// `println!` that ignores a closed stdout (`cosim ... | head` must not panic).
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
+/// `eprintln!` that ignores a closed stderr.
+macro_rules! warn {
+    ($($arg:tt)*) => {{
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
 
 #[derive(Parser)]
 #[command(
@@ -104,7 +118,7 @@ fn prepare(
 fn check(system: &Path, scenario: Option<&Path>, fmus: &[PathBuf]) -> Result<(), CosimError> {
     let sim = prepare(system, scenario, fmus, RunOptions::default())?;
     let s = sim.settings();
-    println!(
+    say!(
         "{}: {} components, {} connections; {} from {} s to {} s, step {} s, order {}",
         system.display(),
         sim.system().components.len(),
@@ -115,7 +129,7 @@ fn check(system: &Path, scenario: Option<&Path>, fmus: &[PathBuf]) -> Result<(),
         s.step,
         s.order.join(" → ")
     );
-    println!(
+    say!(
         "records {} signals; the system and scenario are consistent",
         sim.recorded_names().len()
     );
@@ -124,15 +138,17 @@ fn check(system: &Path, scenario: Option<&Path>, fmus: &[PathBuf]) -> Result<(),
 
 fn inspect(path: &Path) -> Result<(), CosimError> {
     let md = Fmu::describe(path)?;
-    println!(
+    say!(
         "{}  (FMI {}, GUID {})",
-        md.model_name, md.fmi_version, md.guid
+        md.model_name,
+        md.fmi_version,
+        md.guid
     );
     if let Some(d) = &md.description {
-        println!("{d}");
+        say!("{d}");
     }
     if let Some(cs) = &md.co_simulation {
-        println!(
+        say!(
             "Co-Simulation: modelIdentifier {}, variable step {}, get/set state {}, serialize state {}, directional derivatives {}",
             cs.model_identifier,
             cs.variable_step,
@@ -141,22 +157,31 @@ fn inspect(path: &Path) -> Result<(), CosimError> {
             cs.directional_derivatives
         );
     }
-    println!(
+    say!(
         "Model Exchange: {}",
         if md.model_exchange { "yes" } else { "no" }
     );
     if let Some(e) = md.default_experiment {
-        println!(
+        say!(
             "Default experiment: start {:?}, stop {:?}, step {:?}, tolerance {:?}",
-            e.start, e.stop, e.step, e.tolerance
+            e.start,
+            e.stop,
+            e.step,
+            e.tolerance
         );
     }
-    println!(
+    say!(
         "\n{:<34} {:>5} {:<20} {:<11} {:<8} {:<10} {:>12}  description",
-        "name", "vr", "causality", "variability", "type", "unit", "start"
+        "name",
+        "vr",
+        "causality",
+        "variability",
+        "type",
+        "unit",
+        "start"
     );
     for v in &md.variables {
-        println!(
+        say!(
             "{:<34} {:>5} {:<20} {:<11} {:<8} {:<10} {:>12}  {}",
             v.name,
             v.vr,
@@ -188,7 +213,8 @@ impl Bar {
         self.last = Some(Instant::now());
         let f = ((t - start) / (stop - start)).clamp(0.0, 1.0);
         let filled = (f * 30.0) as usize;
-        eprint!(
+        let _ = write!(
+            std::io::stderr(),
             "\r  [{}{}] {:5.1}%  t = {t:.2} / {stop} s",
             "#".repeat(filled),
             ".".repeat(30 - filled),
@@ -198,7 +224,7 @@ impl Bar {
 
     fn done(&self) {
         if self.enabled && self.last.is_some() {
-            eprintln!();
+            warn!("");
         }
     }
 }
@@ -241,7 +267,7 @@ fn run(
             .collect();
         match plot::draw(&path, p, &sink.times, &series) {
             Ok(()) => files.push(path.display().to_string()),
-            Err(e) => eprintln!("cosim: plot skipped: {e}"),
+            Err(e) => warn!("cosim: plot skipped: {e}"),
         }
     }
     let summary_path = out.join("summary.json");
@@ -277,13 +303,13 @@ fn run(
     std::fs::write(&summary_path, json)
         .map_err(|e| CosimError::Output(format!("{}: {e}", summary_path.display())))?;
     for m in &summary.messages {
-        eprintln!(
+        warn!(
             "[{}] {} ({}): {}",
             m.status, m.instance, m.category, m.message
         );
     }
     let s = sim.settings();
-    println!(
+    say!(
         "{}: {} steps of {} s ({}), t = {} s; {:.1} s wall, real-time factor {:.0}",
         outcome.ending.describe(),
         outcome.steps,
@@ -294,7 +320,7 @@ fn run(
         summary.real_time_factor
     );
     for f in &files {
-        println!("wrote {f}");
+        say!("wrote {f}");
     }
     Ok(if outcome.ending == Ending::Completed {
         ExitCode::SUCCESS
@@ -340,7 +366,7 @@ fn main() -> ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("cosim: {e}");
+            warn!("cosim: {e}");
             ExitCode::from(e.exit_code())
         }
     }
