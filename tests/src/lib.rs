@@ -124,6 +124,18 @@ pub fn compile_c(sources: &[&Path], includes: &[&Path], output: &Path, extra: &[
     );
 }
 
+/// rust-fmi's simulator `fmi-sim` as `cargo xtask setup` installs it (`target/tools/bin`);
+/// panics with the command that installs it.
+pub fn fmi_sim() -> PathBuf {
+    let exe = workspace_root().join("target/tools/bin/fmi-sim");
+    assert!(
+        exe.exists(),
+        "{} is missing: run `cargo xtask setup` (`cargo xtask test` does)",
+        exe.display()
+    );
+    exe
+}
+
 /// The interpreter of the project's virtual environment; panics with the command that
 /// creates it.
 pub fn venv_python() -> PathBuf {

@@ -15,15 +15,14 @@
 //! the size of a difference. Measured: 0 on all 50 columns of heli.ssp and all 20 of heli_pd
 //! (bit for bit) once the two differences below are out of the way.
 //!
-//! Two differences of the current cosim make the plain tests fail (the `..._on_the_grid`
-//! tests neutralize them and pass):
-//! - a signal on a system input connector holds its last value after its window (cosim
-//!   applies it on the connector's previous value; in standard mode too), where FMPy's input
-//!   function, like the signal's definition, gives 0 there;
-//! - cosim passes the stop time to fmi2SetupExperiment, FMPy does not; FMPy's running time
-//!   t += h stays below the stop time after the last whole step (9.999999999999876 after 500
-//!   steps of 0.02), so FMPy makes one more step, to 10.019999999999875, which heli.fmu and
-//!   pd_attitude refuse when they know the stop time 10.
+//! Two differences these tests found, now fixed in cosim, each kept as a test of its own
+//! (the `..._on_the_grid` variants take both out of play and must agree as well):
+//! - a signal on a system input connector ends with its window (the connector is 0 where no
+//!   signal is active, as FMPy's input function gives), in both modes;
+//! - in compat mode cosim passes no stop time to fmi2SetupExperiment, as FMPy: FMPy's
+//!   running time t += h stays below the stop time after the last whole step
+//!   (9.999999999999876 after 500 steps of 0.02), so FMPy makes one more step, to
+//!   10.019999999999875, which an FMU that knew the stop time 10 would refuse.
 
 use std::path::Path;
 
@@ -275,11 +274,10 @@ fn running_time(n: usize, h: f64) -> f64 {
     t
 }
 
-/// The same flight with two differences of the current cosim neutralized: each connector
-/// first gets an explicit constant 0 (so a windowed signal cannot hold its last value after
-/// its window), and the stop time is FMPy's own running time after 500 steps
-/// (9.999999999999876), so FMPy makes exactly 500 steps and the last one ends on the stop time
-/// cosim passes to fmi2SetupExperiment. Everything else of the comparison is as strict.
+/// The same flight with both conventions of the module docs out of play: each connector
+/// first gets an explicit constant 0 (a windowed signal's end does not matter), and the stop
+/// time is FMPy's own running time after 500 steps (9.999999999999876), so FMPy makes
+/// exactly 500 steps. Everything else of the comparison is as strict.
 #[test]
 fn heli_ssp_3211_equals_simulate_ssp_with_explicit_zero_and_stop_on_the_grid() {
     let dir = tempfile::tempdir().expect("temporary directory");

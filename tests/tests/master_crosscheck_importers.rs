@@ -9,11 +9,17 @@
 //!   (stamped t0 + (n+1) h).
 //! - rust-fmi (as driven here): fmi2SetupExperiment(start 0, no stop time); inputs set after
 //!   fmi2ExitInitializationMode; then the same per-step sequence with fmi2DoStep(n h, h).
+//! - fmi-sim (rust-fmi's simulator, `fmi-sim --model heli.fmu -i input.csv cs`): inputs at
+//!   t0 set before fmi2EnterInitializationMode, fmi2SetupExperiment(start 0, stop 10); each
+//!   step: record outputs at t_n, set inputs linearly interpolated in the table at t_n,
+//!   fmi2DoStep(t0 + n h, h); rows at t_n. At a table row the interpolation returns
+//!   v_{k-1} + (v_k - v_{k-1}) * 1, which equals v_k exactly for the 0, +A, -A values of a
+//!   3211 (A - 2A and -A + 2A are exact in binary floating point).
 //! - FMPy: fmi2SetupExperiment(start 0, stop 10); inputs at t0 set in initialization mode;
 //!   fmi2DoStep(t_n, (n+1) h - n h): the step size is h only up to rounding
 //!   (0.020000000000000018 at n = 25); rows stamped (n+1) h.
 //!
-//! So cosim and rust-fmi make the same numerical calls and must agree bit for bit (the inputs
+//! So cosim, rust-fmi and fmi-sim make the same numerical calls and must agree bit for bit (the inputs
 //! at t0 are the start values 0 for all three, and the stop time matters only to a step past
 //! it): measured bit-identical. FMPy differs by the effect of its step-size rounding: measured
 //! 3.45e-13 relative (in units of 1 + |y|, on az), as rust-fmi vs FMPy in rust_fmi.rs.
@@ -26,7 +32,7 @@ use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
 use master::scenario::Shape;
 use testbed_tests::cosim::{Table, bitwise_equal, heli_ssp, run_master, run_python_tool};
-use testbed_tests::fmu_path;
+use testbed_tests::{fmi_sim, fmu_path};
 
 const STEP: f64 = 0.02;
 const STEPS: usize = 500;
@@ -110,6 +116,30 @@ fn run_rust_fmi(table: &[[f64; 5]]) -> Table {
         out.rows.push(y.clone());
     }
     out
+}
+
+fn run_fmi_sim(input: &Path, dir: &Path) -> Table {
+    let output = dir.join("fmi-sim.csv");
+    let out = std::process::Command::new(fmi_sim())
+        .arg("--model")
+        .arg(fmu_path("heli"))
+        .arg("--input-file")
+        .arg(input)
+        .arg("--output-file")
+        .arg(&output)
+        .args(["co-simulation", "-s", "0", "-f"])
+        .arg(format!("{:?}", STEPS as f64 * STEP))
+        .arg("--output-interval")
+        .arg(format!("{STEP:?}"))
+        .output()
+        .expect("run fmi-sim");
+    assert!(
+        out.status.success(),
+        "fmi-sim failed:\n{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    Table::read_csv(&output)
 }
 
 fn run_fmpy(input: &Path, dir: &Path) -> Table {
@@ -235,9 +265,8 @@ fn cosim_fmpy_and_rust_fmi_fly_the_same_3211_table() {
 
 /// The same flight written as 3211 signals on heli.ssp's system inputs (the way a scenario
 /// usually says it) must apply the same inputs as the table: each 3211 is active only inside
-/// its window, so afterwards the connector is back at 0. (The current cosim fails this: it
-/// applies a system input's signals on the connector's previous value, so delta_lon holds
-/// -0.01 from row 131, t = 2.62, the first step after the lon 3211, on.)
+/// its window, so afterwards the connector is back at 0 (a system input with no signal
+/// active holds 0, not its last value).
 #[test]
 fn system_input_3211_signals_equal_the_table() {
     let dir = tempfile::tempdir().expect("temporary directory");
@@ -265,4 +294,34 @@ fn system_input_3211_signals_equal_the_table() {
             );
         }
     }
+}
+
+/// rust-fmi's own simulator `fmi-sim` on the same table: the same calls as cosim, so the
+/// same bits, and its rows on the same time grid.
+#[test]
+fn cosim_and_fmi_sim_fly_the_same_3211_table() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let table = input_table();
+    let input = dir.path().join("input.csv");
+    write_table(&table, &input);
+    let cosim = run_master(&heli_ssp(), &table_scenario(), dir.path()).table;
+    let sim = run_fmi_sim(&input, dir.path());
+    assert_eq!(sim.rows.len(), STEPS + 1, "fmi-sim rows");
+    assert!(
+        bitwise_equal(&cosim.times, &sim.times),
+        "fmi-sim's times are n h"
+    );
+    for name in OUTPUTS {
+        let (ours, theirs) = (cosim_column(&cosim, name), sim.column(name));
+        if let Some(k) = (0..ours.len()).find(|&k| ours[k].to_bits() != theirs[k].to_bits()) {
+            panic!(
+                "{name} at row {k} (t = {:?}): cosim {:?}, fmi-sim {:?}",
+                cosim.times[k], ours[k], theirs[k]
+            );
+        }
+    }
+    let theta = cosim.column("theta");
+    let span = theta.iter().cloned().fold(f64::MIN, f64::max)
+        - theta.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(span > 0.01, "pitch moved only {span} rad");
 }

@@ -471,9 +471,7 @@ fn noisy_runs_with_the_same_seed_write_identical_csv_files() {
 
 /// A doublet on an input nothing is connected to is active only inside its window, in the
 /// standard mode and in the FMPy-compatible one: before and after it the FMU gets the
-/// input's start value (0). (The current cosim fails the compat half: there it applies the
-/// signal on the input's own previous value, so heli_a.delta_lon holds -0.01 after the
-/// window.)
+/// input's start value (0), not the last value the signal gave.
 #[test]
 fn signals_on_unconnected_inputs_end_with_their_window_in_both_modes() {
     let dir = tempfile::tempdir().expect("temporary directory");

@@ -1,7 +1,8 @@
 //! `cargo xtask <task>`: the project's documented commands.
 //!
 //! - `package`: release cdylibs of every FMU, zipped to `target/fmu/<name>.fmu`.
-//! - `setup`: the Python virtual environment `.venv` with the pinned test requirements.
+//! - `setup`: the Python virtual environment `.venv` with the pinned test requirements and
+//!   rust-fmi's `fmi-sim` in `target/tools/bin`.
 //! - `demo`: the main job (package, then the scenario the README names).
 //! - `test`: everything CI runs (system packages, format, lints, Rust tests, Python tests).
 
@@ -10,6 +11,7 @@ mod package;
 mod python;
 mod system;
 mod tasks;
+mod tools;
 
 use std::process::ExitCode;
 
@@ -17,14 +19,14 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("package") => tasks::package(),
-        Some("setup") => python::setup().map(|_| ()),
+        Some("setup") => tasks::setup(),
         Some("demo") => tasks::demo(&args[1..]),
         Some("test") => tasks::test(&args[1..]),
         _ => {
             eprintln!(
                 "usage: cargo xtask <package | setup | demo [--out DIR] | test [--quick]>\n\
                  package  build the FMUs into target/fmu/\n\
-                 setup    create .venv with the pinned Python requirements\n\
+                 setup    create .venv (pinned Python requirements), install fmi-sim\n\
                  demo     package and fly the main scenario through cosim (results in out/demo)\n\
                  test     format check, clippy, Rust and Python tests (what CI runs)"
             );

@@ -129,6 +129,13 @@ pub fn demo(args: &[String]) -> Result<(), TaskError> {
     Ok(())
 }
 
+/// `cargo xtask setup`: the Python environment and the external importers.
+pub fn setup() -> Result<(), TaskError> {
+    python::setup()?;
+    crate::tools::ensure_fmi_sim()?;
+    Ok(())
+}
+
 /// `cargo xtask test`: what CI runs. `--quick` skips format and lint checks.
 pub fn test(args: &[String]) -> Result<(), TaskError> {
     let quick = args.iter().any(|a| a == "--quick");
@@ -145,6 +152,7 @@ pub fn test(args: &[String]) -> Result<(), TaskError> {
         ]))?;
     }
     let py = python::setup()?;
+    crate::tools::ensure_fmi_sim()?;
     package()?;
     run(cargo().args(["test", "--workspace", "--release"]))?;
     run(Command::new(&py).args(["-m", "pytest", "-q", "tests/python"]))?;
