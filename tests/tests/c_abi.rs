@@ -3,7 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use testbed_tests::{compile_c, fmi2_headers, unpack, workspace_root};
+use c_fmus::{compile_c, fmi2_headers};
+use testbed_tests::{unpack, workspace_root};
 
 /// Generates the C header of the export ABI with cbindgen into `dir`.
 fn generate_header(dir: &Path) -> PathBuf {

@@ -7,15 +7,13 @@ use std::collections::BTreeSet;
 use std::path::Path;
 use std::process::Command;
 
+use c_fmus::pd_attitude::{MODEL_IDENTIFIER, model_description};
+use c_fmus::{compile_c, fmi2_headers, source_dir, write_fmu};
 use fmi::fmi2::Fmi2Error;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use testbed_tests::c_fmu::{
-    MODEL_IDENTIFIER, build_pd_attitude_fmu, compile_pd_attitude, model_description, source_dir,
-    write_fmu,
-};
 use testbed_tests::model_description::{ModelDescriptionFacts, XmlUnknown};
-use testbed_tests::{compile_c, fmi2_headers, venv_python, workspace_root};
+use testbed_tests::{venv_python, workspace_root};
 
 const STEP: f64 = 0.02;
 
@@ -75,7 +73,8 @@ fn inputs_at(t: f64) -> [f64; 6] {
 }
 
 fn import_fmu(dir: &Path) -> Fmi2Import {
-    fmi::import::from_path(build_pd_attitude_fmu(dir)).expect("rust-fmi imports pd_attitude.fmu")
+    fmi::import::from_path(c_fmus::pd_attitude::build(dir))
+        .expect("rust-fmi imports pd_attitude.fmu")
 }
 
 fn instantiate(import: &Fmi2Import) -> InstanceCS {
@@ -165,7 +164,7 @@ fn the_model_description_declares_the_documented_interface() {
 #[test]
 fn the_fmu_holds_the_binary_and_it_exports_exactly_the_44_fmi2_functions() {
     let dir = tempfile::tempdir().expect("temporary directory");
-    let fmu = build_pd_attitude_fmu(dir.path());
+    let fmu = c_fmus::pd_attitude::build(dir.path());
     let mut archive =
         zip::ZipArchive::new(std::fs::File::open(&fmu).expect("open the FMU")).expect("a zip");
     let names: Vec<String> = archive
@@ -213,7 +212,7 @@ fn the_fmu_holds_the_binary_and_it_exports_exactly_the_44_fmi2_functions() {
 #[test]
 fn fmpy_validates_the_fmu_without_problems() {
     let dir = tempfile::tempdir().expect("temporary directory");
-    let fmu = build_pd_attitude_fmu(dir.path());
+    let fmu = c_fmus::pd_attitude::build(dir.path());
     let out = Command::new(venv_python())
         .args([
             "-c",
@@ -237,7 +236,7 @@ fn fmpy_validates_the_fmu_without_problems() {
 /// Simulates the FMU in FMPy on `inputs_at` for 5 s with `start` values and returns the rows
 /// time, the six inputs as FMPy set them, delta_lat, delta_lon.
 fn run_fmpy(dir: &Path, start: &[(&str, f64)]) -> Vec<Vec<f64>> {
-    let fmu = build_pd_attitude_fmu(dir);
+    let fmu = c_fmus::pd_attitude::build(dir);
     let input = dir.join("input.csv");
     let mut text = format!("time,{}\n", INPUT_NAMES.join(","));
     for k in 0..=250 {
@@ -540,11 +539,12 @@ fn rust_fmi_cannot_instantiate_the_binary_under_another_guid() {
     let wrong = md.replace(&guid, "{00000000-0000-0000-0000-000000000000}");
     assert_ne!(wrong, md);
     let library = dir.path().join("pd_attitude.so");
-    compile_pd_attitude(&library);
+    c_fmus::pd_attitude::compile(&library);
     let fmu = dir.path().join("wrong_guid.fmu");
     write_fmu(
         &fmu,
         wrong.as_bytes(),
+        MODEL_IDENTIFIER,
         &std::fs::read(&library).expect("read the binary"),
     )
     .expect("write the FMU");
@@ -559,7 +559,7 @@ fn rust_fmi_cannot_instantiate_the_binary_under_another_guid() {
 fn a_c_host_checks_refusals_logging_and_every_unsupported_function() {
     let dir = tempfile::tempdir().expect("temporary directory");
     let library = dir.path().join("pd_attitude.so");
-    compile_pd_attitude(&library);
+    c_fmus::pd_attitude::compile(&library);
     let exe = dir.path().join("host_check");
     let rpath = format!("-Wl,-rpath,{}", dir.path().display());
     compile_c(

@@ -2,8 +2,9 @@
 //! headers (`tests/c/conformance.c`): call sequence, argument checks, NULL and foreign
 //! pointers, FMU state bit-exactness, two instances, reset, Discard and Model Exchange.
 
+use c_fmus::{compile_c, fmi2_headers};
 use testbed_tests::model_description::ModelDescriptionFacts;
-use testbed_tests::{compile_c, fmi2_headers, unpack, workspace_root};
+use testbed_tests::{unpack, workspace_root};
 
 const USED: [&str; 14] = [
     "phi",

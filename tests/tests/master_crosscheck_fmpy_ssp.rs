@@ -27,7 +27,6 @@
 use std::path::Path;
 
 use serde_json::json;
-use testbed_tests::c_fmu::build_pd_attitude_fmu;
 use testbed_tests::cosim::{
     Table, heli_ssp, max_relative_difference, package_ssp, run_fmpy_ssp, run_master, test_system,
 };
@@ -301,7 +300,7 @@ fn heli_ssp_3211_equals_simulate_ssp_with_explicit_zero_and_stop_on_the_grid() {
 
 /// Packages tests/systems/heli_pd with heli.fmu and a freshly built pd_attitude.fmu.
 fn heli_pd_ssp(dir: &Path) -> std::path::PathBuf {
-    let pd = build_pd_attitude_fmu(&dir.join("fmu"));
+    let pd = c_fmus::pd_attitude::build(&dir.join("fmu"));
     let ssp = dir.join("heli_pd.ssp");
     package_ssp(
         &test_system("heli_pd"),

@@ -7,7 +7,6 @@ use std::path::{Path, PathBuf};
 
 use master::engine::Ending;
 use master::record::CsvSink;
-use testbed_tests::c_fmu::build_pd_attitude_fmu;
 use testbed_tests::cosim::{
     MasterRun, Table, bitwise_equal, heli_ssp, package_ssp, prepare, run_master, test_system,
 };
@@ -163,7 +162,7 @@ fn pd_law(reference: f64, angle: f64, rate: f64) -> f64 {
 }
 
 fn heli_pd_ssp(dir: &Path) -> PathBuf {
-    let pd = build_pd_attitude_fmu(&dir.join("fmu"));
+    let pd = c_fmus::pd_attitude::build(&dir.join("fmu"));
     let ssp = dir.join("heli_pd.ssp");
     package_ssp(
         &test_system("heli_pd"),

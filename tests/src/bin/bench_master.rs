@@ -20,7 +20,6 @@ use master::engine::{RowSink, RunOptions, Simulation};
 use master::record::CsvSink;
 use master::scenario::Scenario;
 use master::system::ResolvedSystem;
-use testbed_tests::c_fmu::build_pd_attitude_fmu;
 use testbed_tests::cosim::{heli_ssp, package_ssp, test_system};
 use testbed_tests::{fmu_path, venv_python, workspace_root};
 
@@ -143,7 +142,7 @@ fn main() {
     );
 
     // 2. The master's own cost against FMPy's.
-    let pd = build_pd_attitude_fmu(dir.path());
+    let pd = c_fmus::pd_attitude::build(dir.path());
     let pd_ssp = dir.path().join("pd_alone.ssp");
     package_ssp(
         &test_system("pd_alone"),
