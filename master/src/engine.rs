@@ -19,7 +19,6 @@ use crate::error::CosimError;
 use crate::fmu::description::VarType;
 use crate::fmu::import::{CallError, Instance, LogMessage, Status};
 use crate::scenario::{Algorithm, Scenario, Signal, Value};
-use crate::ssp::ParameterValue;
 use crate::system::{Endpoint, ResolvedSystem};
 
 /// Run settings from the command line (each overrides the scenario and the SSD).
@@ -367,9 +366,19 @@ impl Simulation {
             }
             component_signals[ci].push((vi, si));
         }
-        for (name, _) in &scenario.parameters {
-            target(&system, name)
+        for (name, value) in &scenario.parameters {
+            let (ci, vi) = target(&system, name)
                 .map_err(|m| invalid(format!("scenario parameter {name}: {m}")))?;
+            let v = &system.components[ci].fmu.description().variables[vi];
+            if !matches!(v.causality.as_str(), "parameter" | "input") {
+                return Err(invalid(format!(
+                    "scenario parameter {name}: it has causality {}; only parameters and inputs take values before initialization",
+                    v.causality
+                )));
+            }
+            if let Some(why) = value.misfit(v.var_type) {
+                return Err(invalid(format!("scenario parameter {name}: {why}")));
+            }
         }
 
         // What each component writes and reads.
@@ -701,6 +710,10 @@ impl Simulation {
         let mut values = vec![0.0; self.slots.len()];
         sink.header(&self.recorded_names())?;
         let mut runtimes = self.initialize(&mut values)?;
+        // Time in the FMUs is reported against the stepping loop's wall time: the loop's only.
+        for rt in &mut runtimes {
+            rt.time = Duration::ZERO;
+        }
         let mut row = vec![0.0; self.recorded.len()];
         let record = |values: &[f64], row: &mut Vec<f64>| {
             for (r, &slot) in row.iter_mut().zip(&self.recorded) {
@@ -908,17 +921,6 @@ fn read_outputs(rt: &mut Runtime, values: &mut [f64]) -> Result<(), CallError> {
     }
     rt.time += started.elapsed();
     Ok(())
-}
-
-impl From<ParameterValue> for Value {
-    fn from(v: ParameterValue) -> Self {
-        match v {
-            ParameterValue::Real(x) => Value::Number(x),
-            ParameterValue::Integer(i) => Value::Number(i as f64),
-            ParameterValue::Boolean(b) => Value::Boolean(b),
-            ParameterValue::String(s) => Value::Text(s),
-        }
-    }
 }
 
 fn set_parameter(

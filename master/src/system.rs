@@ -43,6 +43,8 @@ pub struct ComponentSpec {
     pub name: String,
     /// The FMU file.
     pub path: PathBuf,
+    /// Where the FMU came from, as a user finds it (`system.ssp!resources/x.fmu`).
+    pub shown_path: String,
     /// The loaded FMU.
     pub fmu: Fmu,
     /// Declared connectors, resolved to variable indices, in SSD order.
@@ -182,6 +184,7 @@ impl ResolvedSystem {
             }
             components.push(ComponentSpec {
                 name: c.name.clone(),
+                shown_path: files.shown(&fmu_path),
                 path: fmu_path,
                 fmu,
                 connectors,
@@ -211,6 +214,12 @@ impl ResolvedSystem {
                 return Err(invalid(format!(
                     "{}: {}.{} has causality {}; only parameters and inputs take values before initialization",
                     p.origin, component.name, p.variable, v.causality
+                )));
+            }
+            if let Some(why) = crate::scenario::Value::from(p.value.clone()).misfit(v.var_type) {
+                return Err(invalid(format!(
+                    "{}: {}.{}: {why}",
+                    p.origin, component.name, p.variable
                 )));
             }
             component

@@ -36,6 +36,35 @@ fn line_of(text: &str, pos: u64) -> usize {
         + 1
 }
 
+/// Line numbers of byte positions that only grow, counted incrementally (counting from the
+/// start of the text for every event made parsing quadratic in the file's size).
+#[derive(Default)]
+struct Lines {
+    /// Position up to which newlines are counted.
+    pos: usize,
+    /// Newlines before `pos`.
+    newlines: usize,
+}
+
+impl Lines {
+    fn at(&mut self, text: &str, pos: u64) -> usize {
+        let end = (pos as usize).min(text.len());
+        if end < self.pos {
+            return line_of(text, pos);
+        }
+        self.newlines += text.as_bytes()[self.pos..end]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        self.pos = end;
+        self.newlines + 1
+    }
+}
+
+/// The deepest nesting accepted. Model descriptions and SSDs nest a handful of levels; a
+/// tree thousands deep would overflow the stack when it is dropped (recursively).
+pub const MAX_DEPTH: usize = 256;
+
 fn local(name: &str) -> String {
     name.rsplit(':').next().unwrap_or(name).to_owned()
 }
@@ -70,15 +99,29 @@ pub fn parse(text: &str) -> Result<Element, XmlError> {
     reader.config_mut().check_end_names = true;
     let mut stack: Vec<Element> = Vec::new();
     let mut root = None;
+    let mut lines = Lines::default();
     loop {
         let pos = reader.buffer_position();
-        let event = reader.read_event().map_err(|e| XmlError {
-            line: line_of(text, reader.error_position()),
-            message: e.to_string(),
-        })?;
-        let line = line_of(text, pos + 1);
+        let event = match reader.read_event() {
+            Ok(event) => event,
+            Err(e) => {
+                return Err(XmlError {
+                    line: lines.at(text, reader.error_position()),
+                    message: e.to_string(),
+                });
+            }
+        };
+        let line = lines.at(text, pos + 1);
         match event {
-            Event::Start(e) => stack.push(element(&e, line)?),
+            Event::Start(e) => {
+                if stack.len() >= MAX_DEPTH {
+                    return Err(XmlError {
+                        line,
+                        message: format!("elements are nested more than {MAX_DEPTH} deep"),
+                    });
+                }
+                stack.push(element(&e, line)?)
+            }
             Event::Empty(e) => {
                 let el = element(&e, line)?;
                 match stack.last_mut() {

@@ -280,7 +280,7 @@ fn run(
             let md = c.fmu.description();
             (
                 c.name.clone(),
-                c.path.display().to_string(),
+                c.shown_path.clone(),
                 md.model_name.clone(),
                 md.guid.clone(),
             )

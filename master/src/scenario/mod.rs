@@ -10,6 +10,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
+
+use crate::fmu::description::VarType;
+use crate::ssp::ParameterValue;
 pub use signal::{Interpolation, Mode, Shape, Signal, Sweep};
 
 /// Why a scenario cannot be used.
@@ -159,6 +162,49 @@ pub enum Value {
     Boolean(bool),
     /// A String.
     Text(String),
+}
+
+impl Value {
+    /// Why this value cannot be given to a variable of type `ty` (what setting it would
+    /// refuse), or `None` if it fits: integers must be whole and within i32, Booleans may be
+    /// written 0 or 1.
+    pub fn misfit(&self, ty: VarType) -> Option<String> {
+        let fits = match (ty, self) {
+            (VarType::Real, Value::Number(_)) | (VarType::Boolean, Value::Boolean(_)) => true,
+            (VarType::Integer | VarType::Enumeration, Value::Number(x)) => {
+                x.fract() == 0.0 && (f64::from(i32::MIN)..=f64::from(i32::MAX)).contains(x)
+            }
+            (VarType::Boolean, Value::Number(x)) => *x == 0.0 || *x == 1.0,
+            (VarType::String, Value::Text(_)) => true,
+            _ => false,
+        };
+        let shown = match self {
+            Value::Number(x) => x.to_string(),
+            Value::Boolean(b) => b.to_string(),
+            Value::Text(t) => format!("\"{t}\""),
+        };
+        let article = match ty {
+            VarType::Integer | VarType::Enumeration => "an",
+            _ => "a",
+        };
+        (!fits).then(|| {
+            format!(
+                "{shown} is not a value for {article} {} variable",
+                ty.name()
+            )
+        })
+    }
+}
+
+impl From<ParameterValue> for Value {
+    fn from(v: ParameterValue) -> Self {
+        match v {
+            ParameterValue::Real(x) => Value::Number(x),
+            ParameterValue::Integer(i) => Value::Number(i as f64),
+            ParameterValue::Boolean(b) => Value::Boolean(b),
+            ParameterValue::String(s) => Value::Text(s),
+        }
+    }
 }
 
 /// A checked scenario.

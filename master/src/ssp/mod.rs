@@ -118,6 +118,15 @@ impl SystemFiles {
         }
     }
 
+    /// How a user finds `path`: inside an archive `<system.ssp>!<entry>` (the unpacked copy
+    /// is gone after the run), otherwise the path itself.
+    pub fn shown(&self, path: &Path) -> String {
+        match (&self._unpacked, path.strip_prefix(&self.base)) {
+            (Some(_), Ok(entry)) => format!("{}!{}", self.origin.display(), entry.display()),
+            _ => path.display().to_string(),
+        }
+    }
+
     /// Resolves a component `source` URI: relative to the system, then in `search` dirs.
     pub fn resolve(&self, source: &str, search: &[PathBuf]) -> Option<PathBuf> {
         let relative = source

@@ -293,12 +293,18 @@ pub fn parse(text: &str, file: &str, base: &Path) -> Result<SystemStructure, Ssp
     }
     match root.attr("version") {
         Some("1.0") => {}
-        other => {
+        Some(other) => {
             return Err(fail(
                 file,
                 root.error(format!(
-                    "SSP version {other:?} is not supported (only \"1.0\")"
+                    "SSP version \"{other}\" is not supported (only \"1.0\")"
                 )),
+            ));
+        }
+        None => {
+            return Err(fail(
+                file,
+                root.error("the description has no version (only SSP \"1.0\" is supported)"),
             ));
         }
     }
