@@ -41,7 +41,12 @@ pub fn compile(output: &Path, defines: &[&str]) {
         Some(GUID),
         "the model description's GUID"
     );
-    compile_shared_library(&[&source], &[&fmi2_headers()], output, defines);
+    compile_shared_library(
+        &[&source, &source_dir().join("unsupported.c")],
+        &[&fmi2_headers(), &source_dir()],
+        output,
+        defines,
+    );
 }
 
 /// Builds `out_dir/<file_name>` from the C source compiled with `defines` and returns its

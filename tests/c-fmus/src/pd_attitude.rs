@@ -33,7 +33,12 @@ pub fn compile(output: &Path) {
         md.contains(&format!("modelIdentifier=\"{MODEL_IDENTIFIER}\"")),
         "modelDescription.xml does not name the model identifier {MODEL_IDENTIFIER}"
     );
-    compile_shared_library(&[&source], &[&fmi2_headers()], output, &[]);
+    compile_shared_library(
+        &[&source, &source_dir().join("unsupported.c")],
+        &[&fmi2_headers(), &source_dir()],
+        output,
+        &[],
+    );
 }
 
 /// Builds `out_dir/pd_attitude.fmu` and returns its path.

@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "fmi2Functions.h"
+#include "unsupported.h"
 
 #define GUID "{3b8e5f0a-7c41-4d2e-9a6b-1f0c2d4e8a57}"
 
@@ -353,99 +354,13 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 
 /* ---- What this FMU does not support ---- */
 
-static fmi2Status unsupported(fmi2Component c, const char *fn) {
+fmi2Status fmu_unsupported(fmi2Component c, const char *fn) {
     if (c) log_error((Instance *)c, "%s is not supported by pd_attitude", fn);
     return fmi2Error;
 }
 
-/* FMU state and directional derivatives (canGetAndSetFMUstate, providesDirectionalDerivative
- * are false) */
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s) {
-    (void)s;
-    return unsupported(c, "fmi2GetFMUstate");
-}
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) {
-    (void)s;
-    return unsupported(c, "fmi2SetFMUstate");
-}
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s) {
-    (void)s;
-    return unsupported(c, "fmi2FreeFMUstate");
-}
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *size) {
-    (void)s, (void)size;
-    return unsupported(c, "fmi2SerializedFMUstateSize");
-}
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte bytes[], size_t n) {
-    (void)s, (void)bytes, (void)n;
-    return unsupported(c, "fmi2SerializeFMUstate");
-}
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t n,
-                                   fmi2FMUstate *s) {
-    (void)bytes, (void)n, (void)s;
-    return unsupported(c, "fmi2DeSerializeFMUstate");
-}
-fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown[],
-                                        size_t nUnknown, const fmi2ValueReference vKnown[],
-                                        size_t nKnown, const fmi2Real dvKnown[],
-                                        fmi2Real dvUnknown[]) {
-    (void)vUnknown, (void)nUnknown, (void)vKnown, (void)nKnown, (void)dvKnown, (void)dvUnknown;
-    return unsupported(c, "fmi2GetDirectionalDerivative");
-}
-
-/* Model Exchange (the model description declares Co-Simulation only) */
-fmi2Status fmi2EnterEventMode(fmi2Component c) { return unsupported(c, "fmi2EnterEventMode"); }
-fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info) {
-    (void)info;
-    return unsupported(c, "fmi2NewDiscreteStates");
-}
-fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) {
-    return unsupported(c, "fmi2EnterContinuousTimeMode");
-}
-fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean noSetPriorState,
-                                       fmi2Boolean *enterEventMode, fmi2Boolean *terminate) {
-    (void)noSetPriorState, (void)enterEventMode, (void)terminate;
-    return unsupported(c, "fmi2CompletedIntegratorStep");
-}
-fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time) {
-    (void)time;
-    return unsupported(c, "fmi2SetTime");
-}
-fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx) {
-    (void)x, (void)nx;
-    return unsupported(c, "fmi2SetContinuousStates");
-}
-fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real dx[], size_t nx) {
-    (void)dx, (void)nx;
-    return unsupported(c, "fmi2GetDerivatives");
-}
-fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real z[], size_t nz) {
-    (void)z, (void)nz;
-    return unsupported(c, "fmi2GetEventIndicators");
-}
-fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx) {
-    (void)x, (void)nx;
-    return unsupported(c, "fmi2GetContinuousStates");
-}
-fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal[], size_t nx) {
-    (void)x_nominal, (void)nx;
-    return unsupported(c, "fmi2GetNominalsOfContinuousStates");
-}
-
-/* Co-Simulation capabilities left out (canInterpolateInputs="false",
- * maxOutputDerivativeOrder="0", canRunAsynchronuously="false") */
-fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[],
-                                       size_t nvr, const fmi2Integer order[],
-                                       const fmi2Real value[]) {
-    (void)vr, (void)nvr, (void)order, (void)value;
-    return unsupported(c, "fmi2SetRealInputDerivatives");
-}
-fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[],
-                                        size_t nvr, const fmi2Integer order[], fmi2Real value[]) {
-    (void)vr, (void)nvr, (void)order, (void)value;
-    return unsupported(c, "fmi2GetRealOutputDerivatives");
-}
-fmi2Status fmi2CancelStep(fmi2Component c) { return unsupported(c, "fmi2CancelStep"); }
+/* The state, directional-derivative, Model Exchange and optional Co-Simulation functions
+ * are in unsupported.c. */
 
 /* ---- Co-Simulation ---- */
 
@@ -474,13 +389,13 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value) {
     (void)s, (void)value;
     if (!allowed(c, "fmi2GetStatus", IN(STEP_COMPLETE) | IN(TERMINATED))) return fmi2Error;
-    return unsupported(c, "fmi2GetStatus (fmi2DoStep never returns fmi2Pending)");
+    return fmu_unsupported(c, "fmi2GetStatus (fmi2DoStep never returns fmi2Pending)");
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value) {
     Instance *inst = allowed(c, "fmi2GetRealStatus", IN(STEP_COMPLETE) | IN(TERMINATED));
     if (!inst || !arrays_given(inst, "fmi2GetRealStatus", 1, value, value)) return fmi2Error;
-    if (s != fmi2LastSuccessfulTime) return unsupported(c, "fmi2GetRealStatus of this kind");
+    if (s != fmi2LastSuccessfulTime) return fmu_unsupported(c, "fmi2GetRealStatus of this kind");
     *value = inst->time;
     return fmi2OK;
 }
@@ -489,13 +404,13 @@ fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Int
     (void)s, (void)value;
     if (!allowed(c, "fmi2GetIntegerStatus", IN(STEP_COMPLETE) | IN(TERMINATED)))
         return fmi2Error;
-    return unsupported(c, "fmi2GetIntegerStatus (no Integer status kind)");
+    return fmu_unsupported(c, "fmi2GetIntegerStatus (no Integer status kind)");
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value) {
     Instance *inst = allowed(c, "fmi2GetBooleanStatus", IN(STEP_COMPLETE) | IN(TERMINATED));
     if (!inst || !arrays_given(inst, "fmi2GetBooleanStatus", 1, value, value)) return fmi2Error;
-    if (s != fmi2Terminated) return unsupported(c, "fmi2GetBooleanStatus of this kind");
+    if (s != fmi2Terminated) return fmu_unsupported(c, "fmi2GetBooleanStatus of this kind");
     *value = fmi2False; /* the controller never asks to stop */
     return fmi2OK;
 }
@@ -504,5 +419,5 @@ fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2Stri
     (void)s, (void)value;
     if (!allowed(c, "fmi2GetStringStatus", IN(STEP_COMPLETE) | IN(TERMINATED)))
         return fmi2Error;
-    return unsupported(c, "fmi2GetStringStatus (fmi2DoStep never returns fmi2Pending)");
+    return fmu_unsupported(c, "fmi2GetStringStatus (fmi2DoStep never returns fmi2Pending)");
 }
