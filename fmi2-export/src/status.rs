@@ -1,7 +1,7 @@
 //! FMI 2.0 status codes, FMU kinds and status kinds as safe Rust enums.
 
 /// The `fmi2Status` returned by every FMI 2.0 function (values as in `fmi2FunctionTypes.h`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
 pub enum Status {
     /// `fmi2OK`: all well.
     Ok = 0,

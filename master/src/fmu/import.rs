@@ -10,48 +10,7 @@ use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
-/// Status codes of FMI 2.0.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
-pub enum Status {
-    /// `fmi2OK`.
-    Ok,
-    /// `fmi2Warning`.
-    Warning,
-    /// `fmi2Discard`.
-    Discard,
-    /// `fmi2Error`.
-    Error,
-    /// `fmi2Fatal`.
-    Fatal,
-    /// `fmi2Pending`.
-    Pending,
-}
-
-impl Status {
-    fn from_raw(raw: c_uint) -> Option<Self> {
-        Some(match raw {
-            0 => Self::Ok,
-            1 => Self::Warning,
-            2 => Self::Discard,
-            3 => Self::Error,
-            4 => Self::Fatal,
-            5 => Self::Pending,
-            _ => return None,
-        })
-    }
-
-    /// The standard's name of the status.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Ok => "fmi2OK",
-            Self::Warning => "fmi2Warning",
-            Self::Discard => "fmi2Discard",
-            Self::Error => "fmi2Error",
-            Self::Fatal => "fmi2Fatal",
-            Self::Pending => "fmi2Pending",
-        }
-    }
-}
+pub use fmi2_export::Status;
 
 /// A message the FMU sent to the logger callback.
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
