@@ -15,12 +15,15 @@
 //! Two ignored tests document defects found with crafted (not random) inputs: deep nesting
 //! overflowing the stack, and line numbering that is quadratic in the file size.
 
+mod support;
+
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 use master::scenario::Scenario;
 use master::ssp::ssd;
+use support::workspace_root;
 
 /// Mutated SSD texts per default run (about 5 s in release on the project's 2-core machine).
 const SSD_ITERATIONS: u64 = 80_000;
@@ -369,13 +372,6 @@ fn fuzz(name: &str, seeds: &[String], default: u64, parse: &dyn Fn(&str) -> bool
         accepted > 0 && accepted < count,
         "{accepted} of {count} accepted"
     );
-}
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("the master crate is inside the workspace")
-        .to_path_buf()
 }
 
 const SSD_WITH_BINDINGS: &str = r#"<?xml version="1.0" encoding="UTF-8"?>

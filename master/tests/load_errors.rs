@@ -6,9 +6,11 @@
 //! Each family starts with a test that its unmodified original is accepted, so that every
 //! refusal below is caused by the one change the test makes.
 
+mod support;
+
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use std::sync::OnceLock;
 
 use master::engine::{RunOptions, Simulation};
@@ -19,44 +21,13 @@ use master::fmu::{Fmu, FmuError};
 use master::scenario::{Scenario, ScenarioError};
 use master::ssp::SspError;
 use master::system::ResolvedSystem;
+use support::{cosim, fmu_dir, heli_fmu, heli_ssp, p};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
 // ---------------------------------------------------------------------------------------
 // Helpers
 // ---------------------------------------------------------------------------------------
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("the master crate is inside the workspace")
-        .to_path_buf()
-}
-
-/// `target/fmu`, where `cargo xtask package` puts heli.fmu.
-fn fmu_dir() -> PathBuf {
-    workspace_root().join("target/fmu")
-}
-
-fn heli_fmu() -> PathBuf {
-    let path = fmu_dir().join("heli.fmu");
-    assert!(
-        path.exists(),
-        "{} is missing: run `cargo xtask package` first",
-        path.display()
-    );
-    path
-}
-
-fn heli_ssp() -> PathBuf {
-    let path = workspace_root().join("target/ssp/heli.ssp");
-    assert!(
-        path.exists(),
-        "{} is missing: run `cargo xtask package` first",
-        path.display()
-    );
-    path
-}
 
 /// The entries of heli.fmu (read once).
 fn heli_entries() -> &'static [(String, Vec<u8>)] {
@@ -143,14 +114,6 @@ fn open_err(path: &Path) -> FmuError {
     Fmu::open(path).expect_err("the FMU must be refused")
 }
 
-/// The cosim binary with `args`.
-fn cosim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cosim"))
-        .args(args)
-        .output()
-        .expect("run cosim")
-}
-
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
@@ -167,10 +130,6 @@ fn assert_cli(out: &Output, code: u8, needles: &[&str]) {
     for n in needles {
         assert!(err.contains(n), "stderr lacks {n:?}:\n{err}");
     }
-}
-
-fn p(path: &Path) -> &str {
-    path.to_str().expect("UTF-8 path")
 }
 
 /// faulty_source.fmu (built once per test binary) and its variant without fmi2DoStep.

@@ -8,8 +8,10 @@
 //! `t_fail`, and heli refuses NaN in fmi2SetReal with fmi2Error. The discard is heli's own:
 //! full back cyclic pitches it up to the Euler-angle singularity in a fraction of a second.
 
+mod support;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 use std::sync::OnceLock;
 
 use master::engine::{Ending, RunOptions, RunOutcome, Simulation};
@@ -17,34 +19,7 @@ use master::error::{CosimError, EXIT_RUN_FAILED};
 use master::record::CsvSink;
 use master::scenario::{Algorithm, Scenario};
 use master::system::ResolvedSystem;
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("the master crate is inside the workspace")
-        .to_path_buf()
-}
-
-/// `target/fmu`, where `cargo xtask package` puts heli.fmu.
-fn fmu_dir() -> PathBuf {
-    let dir = workspace_root().join("target/fmu");
-    assert!(
-        dir.join("heli.fmu").exists(),
-        "{}/heli.fmu is missing: run `cargo xtask package` first",
-        dir.display()
-    );
-    dir
-}
-
-fn heli_ssp() -> PathBuf {
-    let path = workspace_root().join("target/ssp/heli.ssp");
-    assert!(
-        path.exists(),
-        "{} is missing: run `cargo xtask package` first",
-        path.display()
-    );
-    path
-}
+use support::{cosim, fmu_dir, heli_ssp, p, workspace_root};
 
 /// faulty_source.fmu, built once per test binary.
 fn faulty_fmu() -> &'static PathBuf {
@@ -52,10 +27,6 @@ fn faulty_fmu() -> &'static PathBuf {
     FMU.get_or_init(|| {
         c_fmus::faulty_source::build(&Path::new(env!("CARGO_TARGET_TMPDIR")).join("run_failures"))
     })
-}
-
-fn p(path: &Path) -> &str {
-    path.to_str().expect("UTF-8 path")
 }
 
 /// A CSV file read back: header names (after time), times, rows.
@@ -122,13 +93,6 @@ fn run(
         .expect("the run itself works");
     let rows = sink.finish().expect("flush the CSV");
     (outcome, Csv::read(&csv), rows)
-}
-
-fn cosim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cosim"))
-        .args(args)
-        .output()
-        .expect("run cosim")
 }
 
 fn summary(dir: &Path) -> serde_json::Value {
