@@ -5,7 +5,11 @@
 pub mod cosim;
 pub mod model_description;
 
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::traits::FmiImport;
 
 /// The workspace root.
 pub fn workspace_root() -> PathBuf {
@@ -79,4 +83,15 @@ pub fn venv_python() -> PathBuf {
         python.display()
     );
     python
+}
+
+/// The value reference of every variable of an FMU imported by rust-fmi, by name.
+pub fn value_references(import: &Fmi2Import) -> HashMap<String, u32> {
+    import
+        .model_description()
+        .model_variables
+        .variables
+        .iter()
+        .map(|v| (v.name.clone(), v.value_reference))
+        .collect()
 }

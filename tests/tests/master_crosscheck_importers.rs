@@ -24,15 +24,13 @@
 //! it): measured bit-identical. FMPy differs by the effect of its step-size rounding: measured
 //! 3.45e-13 relative (in units of 1 + |y|, on az), as rust-fmi vs FMPy in rust_fmi.rs.
 
-use std::collections::HashMap;
 use std::path::Path;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
 use master::scenario::Shape;
 use testbed_tests::cosim::{Table, bitwise_equal, heli_ssp, run_master, run_python_tool};
-use testbed_tests::{fmi_sim, fmu_path};
+use testbed_tests::{fmi_sim, fmu_path, value_references};
 
 const STEP: f64 = 0.02;
 const STEPS: usize = 500;
@@ -84,21 +82,15 @@ fn write_table(table: &[[f64; 5]], path: &Path) {
 fn run_rust_fmi(table: &[[f64; 5]]) -> Table {
     let import: Fmi2Import =
         fmi::import::from_path(fmu_path("heli")).expect("rust-fmi imports heli.fmu");
-    let md = import.model_description();
-    let vr: HashMap<&str, u32> = md
-        .model_variables
-        .variables
-        .iter()
-        .map(|v| (v.name.as_str(), v.value_reference))
-        .collect();
+    let vr = value_references(&import);
     let mut inst = import
         .instantiate_cs("rust-fmi", false, false)
         .expect("instantiate");
     Common::setup_experiment(&mut inst, None, 0.0, None).expect("setup");
     Common::enter_initialization_mode(&mut inst).expect("enter initialization");
     Common::exit_initialization_mode(&mut inst).expect("exit initialization");
-    let in_vrs: Vec<u32> = INPUTS.iter().map(|n| vr[n]).collect();
-    let out_vrs: Vec<u32> = OUTPUTS.iter().map(|n| vr[n]).collect();
+    let in_vrs: Vec<u32> = INPUTS.iter().map(|n| vr[*n]).collect();
+    let out_vrs: Vec<u32> = OUTPUTS.iter().map(|n| vr[*n]).collect();
     let mut out = Table {
         names: OUTPUTS.iter().map(|s| s.to_string()).collect(),
         ..Table::default()

@@ -1,14 +1,12 @@
 //! heli.fmu imported by rust-fmi (the `fmi` crate) and by FMPy on the same input table: both
 //! importers must see the same helicopter.
 
-use std::collections::HashMap;
 use std::path::Path;
 use std::process::Command;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
-use testbed_tests::{fmu_path, venv_python, workspace_root};
+use testbed_tests::{fmu_path, value_references, venv_python, workspace_root};
 
 const STEP: f64 = 0.02;
 const INPUTS: [&str; 4] = ["delta_lon", "delta_lat", "delta_col", "delta_ped"];
@@ -45,25 +43,19 @@ fn input_table(n: usize) -> Vec<[f64; 5]> {
 fn run_rust_fmi(table: &[[f64; 5]], start: &[(&str, f64)]) -> Vec<Vec<f64>> {
     let import: Fmi2Import =
         fmi::import::from_path(fmu_path("heli")).expect("rust-fmi imports heli.fmu");
-    let md = import.model_description();
-    let vr: HashMap<&str, u32> = md
-        .model_variables
-        .variables
-        .iter()
-        .map(|v| (v.name.as_str(), v.value_reference))
-        .collect();
+    let vr = value_references(&import);
     let mut inst = import
         .instantiate_cs("rust-fmi", false, false)
         .expect("instantiate");
     Common::setup_experiment(&mut inst, None, 0.0, None).expect("setup");
     for (name, value) in start {
-        inst.set_real(&[vr[name]], &[*value])
+        inst.set_real(&[vr[*name]], &[*value])
             .expect("set a start value");
     }
     Common::enter_initialization_mode(&mut inst).expect("enter initialization");
     Common::exit_initialization_mode(&mut inst).expect("exit initialization");
-    let in_vrs: Vec<u32> = INPUTS.iter().map(|n| vr[n]).collect();
-    let out_vrs: Vec<u32> = OUTPUTS.iter().map(|n| vr[n]).collect();
+    let in_vrs: Vec<u32> = INPUTS.iter().map(|n| vr[*n]).collect();
+    let out_vrs: Vec<u32> = OUTPUTS.iter().map(|n| vr[*n]).collect();
     let mut rows = Vec::new();
     let mut out = vec![0.0; OUTPUTS.len()];
     inst.set_real(&in_vrs, &table[0][1..]).expect("set inputs");

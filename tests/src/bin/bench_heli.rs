@@ -5,15 +5,13 @@
 //! Blocks of the two variants alternate, so a change in machine load hits both; the median
 //! block is reported. Needs `cargo xtask package` first.
 
-use std::collections::HashMap;
 use std::time::Instant;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
 use fmu_heli::plant::{Plant, PlantConfig};
 use fmu_heli::{Faults, Params, yaw_gyro::YawGyro};
-use testbed_tests::{fmu_path, workspace_root};
+use testbed_tests::{fmu_path, value_references, workspace_root};
 
 const H: f64 = 0.02;
 const STEPS_PER_BLOCK: usize = 3000; // 60 s of flight
@@ -36,13 +34,7 @@ struct Case {
 
 fn main() {
     let import: Fmi2Import = fmi::import::from_path(fmu_path("heli")).expect("import heli.fmu");
-    let vr: HashMap<String, u32> = import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .map(|v| (v.name.clone(), v.value_reference))
-        .collect();
+    let vr = value_references(&import);
     let sensed: Vec<u32> = fmu_heli::sensors::SENSED.iter().map(|n| vr[*n]).collect();
     let inputs: Vec<u32> = [
         "delta_lon",
