@@ -1,0 +1,450 @@
+//! The co-simulation algorithm: initialization in the standard order, fixed steps
+//! t = t0 + n h, Jacobi or Gauss-Seidel exchange, scenario signals, and a clean stop with
+//! everything recorded so far when an FMU discards or fails.
+//!
+//! Conventions (standard mode): a row at t_k holds the outputs at t_k and the inputs that were
+//! applied over the step that ended at t_k (at t0: the inputs set during initialization).
+//! Signals are evaluated at the start of each step and held over it.
+//!
+//! `compat = "fmpy"` reproduces `fmpy.ssp.simulate_ssp` instead: every connector starts at 0
+//! (no initial propagation), each component sets its inputs from its own connector values,
+//! which connections update only after all components have stepped (so values, system inputs
+//! included, reach their consumers one step later), rows are stamped with the start time of
+//! the step that produced them, no row is written at t0, and time advances by repeated
+//! addition while t < stop. Only Jacobi is defined there.
+
+mod outcome;
+mod prepare;
+mod runtime;
+
+use std::time::{Duration, Instant};
+
+pub use outcome::{Ending, RunOutcome};
+use prepare::target;
+use runtime::{Read, Runtime, Write, read_outputs, set_parameter, step};
+
+use crate::error::CosimError;
+use crate::fmu::description::VarType;
+use crate::fmu::import::CallError;
+use crate::scenario::{Algorithm, Scenario, Signal, Value};
+use crate::system::{Endpoint, ResolvedSystem};
+
+/// Run settings from the command line (each overrides the scenario and the SSD).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RunOptions {
+    /// Algorithm.
+    pub algorithm: Option<Algorithm>,
+    /// Communication step (s).
+    pub step: Option<f64>,
+    /// Stop time (s).
+    pub stop: Option<f64>,
+    /// Start time (s).
+    pub start: Option<f64>,
+    /// Ask FMUs for debug logging.
+    pub fmu_logging: bool,
+}
+
+/// The settings a run uses, after all overrides.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Settings {
+    /// Start time (s).
+    pub start: f64,
+    /// Stop time (s).
+    pub stop: f64,
+    /// Communication step (s).
+    pub step: f64,
+    /// Algorithm.
+    pub algorithm: Algorithm,
+    /// Whether FMPy's conventions are reproduced.
+    pub fmpy_compat: bool,
+    /// Component order of a step.
+    pub order: Vec<String>,
+}
+
+/// Receives the recorded rows.
+pub trait RowSink {
+    /// The column names (after `time`).
+    fn header(&mut self, names: &[String]) -> Result<(), CosimError>;
+    /// One row.
+    fn row(&mut self, time: f64, values: &[f64]) -> Result<(), CosimError>;
+}
+
+/// Called with the simulated time after each step (progress display).
+pub type Progress<'a> = &'a mut dyn FnMut(f64, &Settings);
+
+/// A system prepared to run: resolved, with its scenario checked against it.
+pub struct Simulation {
+    system: ResolvedSystem,
+    scenario: Scenario,
+    settings: Settings,
+    options: RunOptions,
+    /// Slot names (`component.variable` or system connector).
+    slots: Vec<String>,
+    /// Signals on system connectors: (connector slot, signal index).
+    system_signals: Vec<(usize, usize)>,
+    /// Recorded slots.
+    recorded: Vec<usize>,
+    /// Slots of links (from, to), for FMPy-compatible propagation and system outputs.
+    link_slots: Vec<(usize, usize)>,
+    plan: Vec<(Vec<Write>, Vec<Read>)>,
+}
+
+impl std::fmt::Debug for Simulation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Simulation")
+            .field("settings", &self.settings)
+            .finish()
+    }
+}
+
+impl Simulation {
+    /// The settings the run will use.
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// The resolved system.
+    pub fn system(&self) -> &ResolvedSystem {
+        &self.system
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The names of the recorded columns.
+    pub fn recorded_names(&self) -> Vec<String> {
+        self.recorded
+            .iter()
+            .map(|&s| self.slots[s].clone())
+            .collect()
+    }
+
+    fn order(&self) -> Vec<usize> {
+        self.settings
+            .order
+            .iter()
+            .filter_map(|n| self.system.components.iter().position(|c| &c.name == n))
+            .collect()
+    }
+
+    fn signals(&self) -> &[Signal] {
+        &self.scenario.signals
+    }
+
+    /// Instantiates and initializes every component (the standard order), returning the
+    /// runtimes; a failure names the component and the call.
+    fn initialize(&self, values: &mut [f64]) -> Result<Vec<Runtime>, CosimError> {
+        let s = &self.settings;
+        let setup = |name: &str, e: CallError| CosimError::Setup(format!("{name}: {e}"));
+        let mut runtimes = Vec::new();
+        for (ci, c) in self.system.components.iter().enumerate() {
+            let mut instance = c.fmu.instantiate(&c.name, self.options.fmu_logging)?;
+            // FMPy's simulate_ssp gives no stop time (and may step past it by rounding).
+            instance
+                .setup_experiment(None, s.start, (!s.fmpy_compat).then_some(s.stop))
+                .map_err(|e| setup(&c.name, e))?;
+            let md = c.fmu.description();
+            for (vi, value, origin) in &c.parameters {
+                let v = &md.variables[*vi];
+                set_parameter(&mut instance, v.vr, v.var_type, &Value::from(value.clone()))
+                    .map_err(|e| {
+                        CosimError::Setup(format!(
+                            "{} (parameter {} from {origin}): {e}",
+                            c.name, v.name
+                        ))
+                    })?;
+            }
+            for (name, value) in &self.scenario.parameters {
+                let (pc, vi) = target(&self.system, name).map_err(CosimError::Invalid)?;
+                if pc == ci {
+                    let v = &md.variables[vi];
+                    set_parameter(&mut instance, v.vr, v.var_type, value).map_err(|e| {
+                        CosimError::Setup(format!("{} (scenario parameter {name}): {e}", c.name))
+                    })?;
+                }
+            }
+            instance
+                .enter_initialization_mode()
+                .map_err(|e| setup(&c.name, e))?;
+            let (writes, reads) = &self.plan[ci];
+            runtimes.push(Runtime::new(instance, writes.clone(), reads.clone()));
+        }
+        if !s.fmpy_compat {
+            // Inputs at t0, then initial outputs propagated to a fixed point.
+            self.apply_system_signals(values, s.start);
+            let limit = 2 * runtimes.len() + 2;
+            let mut converged = false;
+            for _ in 0..limit {
+                for (ci, rt) in runtimes.iter_mut().enumerate() {
+                    self.write_inputs(rt, values, s.start, false)
+                        .map_err(|e| setup(&self.system.components[ci].name, e))?;
+                }
+                let before: Vec<u64> = values.iter().map(|v| v.to_bits()).collect();
+                for (ci, rt) in runtimes.iter_mut().enumerate() {
+                    read_outputs(rt, values)
+                        .map_err(|e| setup(&self.system.components[ci].name, e))?;
+                }
+                self.update_system_outputs(values);
+                if values.iter().map(|v| v.to_bits()).eq(before) {
+                    converged = true;
+                    break;
+                }
+            }
+            if !converged {
+                return Err(CosimError::Setup(format!(
+                    "the initial outputs did not settle after {limit} exchanges: an algebraic loop through components with direct feedthrough"
+                )));
+            }
+        }
+        for (ci, rt) in runtimes.iter_mut().enumerate() {
+            rt.instance
+                .exit_initialization_mode()
+                .map_err(|e| setup(&self.system.components[ci].name, e))?;
+        }
+        if !s.fmpy_compat {
+            for (ci, rt) in runtimes.iter_mut().enumerate() {
+                read_outputs(rt, values).map_err(|e| setup(&self.system.components[ci].name, e))?;
+            }
+            self.update_system_outputs(values);
+        }
+        Ok(runtimes)
+    }
+
+    /// Sets the signalled system connectors for time `t`: each starts from 0 (what an
+    /// unconnected connector delivers) and takes its signals in file order, so a windowed
+    /// signal leaves 0 behind when its window ends.
+    fn apply_system_signals(&self, values: &mut [f64], t: f64) {
+        let mut started: Vec<usize> = Vec::new();
+        for &(slot, si) in &self.system_signals {
+            if !started.contains(&slot) {
+                values[slot] = 0.0;
+                started.push(slot);
+            }
+            values[slot] = self.signals()[si].apply(t, values[slot]);
+        }
+    }
+
+    fn update_system_outputs(&self, values: &mut [f64]) {
+        for (&(from, to), l) in self.link_slots.iter().zip(&self.system.links) {
+            if matches!(l.to, Endpoint::System { .. }) {
+                values[to] = values[from];
+            }
+        }
+    }
+
+    /// Sets a component's inputs for a step starting at `t`.
+    fn write_inputs(
+        &self,
+        rt: &mut Runtime,
+        values: &mut [f64],
+        t: f64,
+        own: bool,
+    ) -> Result<(), CallError> {
+        let started = Instant::now();
+        let mut k = 0;
+        for w in &rt.writes {
+            // Standard: what the connection delivers now; FMPy-compatible: the input
+            // connector's own value, which connections update after each step.
+            let base = match (own, w.source) {
+                (true, Some(_)) => values[w.slot],
+                (false, Some(src)) => values[src],
+                (_, None) => w.start_value,
+            };
+            let mut v = base;
+            for &si in &w.signals {
+                v = self.signals()[si].apply(t, v);
+            }
+            values[w.slot] = v;
+            match w.var_type {
+                VarType::Real => {
+                    rt.real_write_values[k] = v;
+                    k += 1;
+                }
+                VarType::Integer | VarType::Enumeration => {
+                    rt.instance.set_integer(&[w.vr], &[v.round() as i32])?;
+                }
+                VarType::Boolean => {
+                    rt.instance.set_boolean(&[w.vr], &[v != 0.0])?;
+                }
+                VarType::String => {}
+            }
+        }
+        if !rt.real_write_vrs.is_empty() {
+            rt.instance
+                .set_real(&rt.real_write_vrs, &rt.real_write_values)?;
+        }
+        rt.time += started.elapsed();
+        Ok(())
+    }
+
+    /// Runs the prepared system, sending rows to `sink` (the header first).
+    pub fn run(
+        &self,
+        sink: &mut dyn RowSink,
+        progress: Progress<'_>,
+    ) -> Result<RunOutcome, CosimError> {
+        let s = self.settings.clone();
+        let mut values = vec![0.0; self.slots.len()];
+        sink.header(&self.recorded_names())?;
+        let mut runtimes = self.initialize(&mut values)?;
+        // Time in the FMUs is reported against the stepping loop's wall time: the loop's only.
+        for rt in &mut runtimes {
+            rt.time = Duration::ZERO;
+        }
+        let mut row = vec![0.0; self.recorded.len()];
+        let record = |values: &[f64], row: &mut Vec<f64>| {
+            for (r, &slot) in row.iter_mut().zip(&self.recorded) {
+                *r = values[slot];
+            }
+        };
+        if !s.fmpy_compat {
+            record(&values, &mut row);
+            sink.row(s.start, &row)?;
+        }
+        let order = self.order();
+        let started = Instant::now();
+        let mut steps: u64 = 0;
+        let mut time = s.start;
+        // Standard: t_n = t0 + n h, as many whole steps as fit (rounding of (stop-t0)/h
+        // within 1e-9 counts as whole). FMPy: time += h while time < stop.
+        let whole = ((s.stop - s.start) / s.step * (1.0 + 1e-12)).floor() as u64;
+        let mut ending = Ending::Completed;
+        let mut messages = Vec::new();
+        loop {
+            if s.fmpy_compat {
+                if time >= s.stop {
+                    break;
+                }
+            } else if steps >= whole {
+                break;
+            }
+            let t = if s.fmpy_compat {
+                time
+            } else {
+                s.start + steps as f64 * s.step
+            };
+            self.apply_system_signals(&mut values, t);
+            let failure = match s.algorithm {
+                Algorithm::Jacobi => {
+                    let mut failure = None;
+                    for &ci in &order {
+                        if let Err(e) =
+                            self.write_inputs(&mut runtimes[ci], &mut values, t, s.fmpy_compat)
+                        {
+                            failure = Some((ci, e));
+                            break;
+                        }
+                    }
+                    if failure.is_none() {
+                        for &ci in &order {
+                            match step(&mut runtimes[ci], t, s.step) {
+                                Ok(None) => {}
+                                Ok(Some(d)) => {
+                                    ending = self.discarded(&mut runtimes[ci], ci, t, d);
+                                    break;
+                                }
+                                Err(e) => {
+                                    failure = Some((ci, e));
+                                    break;
+                                }
+                            }
+                        }
+                    }
+                    if failure.is_none() && ending == Ending::Completed {
+                        for &ci in &order {
+                            if let Err(e) = read_outputs(&mut runtimes[ci], &mut values) {
+                                failure = Some((ci, e));
+                                break;
+                            }
+                        }
+                    }
+                    failure
+                }
+                Algorithm::GaussSeidel => {
+                    let mut failure = None;
+                    for &ci in &order {
+                        let result = self
+                            .write_inputs(&mut runtimes[ci], &mut values, t, false)
+                            .and_then(|_| step(&mut runtimes[ci], t, s.step));
+                        match result {
+                            Ok(None) => {}
+                            Ok(Some(d)) => {
+                                ending = self.discarded(&mut runtimes[ci], ci, t, d);
+                                break;
+                            }
+                            Err(e) => {
+                                failure = Some((ci, e));
+                                break;
+                            }
+                        }
+                        if let Err(e) = read_outputs(&mut runtimes[ci], &mut values) {
+                            failure = Some((ci, e));
+                            break;
+                        }
+                    }
+                    failure
+                }
+            };
+            for rt in &runtimes {
+                messages.extend(rt.instance.take_messages());
+            }
+            if let Some((ci, e)) = failure {
+                ending = Ending::Failed {
+                    component: self.system.components[ci].name.clone(),
+                    call: e.call.to_owned(),
+                    status: e.status.to_owned(),
+                    time: t,
+                    messages: e.messages.clone(),
+                };
+            }
+            if ending != Ending::Completed {
+                break;
+            }
+            steps += 1;
+            if s.fmpy_compat {
+                for &(from, to) in &self.link_slots {
+                    values[to] = values[from];
+                }
+                record(&values, &mut row);
+                sink.row(time, &row)?;
+                time += s.step;
+            } else {
+                self.update_system_outputs(&mut values);
+                time = s.start + steps as f64 * s.step;
+                record(&values, &mut row);
+                sink.row(time, &row)?;
+            }
+            progress(time, &s);
+        }
+        let wall_time = started.elapsed().as_secs_f64();
+        for rt in runtimes.iter_mut() {
+            let _ = rt.instance.terminate();
+            messages.extend(rt.instance.take_messages());
+        }
+        let fmu_time = runtimes
+            .iter()
+            .zip(&self.system.components)
+            .map(|(rt, c)| (c.name.clone(), rt.time.as_secs_f64()))
+            .collect();
+        Ok(RunOutcome {
+            ending,
+            steps,
+            final_time: time,
+            wall_time,
+            fmu_time,
+            messages,
+        })
+    }
+
+    fn discarded(&self, rt: &mut Runtime, ci: usize, t: f64, messages: Vec<String>) -> Ending {
+        let terminated = rt.instance.terminated().unwrap_or(true);
+        Ending::Discarded {
+            component: self.system.components[ci].name.clone(),
+            time: t,
+            terminated,
+            messages,
+        }
+    }
+}
