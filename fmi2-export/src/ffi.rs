@@ -75,6 +75,9 @@ const COOKIE: u64 = 0x584d_4649_3252_5331; // "XMFI2RS1"
 const FREED: u64 = 0xdead_dead_dead_dead;
 
 /// What an `fmi2Component` points to: a cookie to detect foreign pointers, then the instance.
+/// `repr(C)` keeps the cookie at offset 0, so checking a foreign pointer reads only its first
+/// 8 bytes (Rust's own layout may put the cookie after the instance, kilobytes further on).
+#[repr(C)]
 struct Handle<M: Fmi2Model> {
     cookie: u64,
     instance: Instance<M>,
@@ -128,10 +131,15 @@ unsafe fn handle<'a, M: Fmi2Model>(c: Component) -> Option<&'a mut Handle<M>> {
     if c.is_null() {
         return None;
     }
-    // SAFETY: by the contract above `c` points to a live Handle<M>; the cookie catches the
-    // common misuse of passing another FMU's component.
-    let h = unsafe { &mut *(c as *mut Handle<M>) };
-    (h.cookie == COOKIE).then_some(h)
+    // SAFETY: a live Handle<M> by the contract above, or (the misuse the cookie catches) some
+    // other pointer to at least 8 readable bytes: only the cookie at offset 0 is read, unaligned,
+    // before the handle is known to be ours.
+    let cookie = unsafe { std::ptr::read_unaligned(c as *const u64) };
+    if cookie != COOKIE {
+        return None;
+    }
+    // SAFETY: the cookie says `c` is a Handle<M> this FMU created and has not freed.
+    Some(unsafe { &mut *(c as *mut Handle<M>) })
 }
 
 /// Runs `f` on the instance behind `c`, turning a panic into `fmi2Fatal`.
@@ -1702,6 +1710,27 @@ mod tests {
             free_instance::<M>(c);
         }
         assert!(s.is_null());
+    }
+
+    /// A foreign component is refused having read only its first 8 bytes: the cookie sits at
+    /// offset 0 of the handle whatever the model's size (heli's handle once had it kilobytes
+    /// in, and a small foreign buffer near the end of the stack crashed the importer).
+    #[test]
+    fn a_foreign_component_is_refused_reading_only_its_first_word() {
+        assert_eq!(std::mem::offset_of!(Handle<M>, cookie), 0);
+        let mut word = [0u8; 8];
+        let c: Component = word.as_mut_ptr().cast();
+        let mut value = 0.0;
+        // SAFETY: `c` points to 8 readable bytes, all a foreign-pointer check may read.
+        unsafe {
+            assert_eq!(do_step::<M>(c, 0.0, 0.1, 1), ERROR);
+            assert_eq!(get_real::<M>(c, &VR_P, 1, &mut value), ERROR);
+            free_instance::<M>(c);
+        }
+        assert_eq!(
+            word, [0u8; 8],
+            "nothing was written through the foreign pointer"
+        );
     }
 
     #[test]
