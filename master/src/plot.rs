@@ -105,6 +105,7 @@ pub fn draw(
         .configure_mesh()
         .x_desc("time [s]")
         .y_desc(plot.y_label.clone().unwrap_or_default())
+        .y_label_formatter(&tick_label)
         .draw()
         .map_err(|e| draw_err(path, e))?;
     for (k, (name, values)) in series.iter().enumerate() {
@@ -130,4 +131,12 @@ pub fn draw(
         .draw()
         .map_err(|e| draw_err(path, e))?;
     root.present().map_err(|e| draw_err(path, e))
+}
+
+/// A y tick label: up to six decimals without trailing zeros (tick values carry rounding
+/// noise such as 0.30000000000000004), and "0" rather than "-0" for a tick at zero.
+fn tick_label(v: &f64) -> String {
+    let shown = format!("{v:.6}");
+    let shown = shown.trim_end_matches('0').trim_end_matches('.').to_owned();
+    if shown == "-0" { "0".to_owned() } else { shown }
 }

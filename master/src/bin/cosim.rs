@@ -310,7 +310,7 @@ fn run(
     }
     let s = sim.settings();
     say!(
-        "{}: {} steps of {} s ({}), t = {} s; {:.1} s wall, real-time factor {:.0}",
+        "{}: {} steps of {} s ({}), t = {} s; {:.3} s wall, real-time factor {:.0}",
         outcome.ending.describe(),
         outcome.steps,
         s.step,
