@@ -247,6 +247,20 @@ pub const FUNCTION_NAMES: [&str; 44] = [
     "fmi2GetStringStatus",
 ];
 
+/// The ten of them only Model Exchange has; the other 34 are Co-Simulation's (common + CS).
+pub const MODEL_EXCHANGE_ONLY: [&str; 10] = [
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+];
+
 /// Coerces each symbol emitted by [`export_fmi2!`](crate::export_fmi2) to its alias above.
 #[doc(hidden)]
 #[macro_export]

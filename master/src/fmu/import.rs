@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
 pub use fmi2_export::Status;
+use fmi2_export::abi::{FUNCTION_NAMES, MODEL_EXCHANGE_ONLY};
 
 /// A message the FMU sent to the logger callback.
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
@@ -92,43 +93,13 @@ struct Api {
     get_boolean_status: unsafe extern "C" fn(Component, c_uint, *mut c_int) -> c_uint,
 }
 
-/// The 34 functions of FMI 2.0 Co-Simulation (common and CS).
-pub const CO_SIMULATION_FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+/// The 34 functions of FMI 2.0 Co-Simulation (common and CS): all but the Model Exchange
+/// ones.
+pub fn co_simulation_functions() -> impl Iterator<Item = &'static str> {
+    FUNCTION_NAMES
+        .into_iter()
+        .filter(|name| !MODEL_EXCHANGE_ONLY.contains(name))
+}
 
 /// A loaded FMU binary.
 pub struct Library {
@@ -174,7 +145,7 @@ impl Library {
             path: path.to_owned(),
             message: e.to_string(),
         })?;
-        for name in CO_SIMULATION_FUNCTIONS {
+        for name in co_simulation_functions() {
             // SAFETY: only checks presence; the pointer type is not used.
             unsafe { symbol::<*const c_void>(&lib, path, name) }?;
         }
@@ -614,5 +585,18 @@ impl Drop for Instance {
         // SAFETY: the component came from fmi2Instantiate and is freed exactly once, before
         // the callbacks and environment it refers to.
         unsafe { (self.library.api.free_instance)(self.component) };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn co_simulation_needs_34_functions_with_do_step_and_without_set_time() {
+        let names: Vec<&str> = co_simulation_functions().collect();
+        assert_eq!(names.len(), 34);
+        assert!(names.contains(&"fmi2DoStep") && names.contains(&"fmi2GetBooleanStatus"));
+        assert!(!names.contains(&"fmi2SetTime"));
     }
 }

@@ -78,12 +78,14 @@ pub fn fmi2_headers() -> PathBuf {
     dir
 }
 
-/// Compiles C sources to an executable with warnings as errors; panics with the compiler's
-/// messages on failure.
-pub fn compile_c(sources: &[&Path], includes: &[&Path], output: &Path, extra: &[&str]) {
+/// Runs the system C compiler (`$CC`, else `cc`) in C11 with warnings as errors, `flags`,
+/// the include directories, the sources, `-o output` and `extra` last; panics with the
+/// compiler's messages on failure.
+fn run_cc(flags: &[&str], sources: &[&Path], includes: &[&Path], output: &Path, extra: &[&str]) {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
     let mut cmd = Command::new(&cc);
-    cmd.args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-O1"]);
+    cmd.args(["-std=c11", "-Wall", "-Wextra", "-Werror"])
+        .args(flags);
     for i in includes {
         cmd.arg("-I").arg(i);
     }
@@ -99,32 +101,28 @@ pub fn compile_c(sources: &[&Path], includes: &[&Path], output: &Path, extra: &[
     );
 }
 
-/// Compiles C `sources` into the shared library `output`: C11, warnings as errors, -O2, only
-/// the symbols marked for export visible, no undefined symbols; `extra` is passed last (`-D`
-/// flags, say). Panics with the compiler's messages on failure.
+/// Compiles C sources to an executable (-O1); panics with the compiler's messages on failure.
+pub fn compile_c(sources: &[&Path], includes: &[&Path], output: &Path, extra: &[&str]) {
+    run_cc(&["-O1"], sources, includes, output, extra);
+}
+
+/// Compiles C `sources` into the shared library `output`: -O2, only the symbols marked for
+/// export visible, no undefined symbols; `extra` is passed last (`-D` flags, say). Panics
+/// with the compiler's messages on failure.
 pub fn compile_shared_library(
     sources: &[&Path],
     includes: &[&Path],
     output: &Path,
     extra: &[&str],
 ) {
-    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-    let mut cmd = Command::new(&cc);
-    cmd.args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-O2", "-fPIC"]);
-    cmd.args(["-shared", "-fvisibility=hidden", "-Wl,-z,defs"]);
-    for i in includes {
-        cmd.arg("-I").arg(i);
-    }
-    cmd.args(sources).arg("-o").arg(output).args(extra);
-    let out = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run {cc}: {e}"));
-    assert!(
-        out.status.success(),
-        "C compilation failed:\n{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let flags = [
+        "-O2",
+        "-fPIC",
+        "-shared",
+        "-fvisibility=hidden",
+        "-Wl,-z,defs",
+    ];
+    run_cc(&flags, sources, includes, output, extra);
 }
 
 /// Writes an FMU archive: `modelDescription.xml`, `binaries/linux64/<identifier>.so` and an
