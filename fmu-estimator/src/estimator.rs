@@ -1,0 +1,520 @@
+//! The online estimator of thesis 4.5.7 and appendix C: per communication step, the newest
+//! sample enters the moving window; inputs without spread are dropped; each channel's stored
+//! network is kept while its MSE on the new window stays under the validation threshold and
+//! retrained otherwise (or when the set of inputs changed); after a training the channel's
+//! derivatives are read off by the Delta or the Modified Delta Method. Between trainings, and
+//! whenever a derivative's input is dropped, the last estimate is held.
+
+use crate::actuators::ServoFilters;
+use crate::config::{Config, ConfigError, DropRule};
+use crate::extract::{Method, delta_values, modified_delta_values};
+use crate::prefilter::Prefilter;
+use crate::rbf::{Network, SQRT_LN2, Scaling, Trainer, Training};
+use crate::signals::{DERIVATIVES, N_CHANNELS, N_DERIVATIVES, N_INPUTS};
+use crate::statistics::{Estimate, mean_std, robust_mean};
+use crate::window::{SAMPLE_LEN, Window};
+
+/// The thesis's MDM denominator floor (appendix C).
+const THESIS_MIN_STEP: f64 = 1e-5;
+/// Outlier passes (appendix C: two).
+const OUTLIER_PASSES: usize = 2;
+/// Relative energy below which an OLS candidate is collinear.
+const COLLINEARITY: f64 = 1e-10;
+/// DM perturbation as a fraction of the input's spread in the window.
+const DM_STEP: f64 = 1e-3;
+/// Fewest samples a variable window shrinks to.
+const MIN_SPAN: usize = 10;
+
+/// One estimated derivative as published.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct DerivativeOutput {
+    /// Estimate (SI).
+    pub value: f64,
+    /// 95% confidence half-width.
+    pub ci95: f64,
+    /// Whether `value` is an estimate (fresh or held) and the newest sample was usable.
+    pub ok: bool,
+    /// Whether an estimate was ever made.
+    pub estimated: bool,
+}
+
+/// What one step did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepReport {
+    /// Channels retrained this step.
+    pub retrained: usize,
+    /// The sample was refused (non-finite values): nothing changed but `.ok`.
+    pub refused: bool,
+}
+
+/// One channel's network and whether it holds one.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+struct ChannelNet {
+    net: Network,
+    trained: bool,
+    /// The network's error when trained (held-out error for online spread selection).
+    fit_mse: f64,
+    /// The network's prediction for the training row whose newest sample sits in each
+    /// window slot, and whether it is computed: a kept network is only evaluated on the
+    /// newest row each step.
+    predictions: Vec<f64>,
+    predicted: Vec<bool>,
+}
+
+/// The online estimator.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct Estimator {
+    config: Config,
+    window: Window,
+    servos: ServoFilters,
+    prefilter: Option<Prefilter>,
+    nets: Vec<ChannelNet>,
+    outputs: [DerivativeOutput; N_DERIVATIVES],
+    retrains: u64,
+    /// Largest spread of each input over the windows seen.
+    peak_spread: [f64; N_INPUTS],
+    /// Samples used for training (the whole window unless the window is variable).
+    span: usize,
+    #[serde(skip, default = "Workspace::empty")]
+    work: Workspace,
+}
+
+/// Buffers rebuilt from the window at each step (not part of the state).
+#[derive(Debug, Clone)]
+struct Workspace {
+    /// The window length the buffers are sized for.
+    window: usize,
+    /// Training inputs, row-major, N_INPUTS per row (absolute or differences).
+    x: Vec<f64>,
+    /// Training targets, channel-major.
+    y: Vec<f64>,
+    rows: usize,
+    active: Vec<usize>,
+    /// Spread of every input in the current window.
+    spread: [f64; N_INPUTS],
+    scaling: Scaling,
+    trainer: Trainer,
+    values: Vec<f64>,
+}
+
+impl Workspace {
+    fn new(window: usize) -> Self {
+        Self {
+            window,
+            x: vec![0.0; window * N_INPUTS],
+            y: vec![0.0; window * N_CHANNELS],
+            rows: 0,
+            active: Vec::with_capacity(N_INPUTS),
+            spread: [0.0; N_INPUTS],
+            scaling: Scaling::identity(N_INPUTS),
+            trainer: Trainer::new(window, N_INPUTS),
+            values: Vec::with_capacity(window),
+        }
+    }
+
+    /// A placeholder after deserialization (`step` sizes it).
+    fn empty() -> Self {
+        Self::new(1)
+    }
+}
+
+impl Estimator {
+    /// An estimator with an empty window; fails on a setting out of range.
+    pub fn new(config: Config) -> Result<Self, ConfigError> {
+        config.check()?;
+        // Each network gets its largest size up front, so that no training allocates.
+        let network = || Network {
+            inputs: Vec::with_capacity(N_INPUTS),
+            scaling: Scaling {
+                offset: Vec::with_capacity(N_INPUTS),
+                factor: Vec::with_capacity(N_INPUTS),
+            },
+            b: 1.0,
+            centres: Vec::with_capacity(config.window * N_INPUTS),
+            weights: Vec::with_capacity(config.window),
+            linear: Vec::with_capacity(N_INPUTS),
+            bias: 0.0,
+        };
+        Ok(Self {
+            window: Window::new(config.window),
+            servos: if config.variant.gyro_model {
+                ServoFilters::with_gyro(fmu_heli::yaw_gyro::YawGyro::default())
+            } else {
+                ServoFilters::default()
+            },
+            prefilter: config.variant.prefilter_hz.map(Prefilter::new),
+            nets: (0..N_CHANNELS)
+                .map(|_| ChannelNet {
+                    net: network(),
+                    trained: false,
+                    fit_mse: f64::INFINITY,
+                    predictions: vec![0.0; config.window],
+                    predicted: vec![false; config.window],
+                })
+                .collect(),
+            outputs: [DerivativeOutput::default(); N_DERIVATIVES],
+            retrains: 0,
+            peak_spread: [0.0; N_INPUTS],
+            span: config.window,
+            work: Workspace::new(config.window),
+            config,
+        })
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// Every derivative, in [`DERIVATIVES`] order.
+    pub fn outputs(&self) -> &[DerivativeOutput; N_DERIVATIVES] {
+        &self.outputs
+    }
+
+    /// Neurons of each channel's network (0 without one).
+    pub fn net_size(&self, channel: usize) -> usize {
+        let c = &self.nets[channel];
+        if c.trained { c.net.size() } else { 0 }
+    }
+
+    /// Trainings so far (all channels).
+    pub fn retrains(&self) -> u64 {
+        self.retrains
+    }
+
+    /// Samples in the window.
+    pub fn window_len(&self) -> usize {
+        self.window.len()
+    }
+
+    /// Memory the estimator holds (bytes): window, networks and training buffers.
+    pub fn memory_bytes(&self) -> usize {
+        let nets: usize = self.nets.iter().map(|c| c.net.memory_bytes()).sum();
+        let work =
+            8 * (self.work.x.capacity() + self.work.y.capacity() + self.work.values.capacity());
+        self.window.memory_bytes() + nets + work + self.work.trainer.memory_bytes()
+    }
+
+    /// Takes one sample: `inputs` in [`crate::signals::INPUTS`] order (control deltas as
+    /// commanded), `channels` in [`crate::signals::CHANNELS`] order, `h` the step to the
+    /// next sample (s).
+    pub fn step(
+        &mut self,
+        inputs: &[f64; N_INPUTS],
+        channels: &[f64; N_CHANNELS],
+        h: f64,
+    ) -> StepReport {
+        if self.work.window != self.config.window {
+            // Restored from a serialized state: the buffers are derived, build them again.
+            self.work = Workspace::new(self.config.window);
+        }
+        if inputs.iter().chain(channels).any(|v| !v.is_finite()) || !(h > 0.0 && h.is_finite()) {
+            for o in &mut self.outputs {
+                o.ok = false;
+            }
+            return StepReport {
+                retrained: 0,
+                refused: true,
+            };
+        }
+        let mut sample = [0.0; SAMPLE_LEN];
+        sample[..N_INPUTS].copy_from_slice(inputs);
+        sample[N_INPUTS..].copy_from_slice(channels);
+        if self.config.variant.servo_model {
+            self.servos.apply(&mut sample[..N_INPUTS], h);
+        }
+        if let Some(f) = &mut self.prefilter {
+            f.apply(&mut sample, h);
+        }
+        let slot = self.window.next_slot();
+        for ch in &mut self.nets {
+            ch.predicted[slot] = false;
+        }
+        self.window.push(&sample);
+        for o in &mut self.outputs {
+            o.ok = o.estimated;
+        }
+        if !self.window.is_full() {
+            return StepReport::default();
+        }
+        self.fill_training_data();
+        self.choose_inputs();
+        if self.config.variant.variable_window {
+            if self.dynamics_changed() {
+                self.span = (self.config.window / 3).max(MIN_SPAN);
+                self.fill_training_data();
+                self.choose_inputs();
+            } else {
+                self.span = (self.span + 1).min(self.config.window);
+            }
+        }
+        let mut retrained = 0;
+        if self.work.active.is_empty() {
+            return StepReport::default();
+        }
+        let mut loaded = false;
+        for c in 0..N_CHANNELS {
+            if !self.config.channels[c] || self.keeps_network(c) {
+                continue;
+            }
+            if !loaded {
+                let w = &mut self.work;
+                if !w.trainer.load(
+                    &w.x,
+                    N_INPUTS,
+                    w.rows,
+                    &w.active,
+                    &w.scaling,
+                    self.config.variant.linear_tail,
+                ) {
+                    return StepReport::default();
+                }
+                loaded = true;
+            }
+            if self.train(c) {
+                retrained += 1;
+                self.retrains += 1;
+                self.extract(c);
+            }
+        }
+        StepReport {
+            retrained,
+            refused: false,
+        }
+    }
+
+    /// Whether a trained network stopped predicting the newest third of the training rows
+    /// (four times its error at training): the dynamics changed.
+    fn dynamics_changed(&self) -> bool {
+        let w = &self.work;
+        let recent = (w.rows / 3).max(2);
+        (0..N_CHANNELS).any(|c| {
+            let ch = &self.nets[c];
+            if !self.config.channels[c] || !ch.trained || ch.net.inputs != w.active {
+                return false;
+            }
+            let mut sse = 0.0;
+            for r in w.rows - recent..w.rows {
+                let e = ch.net.eval(&w.x[r * N_INPUTS..(r + 1) * N_INPUTS]) - w.y[c * w.rows + r];
+                sse += e * e;
+            }
+            sse / recent as f64 > 4.0 * ch.fit_mse.max(self.config.validation_mse)
+        })
+    }
+
+    /// Copies the newest `span` samples into training rows: absolute values (DM) or
+    /// differences (MDM).
+    fn fill_training_data(&mut self) {
+        let w = &mut self.work;
+        let n = self.span.min(self.window.len());
+        let first = self.window.len() - n;
+        let diff = self.config.method == Method::ModifiedDelta;
+        w.rows = if diff { n - 1 } else { n };
+        for r in 0..w.rows {
+            let (now, before) = if diff {
+                (
+                    self.window.sample(first + r + 1),
+                    Some(self.window.sample(first + r)),
+                )
+            } else {
+                (self.window.sample(first + r), None)
+            };
+            for i in 0..N_INPUTS {
+                w.x[r * N_INPUTS + i] = now[i] - before.map_or(0.0, |b| b[i]);
+            }
+            for c in 0..N_CHANNELS {
+                w.y[c * w.rows + r] = now[N_INPUTS + c] - before.map_or(0.0, |b| b[N_INPUTS + c]);
+            }
+        }
+    }
+
+    /// The inputs that carry information in this window, and their scaling.
+    fn choose_inputs(&mut self) {
+        let w = &mut self.work;
+        w.active.clear();
+        w.scaling.offset.clear();
+        w.scaling.factor.clear();
+        let mut column = [0.0; crate::config::MAX_WINDOW];
+        for i in 0..N_INPUTS {
+            for (r, v) in column.iter_mut().take(w.rows).enumerate() {
+                *v = w.x[r * N_INPUTS + i];
+            }
+            let (mean, std) = mean_std(&column[..w.rows]);
+            w.spread[i] = std;
+            self.peak_spread[i] = self.peak_spread[i].max(std);
+            let keep = match self.config.variant.drop_rule {
+                // Appendix C keeps a signal unless both hold (its mean compared signed).
+                DropRule::Thesis => !(std < 1e-6 && mean < 1e-7),
+                DropRule::Sized => std > sized_floor(i, self.config.method),
+            };
+            if keep {
+                w.active.push(i);
+                if self.config.variant.scaling {
+                    w.scaling.offset.push(mean);
+                    w.scaling.factor.push(1.0 / std);
+                } else {
+                    w.scaling.offset.push(0.0);
+                    w.scaling.factor.push(1.0);
+                }
+            }
+        }
+    }
+
+    /// The window slot of training row `r`'s newest sample.
+    fn row_slot(&self, r: usize) -> usize {
+        let n = self.span.min(self.window.len());
+        let first = self.window.len() - n;
+        let newest = first + r + usize::from(self.config.method == Method::ModifiedDelta);
+        self.window.slot(newest)
+    }
+
+    /// Whether channel `c`'s stored network still fits the new window (same inputs, MSE at
+    /// most the validation threshold).
+    fn keeps_network(&mut self, c: usize) -> bool {
+        let ch = &self.nets[c];
+        if !ch.trained || ch.net.inputs != self.work.active {
+            return false;
+        }
+        let rows = self.work.rows;
+        let mut sse = 0.0;
+        for r in 0..rows {
+            let slot = self.row_slot(r);
+            let ch = &mut self.nets[c];
+            let w = &self.work;
+            if !ch.predicted[slot] {
+                ch.predictions[slot] = ch.net.eval(&w.x[r * N_INPUTS..(r + 1) * N_INPUTS]);
+                ch.predicted[slot] = true;
+            }
+            let e = ch.predictions[slot] - w.y[c * rows + r];
+            sse += e * e;
+        }
+        let ch = &self.nets[c];
+        let mse = sse / rows as f64;
+        // With online spread and goal the network is kept while it predicts the new window
+        // about as well as it predicted its held-out samples.
+        let relative = if self.config.variant.online_spread {
+            2.0 * ch.fit_mse
+        } else {
+            0.0
+        };
+        mse <= self.config.validation_mse.max(relative)
+    }
+
+    /// Trains channel `c` on the loaded window; false if the target is unusable.
+    fn train(&mut self, c: usize) -> bool {
+        let goal = if crate::signals::CHANNELS[c] == "r_dot" {
+            self.config.goal_r_dot
+        } else {
+            self.config.goal
+        };
+        let training = Training {
+            spread: self.config.spread,
+            goal,
+            max_neurons: self.config.max_neurons,
+            linear_tail: self.config.variant.linear_tail,
+            collinearity: COLLINEARITY,
+        };
+        let w = &mut self.work;
+        let rows = w.rows;
+        let d = &w.y[c * rows..(c + 1) * rows];
+        let ch = &mut self.nets[c];
+        let report = if self.config.variant.online_spread {
+            let s = self.config.spread;
+            let spreads = [s / 2.0, s, 2.0 * s, 4.0 * s];
+            w.trainer
+                .train_holdout(d, &w.active, &w.scaling, &spreads, &training, &mut ch.net)
+        } else {
+            let b = SQRT_LN2 / self.config.spread;
+            w.trainer
+                .train(d, &w.active, &w.scaling, b, &training, &mut ch.net)
+        };
+        ch.trained = report.is_some();
+        ch.fit_mse = report.map_or(f64::INFINITY, |r| r.holdout_mse);
+        ch.predicted.fill(false);
+        ch.trained
+    }
+
+    /// Reads channel `c`'s derivatives off its new network.
+    fn extract(&mut self, c: usize) {
+        for (k, spec) in DERIVATIVES.iter().enumerate() {
+            if spec.channel != c {
+                continue;
+            }
+            let net = &self.nets[c].net;
+            if net.position(spec.input).is_none() {
+                continue;
+            }
+            if let Some(gate) = self.config.variant.excitation_gate
+                && self.work.spread[spec.input] < gate * self.peak_spread[spec.input]
+            {
+                continue;
+            }
+            let w = &mut self.work;
+            match self.config.method {
+                Method::Delta => {
+                    let std = column_std(&w.x, w.rows, spec.input);
+                    let h = (DM_STEP * std).max(1e-9);
+                    delta_values(net, &w.x, w.rows, spec.input, h, &mut w.values);
+                }
+                Method::ModifiedDelta => {
+                    let min_step = match self.config.variant.relative_min_step {
+                        None => THESIS_MIN_STEP,
+                        Some(f) => f * column_max_abs(&w.x, w.rows, spec.input),
+                    };
+                    modified_delta_values(
+                        net,
+                        &w.x,
+                        w.rows,
+                        spec.input,
+                        min_step,
+                        self.config.variant.zero_corrected,
+                        &mut w.values,
+                    );
+                }
+            }
+            if let Some(Estimate { value, ci95, .. }) = robust_mean(&mut w.values, OUTLIER_PASSES) {
+                self.outputs[k] = DerivativeOutput {
+                    value,
+                    ci95,
+                    ok: true,
+                    estimated: true,
+                };
+            }
+        }
+    }
+}
+
+/// Sample standard deviation of input column `i` of row-major training inputs.
+fn column_std(x: &[f64], rows: usize, i: usize) -> f64 {
+    let mean = (0..rows).map(|r| x[r * N_INPUTS + i]).sum::<f64>() / rows as f64;
+    let var = (0..rows)
+        .map(|r| (x[r * N_INPUTS + i] - mean).powi(2))
+        .sum::<f64>()
+        / (rows.max(2) - 1) as f64;
+    var.sqrt()
+}
+
+/// Largest |x| of input column `i`.
+fn column_max_abs(x: &[f64], rows: usize, i: usize) -> f64 {
+    (0..rows)
+        .map(|r| x[r * N_INPUTS + i].abs())
+        .fold(0.0, f64::max)
+}
+
+/// The spread below which input `i` counts as constant: about a thousandth of the signal's
+/// excursion in an identification flight (velocities 1 m/s, rates 0.1 rad/s, attitudes and
+/// flapping 0.01 rad, controls 0.005 rad), and a tenth of that for sample differences.
+fn sized_floor(i: usize, method: Method) -> f64 {
+    let typical = match i {
+        0..=2 => 1.0,
+        3..=5 => 0.1,
+        6..=9 => 0.01,
+        _ => 0.005,
+    };
+    let per_sample = if method == Method::ModifiedDelta {
+        0.1
+    } else {
+        1.0
+    };
+    1e-3 * typical * per_sample
+}

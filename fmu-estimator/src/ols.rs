@@ -1,0 +1,328 @@
+//! Forward selection of regressors by orthogonal least squares (Chen, Cowan and Grant 1991;
+//! thesis 4.5.2).
+//!
+//! The candidates p_j are orthogonalized one selection at a time by modified Gram-Schmidt
+//! against the regressors already chosen; the next regressor is the candidate with the
+//! largest error reduction ratio [err]_j = (w_j'd)^2 / (w_j'w_j d'd) (thesis 4.54). Columns
+//! that must be in the model (the bias, say) are taken first whatever their ratio. A
+//! candidate whose orthogonal remainder falls below `collinearity` of its own energy lies in
+//! the span of the chosen ones: it is dropped, never divided by. Selection ends when the
+//! mean square residual of the least-squares fit on the chosen columns reaches `goal`, at the
+//! regressor limit, or when no candidate reduces the error. The weights follow by back
+//! substitution through the unit upper-triangular A of P = W A (thesis 4.45).
+//!
+//! All storage is sized once for the largest problem ([`OlsWorkspace::new`]); a selection
+//! allocates nothing.
+
+/// Stopping rules of a selection.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stop {
+    /// Mean square residual at which selection ends (newrb's goal).
+    pub goal: f64,
+    /// Most regressors chosen, forced ones included.
+    pub max_regressors: usize,
+    /// Relative energy below which an orthogonalized candidate counts as collinear.
+    pub collinearity: f64,
+}
+
+/// The outcome of a selection.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Selection {
+    /// Regressors chosen (forced ones included).
+    pub count: usize,
+    /// Mean square residual of the fit.
+    pub mse: f64,
+    /// Whether the goal was reached.
+    pub reached_goal: bool,
+}
+
+/// Samples kept out of the selection, to choose the number of regressors by their error
+/// (early stopping) instead of a fixed goal.
+#[derive(Debug, Clone, Copy)]
+pub struct HoldOut<'a> {
+    /// Candidate values at the held-out samples, column-major (`rows` per column), columns
+    /// as in the selection.
+    pub candidates: &'a [f64],
+    /// Held-out samples.
+    pub rows: usize,
+    /// Targets at the held-out samples.
+    pub d: &'a [f64],
+    /// Selections without improvement of the held-out error after which selection ends.
+    pub patience: usize,
+}
+
+/// Buffers for selections of up to `max_rows` × `max_columns` candidates.
+#[derive(Debug, Clone)]
+pub struct OlsWorkspace {
+    max_rows: usize,
+    max_columns: usize,
+    /// Orthogonalized candidates, column-major (column j at j * rows).
+    q: Vec<f64>,
+    /// ||q_j||^2 now, and of the original candidate.
+    energy: Vec<f64>,
+    energy0: Vec<f64>,
+    /// q_j'd.
+    qd: Vec<f64>,
+    alive: Vec<bool>,
+    /// α_{i j} = w_i'p_j / w_i'w_i for selection i and candidate j (row i at i * columns).
+    alpha_by_candidate: Vec<f64>,
+    /// Chosen candidate indices, in order.
+    chosen: Vec<usize>,
+    /// g_i = w_i'd / w_i'w_i.
+    g: Vec<f64>,
+    /// Weights of the chosen candidates, in selection order.
+    theta: Vec<f64>,
+    /// Residual energy after each selection.
+    residuals: Vec<f64>,
+    /// Held-out error of the model kept by the last hold-out selection.
+    last_holdout: f64,
+}
+
+impl OlsWorkspace {
+    /// Buffers for up to `max_rows` samples and `max_columns` candidates.
+    pub fn new(max_rows: usize, max_columns: usize) -> Self {
+        Self {
+            max_rows,
+            max_columns,
+            q: vec![0.0; max_rows * max_columns],
+            energy: vec![0.0; max_columns],
+            energy0: vec![0.0; max_columns],
+            qd: vec![0.0; max_columns],
+            alive: vec![false; max_columns],
+            alpha_by_candidate: vec![0.0; max_columns * max_columns],
+            chosen: Vec::with_capacity(max_columns),
+            g: Vec::with_capacity(max_columns),
+            theta: Vec::with_capacity(max_columns),
+            residuals: Vec::with_capacity(max_columns),
+            last_holdout: f64::NAN,
+        }
+    }
+
+    /// The largest problem the buffers hold: (rows, columns).
+    pub fn capacity(&self) -> (usize, usize) {
+        (self.max_rows, self.max_columns)
+    }
+
+    /// Memory the buffers hold (bytes).
+    pub fn memory_bytes(&self) -> usize {
+        8 * (self.q.capacity()
+            + self.energy.capacity()
+            + self.energy0.capacity()
+            + self.qd.capacity()
+            + self.alpha_by_candidate.capacity()
+            + self.g.capacity()
+            + self.theta.capacity()
+            + self.chosen.capacity()
+            + self.residuals.capacity())
+            + self.alive.capacity()
+    }
+
+    /// Held-out mean square error of the model the last hold-out selection kept.
+    pub fn last_holdout_mse(&self) -> f64 {
+        self.last_holdout
+    }
+
+    /// Indices of the chosen candidates, in selection order.
+    pub fn chosen(&self) -> &[usize] {
+        &self.chosen
+    }
+
+    /// The least-squares weight of each chosen candidate, in selection order.
+    pub fn weights(&self) -> &[f64] {
+        &self.theta
+    }
+
+    /// Selects regressors for target `d` (`rows` samples) among `columns` candidates given
+    /// column-major in `candidates`; the first `forced` candidates are taken first (unless
+    /// they are zero). Returns `None` if the problem exceeds the buffers or the target is
+    /// zero or not finite. With `holdout`, selection goes on past the goal while the
+    /// held-out error improves (up to `patience` selections without improvement) and the
+    /// model is cut back to the count with the least held-out error.
+    #[allow(clippy::too_many_arguments)]
+    pub fn select(
+        &mut self,
+        candidates: &[f64],
+        rows: usize,
+        columns: usize,
+        forced: usize,
+        d: &[f64],
+        stop: Stop,
+        holdout: Option<&HoldOut<'_>>,
+    ) -> Option<Selection> {
+        if rows == 0
+            || rows > self.max_rows
+            || columns > self.max_columns
+            || candidates.len() < rows * columns
+            || d.len() < rows
+            || forced > columns
+        {
+            return None;
+        }
+        let d = &d[..rows];
+        let dd = dot(d, d);
+        if !(dd > 0.0 && dd.is_finite()) {
+            return None;
+        }
+        if let Some(h) = holdout
+            && (h.candidates.len() < h.rows * columns || h.d.len() < h.rows || h.rows == 0)
+        {
+            return None;
+        }
+        self.chosen.clear();
+        self.g.clear();
+        self.residuals.clear();
+        for j in 0..columns {
+            let column = &mut self.q[j * rows..(j + 1) * rows];
+            column.copy_from_slice(&candidates[j * rows..(j + 1) * rows]);
+            let e = dot(column, column);
+            self.energy[j] = e;
+            self.energy0[j] = e;
+            self.qd[j] = dot(column, d);
+            self.alive[j] = e > 0.0 && e.is_finite();
+        }
+        let limit = stop.max_regressors.min(columns).min(rows);
+        let mut residual = dd;
+        let mut best = (0, f64::INFINITY);
+        for f in 0..forced {
+            if self.chosen.len() < limit && self.alive[f] {
+                self.take(f, rows, columns, d, stop.collinearity, &mut residual);
+            }
+        }
+        if let Some(h) = holdout {
+            best = (self.chosen.len(), self.holdout_mse(h));
+        }
+        loop {
+            let go_on = match holdout {
+                None => residual / rows as f64 > stop.goal,
+                Some(h) => self.chosen.len() < best.0 + h.patience.max(1),
+            };
+            if !go_on || self.chosen.len() >= limit {
+                break;
+            }
+            let Some(j) = self.best_candidate(columns, dd) else {
+                break;
+            };
+            self.take(j, rows, columns, d, stop.collinearity, &mut residual);
+            if let Some(h) = holdout {
+                let e = self.holdout_mse(h);
+                if e < best.1 {
+                    best = (self.chosen.len(), e);
+                }
+            }
+        }
+        self.last_holdout = best.1;
+        if holdout.is_some() && best.0 < self.chosen.len() {
+            self.chosen.truncate(best.0);
+            self.g.truncate(best.0);
+            residual = if best.0 == 0 {
+                dd
+            } else {
+                self.residuals[best.0 - 1]
+            };
+        }
+        self.back_substitute();
+        let mse = residual.max(0.0) / rows as f64;
+        Some(Selection {
+            count: self.chosen.len(),
+            mse,
+            reached_goal: mse <= stop.goal,
+        })
+    }
+
+    /// The alive candidate with the largest error reduction ratio, if any reduces the error.
+    fn best_candidate(&self, columns: usize, dd: f64) -> Option<usize> {
+        let mut best = None;
+        let mut best_err = 0.0;
+        for j in 0..columns {
+            if self.alive[j] {
+                let err = self.qd[j] * self.qd[j] / (self.energy[j] * dd);
+                if err > best_err {
+                    best_err = err;
+                    best = Some(j);
+                }
+            }
+        }
+        best
+    }
+
+    /// Chooses candidate `j` and orthogonalizes every alive candidate against it.
+    fn take(
+        &mut self,
+        j: usize,
+        rows: usize,
+        columns: usize,
+        d: &[f64],
+        collinearity: f64,
+        residual: &mut f64,
+    ) {
+        let k = self.chosen.len();
+        let h = self.energy[j];
+        let gk = self.qd[j] / h;
+        *residual -= gk * gk * h;
+        self.residuals.push(*residual);
+        self.alive[j] = false;
+        self.chosen.push(j);
+        self.g.push(gk);
+        let (before, rest) = self.q.split_at_mut(j * rows);
+        let (w, after) = rest.split_at_mut(rows);
+        for i in 0..columns {
+            if !self.alive[i] {
+                continue;
+            }
+            let column = if i < j {
+                &mut before[i * rows..(i + 1) * rows]
+            } else {
+                let start = (i - j - 1) * rows;
+                &mut after[start..start + rows]
+            };
+            let a = dot(w, column) / h;
+            self.alpha_by_candidate[k * self.max_columns + i] = a;
+            let mut e = 0.0;
+            let mut qd = 0.0;
+            for ((q, wr), dr) in column.iter_mut().zip(w.iter()).zip(d) {
+                *q -= a * wr;
+                e += *q * *q;
+                qd += *q * dr;
+            }
+            self.energy[i] = e;
+            self.qd[i] = qd;
+            // A NaN energy ends the candidate too.
+            let significant = e > collinearity * self.energy0[i];
+            self.alive[i] = significant;
+        }
+    }
+
+    /// Mean square error at the held-out samples of the model chosen so far.
+    fn holdout_mse(&mut self, h: &HoldOut<'_>) -> f64 {
+        self.back_substitute();
+        let mut sse = 0.0;
+        for r in 0..h.rows {
+            let mut y = 0.0;
+            for (m, &j) in self.chosen.iter().enumerate() {
+                y += self.theta[m] * h.candidates[j * h.rows + r];
+            }
+            let e = y - h.d[r];
+            sse += e * e;
+        }
+        sse / h.rows as f64
+    }
+
+    /// θ = A^{-1} g, A unit upper triangular with A_{i k} = α_{i, chosen[k]} for i < k.
+    fn back_substitute(&mut self) {
+        let n = self.chosen.len();
+        self.theta.clear();
+        self.theta.extend_from_slice(&self.g);
+        for k in (0..n).rev() {
+            let mut v = self.theta[k];
+            for m in k + 1..n {
+                v -= self.alpha_by_candidate[k * self.max_columns + self.chosen[m]] * self.theta[m];
+            }
+            self.theta[k] = v;
+        }
+    }
+}
+
+/// The dot product of two slices (over the shorter length).
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}

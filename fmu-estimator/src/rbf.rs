@@ -1,0 +1,450 @@
+//! Gaussian radial basis function networks (thesis 4.3.3) trained as MATLAB's `newrb` does:
+//! the candidate centres are the training samples, chosen one at a time by orthogonal least
+//! squares ([`crate::ols`]), the output weights and bias solved by least squares on the chosen
+//! set, until the mean square error reaches the goal or the neuron limit is met.
+//!
+//! A neuron is exp(-(b ||s(x) - c||)^2) with b = sqrt(ln 2) / spread = 0.8326 / spread, so a
+//! neuron's output is one half at a distance `spread` from its centre (newrb's meaning).
+//! s(x) is an affine scaling of each input (the identity in the thesis's mode). Optionally the
+//! scaled inputs themselves are candidates too (a linear tail), chosen by the same OLS.
+
+use crate::ols::{HoldOut, OlsWorkspace, Stop};
+
+/// sqrt(ln 2): b = this / spread.
+pub const SQRT_LN2: f64 = 0.832_554_611_157_697_7;
+
+/// How the network's inputs are scaled before distances are taken: s_i = (x_i - offset_i) f_i.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Scaling {
+    /// Offsets (input units).
+    pub offset: Vec<f64>,
+    /// Factors (1 / input unit).
+    pub factor: Vec<f64>,
+}
+
+impl Scaling {
+    /// The identity for `n` inputs.
+    pub fn identity(n: usize) -> Self {
+        Self {
+            offset: vec![0.0; n],
+            factor: vec![1.0; n],
+        }
+    }
+}
+
+/// Training settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Training {
+    /// newrb's spread (in scaled input units).
+    pub spread: f64,
+    /// Mean square error goal.
+    pub goal: f64,
+    /// Most neurons (newrb: the number of samples).
+    pub max_neurons: usize,
+    /// Whether the scaled inputs are candidates as well (a linear tail).
+    pub linear_tail: bool,
+    /// Relative energy below which a candidate counts as collinear with the chosen ones.
+    pub collinearity: f64,
+}
+
+/// A trained network over a subset of the estimator's inputs.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Network {
+    /// Which of the full input vector's entries the network reads, in order.
+    pub inputs: Vec<usize>,
+    /// Scaling of those inputs.
+    pub scaling: Scaling,
+    /// b (1 / scaled unit).
+    pub b: f64,
+    /// Centres, row-major: neuron k at k * inputs.len(), in scaled units.
+    pub centres: Vec<f64>,
+    /// Output weight of each neuron.
+    pub weights: Vec<f64>,
+    /// Linear-tail weight of each input (scaled units; zero when unused).
+    pub linear: Vec<f64>,
+    /// Output bias.
+    pub bias: f64,
+}
+
+impl Network {
+    /// Neurons.
+    pub fn size(&self) -> usize {
+        self.weights.len()
+    }
+
+    /// The output for the full input vector `x` (entries the network does not read are
+    /// ignored).
+    pub fn eval(&self, x: &[f64]) -> f64 {
+        let n = self.inputs.len();
+        let mut y = self.bias;
+        for (i, &idx) in self.inputs.iter().enumerate() {
+            y += self.linear[i] * self.scaled(i, x[idx]);
+        }
+        let b2 = self.b * self.b;
+        for (k, w) in self.weights.iter().enumerate() {
+            let c = &self.centres[k * n..(k + 1) * n];
+            let mut r2 = 0.0;
+            for (i, &idx) in self.inputs.iter().enumerate() {
+                let e = self.scaled(i, x[idx]) - c[i];
+                r2 += e * e;
+            }
+            y += w * (-b2 * r2).exp();
+        }
+        y
+    }
+
+    fn scaled(&self, i: usize, x: f64) -> f64 {
+        (x - self.scaling.offset[i]) * self.scaling.factor[i]
+    }
+
+    /// Position of full-vector input `idx` among the network's inputs.
+    pub fn position(&self, idx: usize) -> Option<usize> {
+        self.inputs.iter().position(|&i| i == idx)
+    }
+
+    /// Memory held by the network (bytes): its vectors' capacities.
+    pub fn memory_bytes(&self) -> usize {
+        8 * (self.centres.capacity()
+            + self.weights.capacity()
+            + self.linear.capacity()
+            + self.scaling.offset.capacity()
+            + self.scaling.factor.capacity())
+            + std::mem::size_of::<usize>() * self.inputs.capacity()
+            + std::mem::size_of::<Self>()
+    }
+}
+
+/// Buffers for training networks on up to `max_samples` samples of `max_inputs` inputs.
+///
+/// Use: [`Trainer::load`] the window's samples once, then per channel either
+/// [`Trainer::build`] + [`Trainer::train`] (a fixed spread and goal, as newrb) or
+/// [`Trainer::train_holdout`] (spread and neuron count chosen by held-out error).
+#[derive(Debug, Clone)]
+pub struct Trainer {
+    max_samples: usize,
+    max_inputs: usize,
+    /// Scaled samples of the loaded window, row-major.
+    scaled: Vec<f64>,
+    n: usize,
+    rows: usize,
+    tail: usize,
+    /// The width the full candidate matrix was built for (0: not built).
+    built_b: f64,
+    /// Full candidate matrix, column-major: bias, the linear tail, one Gaussian per sample.
+    candidates: Vec<f64>,
+    /// Per spread of the last hold-out training: (b, fit matrix on the even samples,
+    /// the same columns at the odd samples).
+    halves: Vec<(f64, Vec<f64>, Vec<f64>)>,
+    half_d: Vec<f64>,
+    check_d: Vec<f64>,
+    ols: OlsWorkspace,
+}
+
+/// What a training produced besides the network.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrainingReport {
+    /// Mean square error on the training samples.
+    pub mse: f64,
+    /// Whether the goal was reached (hold-out training: always true).
+    pub reached_goal: bool,
+    /// The spread used.
+    pub spread: f64,
+    /// Mean square error at the held-out samples (hold-out training), else `mse`.
+    pub holdout_mse: f64,
+}
+
+/// Most spreads tried by one hold-out training.
+pub const MAX_SPREADS: usize = 4;
+
+/// Held-out selections without improvement before selection ends.
+const PATIENCE: usize = 4;
+
+impl Trainer {
+    /// Buffers for up to `max_samples` samples of `max_inputs` inputs.
+    pub fn new(max_samples: usize, max_inputs: usize) -> Self {
+        let columns = 1 + max_inputs + max_samples;
+        let half = max_samples.div_ceil(2);
+        let half_columns = 1 + max_inputs + half;
+        Self {
+            max_samples,
+            max_inputs,
+            scaled: vec![0.0; max_samples * max_inputs],
+            n: 0,
+            rows: 0,
+            tail: 0,
+            built_b: 0.0,
+            candidates: vec![0.0; max_samples * columns],
+            halves: Vec::with_capacity(MAX_SPREADS),
+            half_d: vec![0.0; half],
+            check_d: vec![0.0; half],
+            ols: OlsWorkspace::new(max_samples, columns.max(half_columns)),
+        }
+        .with_halves(half * half_columns)
+    }
+
+    fn with_halves(mut self, len: usize) -> Self {
+        for _ in 0..MAX_SPREADS {
+            self.halves.push((0.0, vec![0.0; len], vec![0.0; len]));
+        }
+        self
+    }
+
+    /// Memory the buffers hold (bytes).
+    pub fn memory_bytes(&self) -> usize {
+        let halves: usize = self
+            .halves
+            .iter()
+            .map(|(_, a, b)| a.capacity() + b.capacity())
+            .sum();
+        8 * (self.scaled.capacity()
+            + self.candidates.capacity()
+            + halves
+            + self.half_d.capacity()
+            + self.check_d.capacity())
+            + self.ols.memory_bytes()
+    }
+
+    /// Loads `rows` samples (full input vectors, `stride` long) read through `inputs` and
+    /// `scaling`; false if they exceed the buffers.
+    pub fn load(
+        &mut self,
+        samples: &[f64],
+        stride: usize,
+        rows: usize,
+        inputs: &[usize],
+        scaling: &Scaling,
+        linear_tail: bool,
+    ) -> bool {
+        let n = inputs.len();
+        if rows < 2
+            || rows > self.max_samples
+            || n > self.max_inputs
+            || samples.len() < rows * stride
+        {
+            return false;
+        }
+        for s in 0..rows {
+            for (i, &idx) in inputs.iter().enumerate() {
+                let x = samples[s * stride + idx];
+                self.scaled[s * n + i] = (x - scaling.offset[i]) * scaling.factor[i];
+            }
+        }
+        self.n = n;
+        self.rows = rows;
+        self.tail = if linear_tail { n } else { 0 };
+        self.built_b = 0.0;
+        for h in &mut self.halves {
+            h.0 = 0.0;
+        }
+        true
+    }
+
+    /// Squared scaled distance between loaded samples `a` and `b`.
+    fn r2(&self, a: usize, b: usize) -> f64 {
+        let n = self.n;
+        let (x, y) = (
+            &self.scaled[a * n..(a + 1) * n],
+            &self.scaled[b * n..(b + 1) * n],
+        );
+        x.iter().zip(y).map(|(p, q)| (p - q) * (p - q)).sum()
+    }
+
+    /// Writes candidate columns (bias, linear tail, Gaussians at `centres`) evaluated at
+    /// `rows` into `out`, column-major.
+    fn fill(&self, out: &mut [f64], rows: &[usize], centres: &[usize], b: f64) {
+        let m = rows.len();
+        out[..m].fill(1.0);
+        for i in 0..self.tail {
+            for (k, &r) in rows.iter().enumerate() {
+                out[(1 + i) * m + k] = self.scaled[r * self.n + i];
+            }
+        }
+        let b2 = b * b;
+        for (c, &centre) in centres.iter().enumerate() {
+            let col = (1 + self.tail + c) * m;
+            for (k, &r) in rows.iter().enumerate() {
+                out[col + k] = if r == centre {
+                    1.0
+                } else {
+                    (-b2 * self.r2(r, centre)).exp()
+                };
+            }
+        }
+    }
+
+    /// Builds the full candidate matrix (centres at every loaded sample) for width `b`;
+    /// returns its column count.
+    pub fn build(&mut self, b: f64) -> usize {
+        let (rows, tail) = (self.rows, self.tail);
+        let columns = 1 + tail + rows;
+        if self.built_b == b {
+            return columns;
+        }
+        self.candidates[..rows].fill(1.0);
+        for i in 0..tail {
+            for s in 0..rows {
+                self.candidates[(1 + i) * rows + s] = self.scaled[s * self.n + i];
+            }
+        }
+        let b2 = b * b;
+        for c in 0..rows {
+            let col = (1 + tail + c) * rows;
+            for s in 0..rows {
+                self.candidates[col + s] = if s == c {
+                    1.0
+                } else if s < c {
+                    // Symmetric: sample s at centre c equals sample c at centre s.
+                    self.candidates[(1 + tail + s) * rows + c]
+                } else {
+                    (-b2 * self.r2(s, c)).exp()
+                };
+            }
+        }
+        self.built_b = b;
+        columns
+    }
+
+    /// Trains a network on the full candidate matrix (built for `b`) for target `d` to
+    /// `training`'s goal, writing it into `net` (whose vectors are reused). `None` if the
+    /// target is unusable.
+    pub fn train(
+        &mut self,
+        d: &[f64],
+        inputs: &[usize],
+        scaling: &Scaling,
+        b: f64,
+        training: &Training,
+        net: &mut Network,
+    ) -> Option<TrainingReport> {
+        let columns = self.build(b);
+        let stop = Stop {
+            goal: training.goal,
+            // The bias and linear-tail terms do not count as neurons.
+            max_regressors: training.max_neurons + 1 + self.tail,
+            collinearity: training.collinearity,
+        };
+        let sel = self
+            .ols
+            .select(&self.candidates, self.rows, columns, 1, d, stop, None)?;
+        self.write(net, inputs, scaling, b);
+        Some(TrainingReport {
+            mse: sel.mse,
+            reached_goal: sel.reached_goal,
+            spread: SQRT_LN2 / b,
+            holdout_mse: sel.mse,
+        })
+    }
+
+    /// Chooses the spread among `spreads` and the number of neurons by the error at the odd
+    /// samples of networks selected on the even ones (early stopping), then trains on all
+    /// samples with that spread and size. `None` if the target is unusable.
+    pub fn train_holdout(
+        &mut self,
+        d: &[f64],
+        inputs: &[usize],
+        scaling: &Scaling,
+        spreads: &[f64],
+        training: &Training,
+        net: &mut Network,
+    ) -> Option<TrainingReport> {
+        let rows = self.rows;
+        let even: [usize; crate::config::MAX_WINDOW] = std::array::from_fn(|k| 2 * k);
+        let odd: [usize; crate::config::MAX_WINDOW] = std::array::from_fn(|k| 2 * k + 1);
+        let (ne, no) = (rows.div_ceil(2), rows / 2);
+        let (fit_rows, check_rows) = (&even[..ne], &odd[..no]);
+        for (k, &r) in fit_rows.iter().enumerate() {
+            self.half_d[k] = d[r];
+        }
+        for (k, &r) in check_rows.iter().enumerate() {
+            self.check_d[k] = d[r];
+        }
+        let columns = 1 + self.tail + ne;
+        let mut best: Option<(f64, usize, f64)> = None;
+        for (si, &spread) in spreads.iter().take(MAX_SPREADS).enumerate() {
+            let b = SQRT_LN2 / spread;
+            if self.halves[si].0 != b {
+                let (mut fit, mut check) = (
+                    std::mem::take(&mut self.halves[si].1),
+                    std::mem::take(&mut self.halves[si].2),
+                );
+                self.fill(&mut fit, fit_rows, fit_rows, b);
+                self.fill(&mut check, check_rows, fit_rows, b);
+                self.halves[si] = (b, fit, check);
+            }
+            let holdout = HoldOut {
+                candidates: &self.halves[si].2,
+                rows: no,
+                d: &self.check_d[..no],
+                patience: PATIENCE,
+            };
+            let stop = Stop {
+                goal: 0.0,
+                max_regressors: training.max_neurons + 1 + self.tail,
+                collinearity: training.collinearity,
+            };
+            let Some(_) = self.ols.select(
+                &self.halves[si].1,
+                ne,
+                columns,
+                1,
+                &self.half_d[..ne],
+                stop,
+                Some(&holdout),
+            ) else {
+                continue;
+            };
+            let e = self.ols.last_holdout_mse();
+            let count = self.ols.chosen().len();
+            if best.is_none_or(|(_, _, be)| e < be) {
+                best = Some((spread, count, e));
+            }
+        }
+        let (spread, count, holdout_mse) = best?;
+        let b = SQRT_LN2 / spread;
+        let full = self.build(b);
+        let stop = Stop {
+            goal: 0.0,
+            max_regressors: count,
+            collinearity: training.collinearity,
+        };
+        let sel = self
+            .ols
+            .select(&self.candidates, rows, full, 1, d, stop, None)?;
+        self.write(net, inputs, scaling, b);
+        Some(TrainingReport {
+            mse: sel.mse,
+            reached_goal: true,
+            spread,
+            holdout_mse,
+        })
+    }
+
+    /// Writes the last full-matrix selection into `net`.
+    fn write(&self, net: &mut Network, inputs: &[usize], scaling: &Scaling, b: f64) {
+        let (n, tail) = (self.n, self.tail);
+        net.inputs.clear();
+        net.inputs.extend_from_slice(inputs);
+        net.scaling.offset.clear();
+        net.scaling.offset.extend_from_slice(&scaling.offset[..n]);
+        net.scaling.factor.clear();
+        net.scaling.factor.extend_from_slice(&scaling.factor[..n]);
+        net.b = b;
+        net.bias = 0.0;
+        net.linear.clear();
+        net.linear.resize(n, 0.0);
+        net.centres.clear();
+        net.weights.clear();
+        for (&j, &w) in self.ols.chosen().iter().zip(self.ols.weights()) {
+            if j == 0 {
+                net.bias = w;
+            } else if j <= tail {
+                net.linear[j - 1] = w;
+            } else {
+                let s = j - 1 - tail;
+                net.centres
+                    .extend_from_slice(&self.scaled[s * n..(s + 1) * n]);
+                net.weights.push(w);
+            }
+        }
+    }
+}

@@ -1,0 +1,131 @@
+//! The estimator's signals (DESIGN 4): the network inputs of thesis 4.6 (ten states and the
+//! five control deltas), the eight identified channels, and the derivatives of the
+//! parametrized model of thesis 4.5.6 with the channel and input each is read from.
+
+/// Network inputs, in this order in every sample (SI units, radians).
+pub const INPUTS: [&str; 15] = [
+    "u",
+    "v",
+    "w",
+    "p",
+    "q",
+    "r",
+    "phi",
+    "theta",
+    "a1",
+    "b1",
+    "delta_lon",
+    "delta_lat",
+    "delta_col",
+    "delta_ped",
+    "delta_thr",
+];
+
+/// Number of network inputs.
+pub const N_INPUTS: usize = INPUTS.len();
+
+/// Index of the yaw rate in [`INPUTS`].
+pub const R: usize = input("r");
+
+/// Index of the first control delta in [`INPUTS`].
+pub const FIRST_CONTROL: usize = 10;
+
+/// Identified channels (outputs), one network each.
+pub const CHANNELS: [&str; 8] = [
+    "ax", "ay", "az", "p_dot", "q_dot", "r_dot", "a1_dot", "b1_dot",
+];
+
+/// Number of channels.
+pub const N_CHANNELS: usize = CHANNELS.len();
+
+/// Index of a named input (compile-time tables only: an unknown name fails the build).
+const fn input(name: &str) -> usize {
+    let mut i = 0;
+    while i < N_INPUTS {
+        if str_eq(INPUTS[i], name) {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("unknown input");
+}
+
+/// Index of a named channel (compile-time tables only: an unknown name fails the build).
+const fn channel(name: &str) -> usize {
+    let mut i = 0;
+    while i < N_CHANNELS {
+        if str_eq(CHANNELS[i], name) {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("unknown channel");
+}
+
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// A derivative: the change of a channel with one input, others held (thesis 4.5.3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DerivativeSpec {
+    /// Name (DESIGN 4; `ref.<name>` in heli.fmu).
+    pub name: &'static str,
+    /// Channel index.
+    pub channel: usize,
+    /// Input index.
+    pub input: usize,
+    /// SI unit.
+    pub unit: &'static str,
+}
+
+const fn d(name: &'static str, ch: &str, inp: &str, unit: &'static str) -> DerivativeSpec {
+    DerivativeSpec {
+        name,
+        channel: channel(ch),
+        input: input(inp),
+        unit,
+    }
+}
+
+/// The estimated derivatives, in output order.
+pub const DERIVATIVES: [DerivativeSpec; 19] = [
+    d("X_u", "ax", "u", "1/s"),
+    d("X_theta", "ax", "theta", "m/s2"),
+    d("X_a1", "ax", "a1", "m/s2"),
+    d("Y_v", "ay", "v", "1/s"),
+    d("Y_phi", "ay", "phi", "m/s2"),
+    d("Y_b1", "ay", "b1", "m/s2"),
+    d("Z_w", "az", "w", "1/s"),
+    d("Z_col", "az", "delta_col", "m/s2"),
+    d("L_v", "p_dot", "v", "rad/(m.s)"),
+    d("L_b1", "p_dot", "b1", "1/s2"),
+    d("M_a1", "q_dot", "a1", "1/s2"),
+    d("M_col", "q_dot", "delta_col", "1/s2"),
+    d("N_r", "r_dot", "r", "1/s"),
+    d("N_ped", "r_dot", "delta_ped", "1/s2"),
+    d("N_thr", "r_dot", "delta_thr", "rad/s2"),
+    d("A_a1", "a1_dot", "a1", "1/s"),
+    d("A_lon", "a1_dot", "delta_lon", "1/s"),
+    d("B_b1", "b1_dot", "b1", "1/s"),
+    d("B_lat", "b1_dot", "delta_lat", "1/s"),
+];
+
+/// Number of derivatives.
+pub const N_DERIVATIVES: usize = DERIVATIVES.len();
+
+/// Index of a named derivative.
+pub fn derivative(name: &str) -> Option<usize> {
+    DERIVATIVES.iter().position(|d| d.name == name)
+}
