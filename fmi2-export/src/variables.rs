@@ -139,6 +139,9 @@ pub struct VariableSpec {
     pub description: &'static str,
     /// For a state derivative: the value reference of its state (the XML `derivative`).
     pub derivative_of: Option<u32>,
+    /// Whether NaN and infinities are values the model takes (a sample marked missing, say)
+    /// rather than errors of the importer.
+    pub non_finite_allowed: bool,
 }
 
 impl VariableSpec {
@@ -162,6 +165,7 @@ impl VariableSpec {
             unit: None,
             description: "",
             derivative_of: None,
+            non_finite_allowed: false,
         }
     }
 
@@ -199,6 +203,12 @@ impl VariableSpec {
     /// The same variable with an explicit `initial`.
     pub const fn initial(mut self, initial: Initial) -> Self {
         self.initial = Some(initial);
+        self
+    }
+
+    /// The same variable taking NaN and infinities as values (the model handles them).
+    pub const fn non_finite_allowed(mut self) -> Self {
+        self.non_finite_allowed = true;
         self
     }
 
@@ -262,7 +272,7 @@ impl VariableSpec {
     /// Why `value` is not acceptable for this Real or Integer variable, or `None` if it is.
     pub fn value_refusal(&self, value: f64) -> Option<String> {
         if !value.is_finite() {
-            return Some(format!("{value} is not a finite number"));
+            return (!self.non_finite_allowed).then(|| format!("{value} is not a finite number"));
         }
         if let Some(min) = self.min
             && value < min
@@ -413,6 +423,15 @@ mod tests {
             .start(Start::Real(1.0));
     const OUT: VariableSpec =
         VariableSpec::real("phi", 4, Causality::Output, Variability::Continuous);
+
+    #[test]
+    fn non_finite_values_are_refused_unless_the_variable_takes_them() {
+        assert!(IN.value_refusal(f64::NAN).is_some());
+        let missing = IN.bounds(-1.0, 1.0).non_finite_allowed();
+        assert_eq!(missing.value_refusal(f64::NAN), None);
+        assert_eq!(missing.value_refusal(f64::INFINITY), None);
+        assert!(missing.value_refusal(2.0).is_some(), "bounds still hold for numbers");
+    }
 
     #[test]
     fn fixed_parameters_can_only_be_set_before_initialization_ends() {
