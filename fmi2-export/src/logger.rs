@@ -131,6 +131,11 @@ impl Logger {
         self.log(Status::Error, status_category(Status::Error), message);
     }
 
+    /// Send a warning in the category of its status (always delivered).
+    pub fn warning(&mut self, message: &str) {
+        self.log(Status::Warning, status_category(Status::Warning), message);
+    }
+
     /// Send a debug message in `category`, formatting it only if it will be delivered.
     pub fn debug(&mut self, category: &str, message: impl FnOnce() -> String) {
         if self.wants(category) {

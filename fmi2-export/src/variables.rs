@@ -430,7 +430,10 @@ mod tests {
         let missing = IN.bounds(-1.0, 1.0).non_finite_allowed();
         assert_eq!(missing.value_refusal(f64::NAN), None);
         assert_eq!(missing.value_refusal(f64::INFINITY), None);
-        assert!(missing.value_refusal(2.0).is_some(), "bounds still hold for numbers");
+        assert!(
+            missing.value_refusal(2.0).is_some(),
+            "bounds still hold for numbers"
+        );
     }
 
     #[test]

@@ -8,6 +8,7 @@ pub mod actuators;
 pub mod config;
 pub mod estimator;
 pub mod extract;
+pub mod fmu;
 pub mod ols;
 pub mod prefilter;
 pub mod rbf;
@@ -18,3 +19,6 @@ pub mod window;
 pub use config::{Config, ConfigError, DropRule, MODES, Mode, Variant};
 pub use estimator::{DerivativeOutput, Estimator, StepReport};
 pub use extract::Method;
+
+#[cfg(feature = "fmi-export")]
+fmi2_export::export_fmi2!(fmu::EstimatorFmu);

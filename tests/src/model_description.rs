@@ -1,5 +1,6 @@
 //! The facts of a `modelDescription.xml` the consistency tests compare with the Rust side.
 
+use fmi2_export::{Start, VarType, VariableTable};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
 
@@ -187,5 +188,69 @@ impl ModelDescriptionFacts {
     /// The variable with this name.
     pub fn variable(&self, name: &str) -> Option<&XmlVariable> {
         self.variables.iter().find(|v| v.name == name)
+    }
+}
+
+/// Asserts that the XML's variables are the Rust table's, one by one and in order: name,
+/// value reference, type, causality, variability, description, initial, start, bounds, unit,
+/// derivative, and that every unit is declared.
+pub fn assert_agrees_with_table(f: &ModelDescriptionFacts, table: &VariableTable) {
+    assert!(table.problems().is_empty(), "{:?}", table.problems());
+    let rust = table.variables();
+    assert_eq!(f.variables.len(), rust.len(), "number of variables");
+    for (x, r) in f.variables.iter().zip(rust) {
+        let at = format!("variable {} ({})", x.index, r.name);
+        assert_eq!(
+            x.name, r.name,
+            "{at}: name (order matters: ModelStructure uses indices)"
+        );
+        assert_eq!(x.vr, r.vr, "{at}: valueReference");
+        assert_eq!(x.kind, r.var_type.name(), "{at}: type");
+        assert_eq!(x.causality, r.causality.name(), "{at}: causality");
+        assert_eq!(x.variability, r.variability.name(), "{at}: variability");
+        assert_eq!(x.description, r.description, "{at}: description");
+        let xml_initial = x
+            .initial
+            .clone()
+            .or_else(|| r.effective_initial().map(|i| i.name().to_owned()));
+        assert_eq!(
+            xml_initial.as_deref(),
+            r.effective_initial().map(|i| i.name()),
+            "{at}: initial"
+        );
+        let start = match r.start {
+            None => None,
+            Some(Start::Real(v)) => Some(v.to_string()),
+            Some(Start::Integer(v)) => Some(v.to_string()),
+            Some(Start::Boolean(v)) => Some(v.to_string()),
+            Some(Start::String(v)) => Some(v.to_owned()),
+        };
+        match (&x.start, &start) {
+            (Some(a), Some(b)) if r.var_type == VarType::Real => {
+                let (a, b): (f64, f64) = (
+                    a.parse().expect("numeric start"),
+                    b.parse().expect("numeric start"),
+                );
+                assert_eq!(a, b, "{at}: start");
+            }
+            (a, b) => assert_eq!(a, b, "{at}: start"),
+        }
+        if r.var_type != VarType::Boolean {
+            assert_eq!(x.min, r.min, "{at}: min");
+            assert_eq!(x.max, r.max, "{at}: max");
+        }
+        assert_eq!(x.unit.as_deref(), r.unit, "{at}: unit");
+        let state_index = r.derivative_of.and_then(|vr| {
+            rust.iter()
+                .position(|s| s.vr == vr && s.var_type == VarType::Real)
+                .map(|i| i + 1)
+        });
+        assert_eq!(x.derivative, state_index, "{at}: derivative");
+        if let Some(u) = &x.unit {
+            assert!(
+                f.units.contains(u),
+                "{at}: unit {u} is not in UnitDefinitions"
+            );
+        }
     }
 }

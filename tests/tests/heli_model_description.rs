@@ -4,10 +4,10 @@
 use std::collections::BTreeSet;
 use std::str::FromStr;
 
-use fmi2_export::{Causality, Fmi2Model, FmuKind, InstanceInfo, Logger, Start, VarType};
+use fmi2_export::{Causality, Fmi2Model, FmuKind, InstanceInfo, Logger};
 use fmu_heli::fmu::HeliFmu;
 use fmu_heli::state::{N_PLANT, STATE_NAMES};
-use testbed_tests::model_description::ModelDescriptionFacts;
+use testbed_tests::model_description::{ModelDescriptionFacts, assert_agrees_with_table};
 use testbed_tests::workspace_root;
 
 fn facts() -> ModelDescriptionFacts {
@@ -48,66 +48,7 @@ fn header_matches_the_rust_model() {
 
 #[test]
 fn every_variable_agrees_with_the_rust_table() {
-    let f = facts();
-    let table = HeliFmu::variables();
-    assert!(table.problems().is_empty(), "{:?}", table.problems());
-    let rust = table.variables();
-    assert_eq!(f.variables.len(), rust.len(), "number of variables");
-    for (x, r) in f.variables.iter().zip(rust) {
-        let at = format!("variable {} ({})", x.index, r.name);
-        assert_eq!(
-            x.name, r.name,
-            "{at}: name (order matters: ModelStructure uses indices)"
-        );
-        assert_eq!(x.vr, r.vr, "{at}: valueReference");
-        assert_eq!(x.kind, r.var_type.name(), "{at}: type");
-        assert_eq!(x.causality, r.causality.name(), "{at}: causality");
-        assert_eq!(x.variability, r.variability.name(), "{at}: variability");
-        assert_eq!(x.description, r.description, "{at}: description");
-        let xml_initial = x
-            .initial
-            .clone()
-            .or_else(|| r.effective_initial().map(|i| i.name().to_owned()));
-        assert_eq!(
-            xml_initial.as_deref(),
-            r.effective_initial().map(|i| i.name()),
-            "{at}: initial"
-        );
-        let start = match r.start {
-            None => None,
-            Some(Start::Real(v)) => Some(v.to_string()),
-            Some(Start::Integer(v)) => Some(v.to_string()),
-            Some(Start::Boolean(v)) => Some(v.to_string()),
-            Some(Start::String(v)) => Some(v.to_owned()),
-        };
-        match (&x.start, &start) {
-            (Some(a), Some(b)) if r.var_type == VarType::Real => {
-                let (a, b): (f64, f64) = (
-                    a.parse().expect("numeric start"),
-                    b.parse().expect("numeric start"),
-                );
-                assert_eq!(a, b, "{at}: start");
-            }
-            (a, b) => assert_eq!(a, b, "{at}: start"),
-        }
-        if r.var_type != VarType::Boolean {
-            assert_eq!(x.min, r.min, "{at}: min");
-            assert_eq!(x.max, r.max, "{at}: max");
-        }
-        assert_eq!(x.unit.as_deref(), r.unit, "{at}: unit");
-        let state_index = r.derivative_of.and_then(|vr| {
-            rust.iter()
-                .position(|s| s.vr == vr && s.var_type == VarType::Real)
-                .map(|i| i + 1)
-        });
-        assert_eq!(x.derivative, state_index, "{at}: derivative");
-        if let Some(u) = &x.unit {
-            assert!(
-                f.units.contains(u),
-                "{at}: unit {u} is not in UnitDefinitions"
-            );
-        }
-    }
+    assert_agrees_with_table(&facts(), HeliFmu::variables());
 }
 
 #[test]

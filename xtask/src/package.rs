@@ -20,11 +20,18 @@ pub struct FmuCrate {
 }
 
 /// Every FMU the project builds.
-pub const FMUS: &[FmuCrate] = &[FmuCrate {
-    name: "heli",
-    package: "fmu-heli",
-    lib: "fmu_heli",
-}];
+pub const FMUS: &[FmuCrate] = &[
+    FmuCrate {
+        name: "heli",
+        package: "fmu-heli",
+        lib: "fmu_heli",
+    },
+    FmuCrate {
+        name: "estimator",
+        package: "fmu-estimator",
+        lib: "fmu_estimator",
+    },
+];
 
 /// What can go wrong while packaging.
 #[derive(Debug, thiserror::Error)]

@@ -6,7 +6,9 @@
 
 use std::sync::LazyLock;
 
-use fmi2_export::{Causality, Initial, Start, VarType, Variability, VariableSpec, VariableTable};
+use fmi2_export::{
+    Causality, Initial, SlotBuilder, SlottedVariables, Start, VarType, Variability, VariableSpec,
+};
 
 use crate::linearize::DERIVATIVES;
 use crate::params::PARAM_META;
@@ -173,35 +175,8 @@ pub mod vr {
     pub const REFERENCE: u32 = 900;
 }
 
-/// The table and the slot of each variable, index-aligned.
-pub struct HeliVariables {
-    /// The variable table the export layer checks calls against.
-    pub table: VariableTable,
-    /// Slot of each Real variable by value reference.
-    real_slots: Vec<Option<Slot>>,
-    /// Slot of each Integer variable by value reference.
-    integer_slots: Vec<Option<Slot>>,
-    /// Slot of each Boolean variable by value reference.
-    boolean_slots: Vec<Option<Slot>>,
-}
-
-impl HeliVariables {
-    /// The slot of a variable (value reference already checked by the export layer).
-    pub fn slot(&self, ty: VarType, vr: u32) -> Option<Slot> {
-        let slots = match ty {
-            VarType::Real => &self.real_slots,
-            VarType::Integer => &self.integer_slots,
-            VarType::Boolean => &self.boolean_slots,
-            VarType::String => return None,
-        };
-        slots.get(vr as usize).copied().flatten()
-    }
-}
-
-/// The names of the states as their derivative variables.
-pub fn derivative_name(state: usize) -> String {
-    format!("der({})", STATE_NAMES[state])
-}
+/// The table and the slot of each variable.
+pub type HeliVariables = SlottedVariables<Slot>;
 
 /// Whether a state is one of the sensed signals (its variable is a `truth.*` output).
 fn state_is_truth_output(name: &str) -> bool {
@@ -216,41 +191,9 @@ fn real(name: &'static str, vr: u32, c: Causality, v: Variability) -> VariableSp
     VariableSpec::real(name, vr, c, v)
 }
 
-struct Builder {
-    specs: Vec<VariableSpec>,
-    slots: Vec<(VarType, u32, Slot)>,
-}
-
-impl Builder {
-    fn push(&mut self, spec: VariableSpec, slot: Slot) {
-        self.slots.push((spec.var_type, spec.vr, slot));
-        self.specs.push(spec);
-    }
-
-    fn finish(self) -> HeliVariables {
-        let mut real_slots = Vec::new();
-        let mut integer_slots = Vec::new();
-        let mut boolean_slots = Vec::new();
-        for (ty, vr, slot) in self.slots {
-            let list = match ty {
-                VarType::Real => &mut real_slots,
-                VarType::Integer => &mut integer_slots,
-                VarType::Boolean => &mut boolean_slots,
-                VarType::String => continue,
-            };
-            let vr = vr as usize;
-            if list.len() <= vr {
-                list.resize(vr + 1, None);
-            }
-            list[vr] = Some(slot);
-        }
-        HeliVariables {
-            table: VariableTable::new(self.specs),
-            real_slots,
-            integer_slots,
-            boolean_slots,
-        }
-    }
+/// The names of the states as their derivative variables.
+pub fn derivative_name(state: usize) -> String {
+    format!("der({})", STATE_NAMES[state])
 }
 
 const CONTROL_INPUTS: [(&str, f64, &str); 5] = [
@@ -297,10 +240,7 @@ pub const NOISE_SCALE_DEFAULTS: [f64; 7] = [1.0, 0.05, 0.2, 0.01, 1.0, 5.0, 0.1]
 fn build() -> HeliVariables {
     use Causality::*;
     use Variability::*;
-    let mut b = Builder {
-        specs: Vec::new(),
-        slots: Vec::new(),
-    };
+    let mut b = SlotBuilder::default();
     for (i, (name, limit, doc)) in CONTROL_INPUTS.iter().enumerate() {
         let unit = if i == 4 { "1" } else { "rad" };
         b.push(
@@ -646,14 +586,14 @@ fn build() -> HeliVariables {
         .map(|s| {
             b.specs
                 .iter()
-                .zip(&b.slots)
-                .find(|(spec, slot)| slot.2 == Slot::State(s) && spec.var_type == VarType::Real)
+                .zip(&b.tags)
+                .find(|(spec, slot)| **slot == Slot::State(s) && spec.var_type == VarType::Real)
                 .map(|(spec, _)| spec.vr)
                 .unwrap_or(0)
         })
         .collect();
-    for (spec, slot) in b.specs.iter_mut().zip(&b.slots) {
-        if let Slot::Derivative(s) = slot.2 {
+    for (spec, slot) in b.specs.iter_mut().zip(&b.tags) {
+        if let Slot::Derivative(s) = *slot {
             spec.derivative_of = Some(state_vr[s]);
         }
         if matches!(spec.causality, Output | Local) && spec.initial.is_none() {

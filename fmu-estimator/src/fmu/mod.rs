@@ -1,0 +1,284 @@
+//! estimator.fmu: the online estimator behind the FMI 2.0 Co-Simulation interface.
+//!
+//! The settings are read when initialization ends and checked then (an out-of-range or
+//! contradictory setting fails initialization with the reason). Each `fmi2DoStep` takes the
+//! inputs set for the communication point it starts at as one sample; the outputs after it
+//! are the estimates including that sample (no direct feedthrough). A sample with a NaN or an
+//! infinity is refused: the outputs keep their values, every `.ok` turns false, and a warning
+//! is logged.
+
+pub mod variables;
+
+use fmi2_export::{Fmi2Model, InstanceInfo, Logger, ModelError, VarType, VariableTable};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Config, MODES};
+use crate::estimator::Estimator;
+use crate::extract::Method;
+use crate::signals::{N_CHANNELS, N_INPUTS};
+use variables::{Param, Slot, VARIABLES};
+
+/// The GUID of `modelDescription/estimator/modelDescription.xml`.
+pub const GUID: &str = "{4f9e2c61-8a3b-4d17-b5e0-2c7a9d1e6f38}";
+
+/// Refused samples after the first that are logged one by one; later ones every 100th.
+const LOGGED_REFUSALS: u64 = 10;
+
+/// The settings as the importer set them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Settings {
+    mode: i32,
+    method: i32,
+    window: i32,
+    max_neurons: i32,
+    spread: f64,
+    goal: f64,
+    goal_r_dot: f64,
+    validation_mse: f64,
+    excitation_gate: f64,
+    prefilter_hz: f64,
+    gyro_model: bool,
+    channels: [bool; N_CHANNELS],
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        let c = Config::default();
+        Self {
+            mode: 4,
+            method: 1,
+            window: c.window as i32,
+            max_neurons: c.max_neurons as i32,
+            spread: c.spread,
+            goal: c.goal,
+            goal_r_dot: c.goal_r_dot,
+            validation_mse: c.validation_mse,
+            excitation_gate: crate::config::EXCITATION_GATE,
+            prefilter_hz: crate::config::PREFILTER_HZ,
+            gyro_model: false,
+            channels: [true; N_CHANNELS],
+        }
+    }
+}
+
+impl Settings {
+    /// The estimator configuration, or why the settings do not make one.
+    fn config(&self) -> Result<Config, String> {
+        let mode = usize::try_from(self.mode)
+            .ok()
+            .and_then(|m| MODES.get(m).copied())
+            .ok_or_else(|| format!("mode = {} is not one of 0 to 5", self.mode))?;
+        let method = match self.method {
+            0 => Method::Delta,
+            1 => Method::ModifiedDelta,
+            m => return Err(format!("method = {m} is neither 0 (DM) nor 1 (MDM)")),
+        };
+        let mut variant = mode.variant();
+        if variant.excitation_gate.is_some() {
+            variant.excitation_gate = Some(self.excitation_gate);
+        }
+        if variant.prefilter_hz.is_some() {
+            variant.prefilter_hz = Some(self.prefilter_hz);
+        }
+        if self.gyro_model {
+            if !variant.servo_model {
+                return Err(format!(
+                    "gyro_model needs a mode with the servo models, not {}",
+                    mode.name()
+                ));
+            }
+            variant.gyro_model = true;
+        }
+        let config = Config {
+            window: usize::try_from(self.window).unwrap_or(0),
+            method,
+            spread: self.spread,
+            goal: self.goal,
+            goal_r_dot: self.goal_r_dot,
+            validation_mse: self.validation_mse,
+            max_neurons: usize::try_from(self.max_neurons).unwrap_or(0),
+            channels: self.channels,
+            variant,
+        };
+        config.check().map_err(|e| e.to_string())?;
+        Ok(config)
+    }
+}
+
+/// The FMU model.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct EstimatorFmu {
+    settings: Settings,
+    inputs: [f64; N_INPUTS],
+    channels: [f64; N_CHANNELS],
+    estimator: Option<Estimator>,
+    refused: u64,
+}
+
+impl EstimatorFmu {
+    fn read_real(&self, slot: Slot) -> f64 {
+        let s = &self.settings;
+        let out = |k: usize| self.estimator.as_ref().map(|e| e.outputs()[k]);
+        match slot {
+            Slot::Input(i) => self.inputs[i],
+            Slot::Channel(i) => self.channels[i],
+            Slot::Param(Param::Spread) => s.spread,
+            Slot::Param(Param::Goal) => s.goal,
+            Slot::Param(Param::GoalRDot) => s.goal_r_dot,
+            Slot::Param(Param::ValidationMse) => s.validation_mse,
+            Slot::Param(Param::ExcitationGate) => s.excitation_gate,
+            Slot::Param(Param::PrefilterHz) => s.prefilter_hz,
+            Slot::Value(k) => out(k).map_or(0.0, |o| o.value),
+            Slot::Ci95(k) => out(k).map_or(0.0, |o| o.ci95),
+            _ => 0.0,
+        }
+    }
+
+    fn read_integer(&self, slot: Slot) -> Option<i32> {
+        let s = &self.settings;
+        let e = self.estimator.as_ref();
+        let clamp = |v: u64| i32::try_from(v).unwrap_or(i32::MAX);
+        Some(match slot {
+            Slot::Param(Param::Mode) => s.mode,
+            Slot::Param(Param::Method) => s.method,
+            Slot::Param(Param::Window) => s.window,
+            Slot::Param(Param::MaxNeurons) => s.max_neurons,
+            Slot::NetSize(c) => e.map_or(0, |e| clamp(e.net_size(c) as u64)),
+            Slot::MemoryBytes => e.map_or(0, |e| clamp(e.memory_bytes() as u64)),
+            Slot::Retrains => e.map_or(0, |e| clamp(e.retrains())),
+            Slot::Samples => e.map_or(0, |e| clamp(e.window_len() as u64)),
+            _ => return None,
+        })
+    }
+}
+
+impl Fmi2Model for EstimatorFmu {
+    const MODEL_IDENTIFIER: &'static str = "estimator";
+    const GUID: &'static str = GUID;
+    const SUPPORTS_MODEL_EXCHANGE: bool = false;
+    const SUPPORTS_CO_SIMULATION: bool = true;
+    const LOG_CATEGORIES: &'static [&'static str] = &["logTraining"];
+
+    fn variables() -> &'static VariableTable {
+        &VARIABLES.table
+    }
+
+    fn instantiate(_info: &InstanceInfo) -> Result<Self, ModelError> {
+        Ok(Self {
+            settings: Settings::default(),
+            inputs: [0.0; N_INPUTS],
+            channels: [0.0; N_CHANNELS],
+            estimator: None,
+            refused: 0,
+        })
+    }
+
+    fn exit_initialization_mode(&mut self, log: &mut Logger) -> Result<(), ModelError> {
+        let config = self.settings.config().map_err(ModelError::Failed)?;
+        log.debug("logTraining", || format!("estimator settings: {config:?}"));
+        let estimator = Estimator::new(config).map_err(|e| ModelError::Failed(e.to_string()))?;
+        self.estimator = Some(estimator);
+        Ok(())
+    }
+
+    fn get_real(
+        &mut self,
+        vrs: &[u32],
+        values: &mut [f64],
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let slot = VARIABLES
+                .slot(VarType::Real, *vr)
+                .ok_or_else(|| ModelError::Failed(format!("no Real variable {vr}")))?;
+            *out = self.read_real(slot);
+        }
+        Ok(())
+    }
+
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) {
+        for (vr, &v) in vrs.iter().zip(values) {
+            let s = &mut self.settings;
+            match VARIABLES.slot(VarType::Real, *vr) {
+                Some(Slot::Input(i)) => self.inputs[i] = v,
+                Some(Slot::Channel(i)) => self.channels[i] = v,
+                Some(Slot::Param(Param::Spread)) => s.spread = v,
+                Some(Slot::Param(Param::Goal)) => s.goal = v,
+                Some(Slot::Param(Param::GoalRDot)) => s.goal_r_dot = v,
+                Some(Slot::Param(Param::ValidationMse)) => s.validation_mse = v,
+                Some(Slot::Param(Param::ExcitationGate)) => s.excitation_gate = v,
+                Some(Slot::Param(Param::PrefilterHz)) => s.prefilter_hz = v,
+                // Outputs are refused by the export layer before they get here.
+                _ => {}
+            }
+        }
+    }
+
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), ModelError> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = VARIABLES
+                .slot(VarType::Integer, *vr)
+                .and_then(|slot| self.read_integer(slot))
+                .ok_or_else(|| ModelError::Failed(format!("no Integer variable {vr}")))?;
+        }
+        Ok(())
+    }
+
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {
+        for (vr, &v) in vrs.iter().zip(values) {
+            let s = &mut self.settings;
+            match VARIABLES.slot(VarType::Integer, *vr) {
+                Some(Slot::Param(Param::Mode)) => s.mode = v,
+                Some(Slot::Param(Param::Method)) => s.method = v,
+                Some(Slot::Param(Param::Window)) => s.window = v,
+                Some(Slot::Param(Param::MaxNeurons)) => s.max_neurons = v,
+                _ => {}
+            }
+        }
+    }
+
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), ModelError> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = match VARIABLES.slot(VarType::Boolean, *vr) {
+                Some(Slot::Param(Param::GyroModel)) => self.settings.gyro_model,
+                Some(Slot::Enable(c)) => self.settings.channels[c],
+                Some(Slot::Ok(k)) => self.estimator.as_ref().is_some_and(|e| e.outputs()[k].ok),
+                _ => return Err(ModelError::Failed(format!("no Boolean variable {vr}"))),
+            };
+        }
+        Ok(())
+    }
+
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) {
+        for (vr, &v) in vrs.iter().zip(values) {
+            match VARIABLES.slot(VarType::Boolean, *vr) {
+                Some(Slot::Param(Param::GyroModel)) => self.settings.gyro_model = v,
+                Some(Slot::Enable(c)) => self.settings.channels[c] = v,
+                _ => {}
+            }
+        }
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> Result<(), ModelError> {
+        let estimator = self
+            .estimator
+            .as_mut()
+            .ok_or_else(|| ModelError::Failed("the estimator was not initialized".into()))?;
+        let report = estimator.step(&self.inputs, &self.channels, h);
+        if report.refused {
+            self.refused += 1;
+            if self.refused <= LOGGED_REFUSALS || self.refused % 100 == 0 {
+                log.warning(&format!(
+                    "sample at t = {t} refused (NaN or infinite input; {} so far): estimates held, .ok false",
+                    self.refused
+                ));
+            }
+        }
+        if report.retrained > 0 {
+            log.debug("logTraining", || {
+                format!("t = {t}: {} channel(s) retrained", report.retrained)
+            });
+        }
+        Ok(())
+    }
+}

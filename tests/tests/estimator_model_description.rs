@@ -1,0 +1,86 @@
+//! The hand-written `modelDescription/estimator/modelDescription.xml` against the Rust
+//! variable table of estimator.fmu, and the one rule the table cannot say: the estimator's
+//! outputs depend on no input at the same instant (a sample enters at the next step).
+
+use fmi2_export::{Causality, Fmi2Model, FmuKind, InstanceInfo, Logger};
+use fmu_estimator::fmu::EstimatorFmu;
+use testbed_tests::model_description::{ModelDescriptionFacts, assert_agrees_with_table};
+use testbed_tests::workspace_root;
+
+fn facts() -> ModelDescriptionFacts {
+    let path = workspace_root().join("modelDescription/estimator/modelDescription.xml");
+    ModelDescriptionFacts::parse(
+        &std::fs::read_to_string(path).expect("read the model description"),
+    )
+}
+
+#[test]
+fn header_matches_the_rust_model() {
+    let f = facts();
+    assert_eq!(f.guid, EstimatorFmu::GUID);
+    assert_eq!(f.fmi_version, "2.0");
+    assert_eq!(f.model_identifiers, vec!["estimator"]);
+    const { assert!(!EstimatorFmu::SUPPORTS_MODEL_EXCHANGE && EstimatorFmu::SUPPORTS_CO_SIMULATION) };
+    let mut categories: Vec<&str> = fmi2_export::logger::STANDARD_CATEGORIES.to_vec();
+    categories.extend_from_slice(EstimatorFmu::LOG_CATEGORIES);
+    assert_eq!(f.log_categories, categories);
+    let cap = |key: &str| {
+        f.capabilities
+            .iter()
+            .find(|(e, k, _)| e == "CoSimulation" && k == key)
+            .map(|(_, _, v)| v.as_str())
+    };
+    assert_eq!(cap("canGetAndSetFMUstate"), Some("true"));
+    assert_eq!(cap("canSerializeFMUstate"), Some("true"));
+}
+
+#[test]
+fn every_variable_agrees_with_the_rust_table() {
+    assert_agrees_with_table(&facts(), EstimatorFmu::variables());
+}
+
+#[test]
+fn outputs_are_listed_with_no_direct_dependency_and_it_is_true() {
+    let f = facts();
+    let outputs: Vec<usize> = f
+        .variables
+        .iter()
+        .filter(|v| v.causality == "output")
+        .map(|v| v.index)
+        .collect();
+    for list in [&f.outputs, &f.initial_unknowns] {
+        assert_eq!(list.iter().map(|u| u.index).collect::<Vec<_>>(), outputs);
+        assert!(
+            list.iter()
+                .all(|u| u.dependencies.as_deref() == Some(&[][..]))
+        );
+    }
+    // Setting an input between steps changes no output until the next step.
+    let info = InstanceInfo {
+        instance_name: "deps".into(),
+        kind: FmuKind::CoSimulation,
+        resource_dir: None,
+    };
+    let mut log = Logger::silent("deps");
+    let mut m = EstimatorFmu::instantiate(&info).expect("instantiate");
+    m.exit_initialization_mode(&mut log).expect("initialize");
+    let table = EstimatorFmu::variables();
+    let reals: Vec<u32> = table
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.var_type == fmi2_export::VarType::Real)
+        .map(|v| v.vr)
+        .collect();
+    let inputs: Vec<u32> = table
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.vr)
+        .collect();
+    let mut before = vec![0.0; reals.len()];
+    m.get_real(&reals, &mut before, &mut log).expect("outputs");
+    m.set_real(&inputs, &vec![0.3; inputs.len()]);
+    let mut after = vec![0.0; reals.len()];
+    m.get_real(&reals, &mut after, &mut log).expect("outputs");
+    assert_eq!(before, after);
+}
