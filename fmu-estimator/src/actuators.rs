@@ -23,6 +23,8 @@ pub struct ServoFilters {
     /// The heading-lock gyro between pedal and tail servo, when modelled, and its integrator.
     gyro: Option<YawGyro>,
     gyro_state: f64,
+    /// Whether the first sample was seen (the filters start at rest on it).
+    started: bool,
 }
 
 /// The servo of each filtered control: lon, lat, col, ped.
@@ -35,6 +37,7 @@ impl Default for ServoFilters {
             throttle: 0.0,
             gyro: None,
             gyro_state: 0.0,
+            started: false,
         }
     }
 }
@@ -54,10 +57,22 @@ impl ServoFilters {
     /// outputs at this instant, then advances the filters over `h` seconds with the commands
     /// held, as the plant's servos see them.
     pub fn apply(&mut self, sample: &mut [f64], h: f64) {
-        let yaw_rate = sample[crate::signals::INPUTS
-            .iter()
-            .position(|n| *n == "r")
-            .unwrap_or(5)];
+        let yaw_rate = sample[crate::signals::R];
+        if !self.started {
+            // At rest on the first commands: a command held before the first sample is no
+            // step the rotor sees.
+            for (k, servo) in SERVOS.iter().enumerate() {
+                let mut command = sample[FIRST_CONTROL + k];
+                if k == 3
+                    && let Some(gyro) = &self.gyro
+                {
+                    command = gyro.output(command, yaw_rate, self.gyro_state).0;
+                }
+                self.states[k] = servo.steady_state(command);
+            }
+            self.throttle = sample[FIRST_CONTROL + 4];
+            self.started = true;
+        }
         for (k, servo) in SERVOS.iter().enumerate() {
             let mut command = sample[FIRST_CONTROL + k];
             if k == 3
@@ -109,16 +124,25 @@ mod tests {
     #[test]
     fn a_held_command_is_reached_and_the_output_lags_it() {
         let mut f = ServoFilters::default();
-        let mut first = None;
-        let mut last = 0.0;
-        for _ in 0..100 {
+        let mut out = Vec::new();
+        for k in 0..100 {
             let mut s = [0.0; crate::signals::N_INPUTS];
-            s[FIRST_CONTROL] = 0.01;
+            s[FIRST_CONTROL] = if k < 5 { 0.0 } else { 0.01 };
+            s[FIRST_CONTROL + 4] = if k < 5 { 0.0 } else { 0.2 };
             f.apply(&mut s, 0.02);
-            first.get_or_insert(s[FIRST_CONTROL]);
-            last = s[FIRST_CONTROL];
+            out.push((s[FIRST_CONTROL], s[FIRST_CONTROL + 4]));
         }
-        assert_eq!(first, Some(0.0), "no feedthrough at the first instant");
-        assert!((last - 0.01).abs() < 1e-9, "{last}");
+        assert_eq!(
+            out[5],
+            (0.0, 0.0),
+            "no feedthrough at the step's first instant"
+        );
+        assert_eq!(out[6].1, 0.2, "the throttle one step late");
+        assert!(
+            out[6].0 > 0.0 && out[6].0 < 0.005,
+            "the servo lags: {}",
+            out[6].0
+        );
+        assert!((out[99].0 - 0.01).abs() < 1e-9, "{}", out[99].0);
     }
 }

@@ -343,8 +343,13 @@ impl Estimator {
             w.spread[i] = std;
             self.peak_spread[i] = self.peak_spread[i].max(std);
             let keep = match self.config.variant.drop_rule {
-                // Appendix C keeps a signal unless both hold (its mean compared signed).
-                DropRule::Thesis => !(std < 1e-6 && mean < 1e-7),
+                // Appendix C (written for the MDM's differences) keeps a signal unless both
+                // hold, its mean compared signed; for the DM's absolute values only the
+                // spread can say a signal is constant.
+                DropRule::Thesis => match self.config.method {
+                    Method::ModifiedDelta => !(std < 1e-6 && mean < 1e-7),
+                    Method::Delta => std >= 1e-6,
+                },
                 DropRule::Sized => std > sized_floor(i, self.config.method),
             };
             if keep {
@@ -441,7 +446,11 @@ impl Estimator {
                 continue;
             }
             let net = &self.nets[c].net;
-            if net.position(spec.input).is_none() {
+            let Some(position) = net.position(spec.input) else {
+                continue;
+            };
+            // A network that does not vary with the input says nothing about it.
+            if net.size() == 0 && net.linear[position] == 0.0 {
                 continue;
             }
             if let Some(gate) = self.config.variant.excitation_gate

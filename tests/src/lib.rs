@@ -3,6 +3,7 @@
 //! (The C test FMUs and the C build helpers are the `c-fmus` crate.)
 
 pub mod cosim;
+pub mod estimation;
 pub mod model_description;
 
 use std::collections::HashMap;

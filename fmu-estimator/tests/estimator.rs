@@ -1,0 +1,261 @@
+//! The online estimator on data whose derivatives are known exactly (a linear map of
+//! independently excited inputs), and its behaviour on bad input: a NaN sample, a window not
+//! yet full, constant and collinear inputs, settings out of range; determinism and state
+//! round trips.
+
+use fmu_estimator::signals::{CHANNELS, DERIVATIVES, FIRST_CONTROL, N_CHANNELS, N_INPUTS};
+use fmu_estimator::{Config, ConfigError, Estimator, Method, Mode, Variant};
+
+const H: f64 = 0.02;
+
+/// The true derivative of channel `c` with input `i` of the synthetic system: the
+/// derivatives of the estimator's list get distinct values, every other pair a small one.
+fn truth(c: usize, i: usize) -> f64 {
+    DERIVATIVES
+        .iter()
+        .enumerate()
+        .find(|(_, d)| d.channel == c && d.input == i)
+        .map_or(0.05 * ((c * N_INPUTS + i) % 7) as f64 - 0.15, |(k, _)| {
+            (1.0 + k as f64) * if k % 2 == 0 { 1.0 } else { -0.7 }
+        })
+}
+
+/// Input `i` at step `k`: a sum of two sines at frequencies no other input shares, in units
+/// the estimator's thresholds expect (velocities ~1 m/s, rates ~0.1, angles ~0.02, controls
+/// ~0.01).
+fn excitation(i: usize, k: usize) -> f64 {
+    let t = k as f64 * H;
+    let f1 = 0.31 + 0.173 * i as f64;
+    let f2 = 1.07 + 0.291 * i as f64;
+    let scale = match i {
+        0..=2 => 1.0,
+        3..=5 => 0.1,
+        6..=9 => 0.02,
+        _ => 0.01,
+    };
+    scale
+        * ((std::f64::consts::TAU * f1 * t).sin()
+            + 0.5 * (std::f64::consts::TAU * f2 * t + i as f64).sin())
+}
+
+fn sample(k: usize) -> ([f64; N_INPUTS], [f64; N_CHANNELS]) {
+    let x: [f64; N_INPUTS] = std::array::from_fn(|i| excitation(i, k));
+    let y = std::array::from_fn(|c| (0..N_INPUTS).map(|i| truth(c, i) * x[i]).sum());
+    (x, y)
+}
+
+/// A mode's switches without the servo models (the synthetic data have none).
+fn without_servos(mode: Mode) -> Variant {
+    Variant {
+        servo_model: false,
+        ..mode.variant()
+    }
+}
+
+fn config(variant: Variant, method: Method, window: usize) -> Config {
+    Config {
+        window,
+        method,
+        max_neurons: window,
+        variant,
+        ..Config::default()
+    }
+}
+
+fn run(config: &Config, steps: usize) -> Estimator {
+    let mut est = Estimator::new(config.clone()).expect("valid settings");
+    for k in 0..steps {
+        let (x, y) = sample(k);
+        est.step(&x, &y, H);
+    }
+    est
+}
+
+#[test]
+fn every_derivative_of_a_linear_system_is_recovered_by_dm_and_mdm() {
+    for mode in [Mode::Linear, Mode::Adaptive] {
+        for method in [Method::Delta, Method::ModifiedDelta] {
+            let est = run(&config(without_servos(mode), method, 100), 400);
+            for (k, d) in DERIVATIVES.iter().enumerate() {
+                let o = est.outputs()[k];
+                let want = truth(d.channel, d.input);
+                assert!(
+                    o.ok && o.estimated,
+                    "{mode:?} {method:?} {}: no estimate",
+                    d.name
+                );
+                // 3%: selection stops at the MSE goal (1e-7), leaving out regressors whose
+                // share is below it; what they explain shifts onto correlated ones (at most
+                // 2.2%, X_theta in the linear mode by MDM; the adaptive mode stays under 1.1%).
+                assert!(
+                    ((o.value - want) / want).abs() < 0.03,
+                    "{mode:?} {method:?} {}: {} for {want}",
+                    d.name,
+                    o.value
+                );
+                assert!(o.ci95.is_finite() && o.ci95 >= 0.0);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_thesis_mode_runs_on_the_same_data_without_nan() {
+    for method in [Method::Delta, Method::ModifiedDelta] {
+        let est = run(&config(Variant::THESIS, method, 50), 120);
+        assert!(
+            est.outputs()
+                .iter()
+                .all(|o| o.value.is_finite() && o.ci95.is_finite())
+        );
+        assert!(est.retrains() > 0);
+    }
+}
+
+#[test]
+fn nothing_is_published_before_the_window_is_full() {
+    let est = run(&Config::for_mode(Mode::Adaptive), 99);
+    assert_eq!(est.window_len(), 99);
+    assert!(
+        est.outputs()
+            .iter()
+            .all(|o| o.value == 0.0 && !o.ok && !o.estimated)
+    );
+    assert!((0..N_CHANNELS).all(|c| est.net_size(c) == 0));
+}
+
+#[test]
+fn a_nan_sample_is_refused_and_the_estimates_held() {
+    let cfg = config(without_servos(Mode::Adaptive), Method::ModifiedDelta, 60);
+    let mut est = run(&cfg, 150);
+    let before = *est.outputs();
+    assert!(before.iter().all(|o| o.ok));
+    let (mut x, y) = sample(150);
+    x[3] = f64::NAN;
+    let report = est.step(&x, &y, H);
+    assert!(report.refused);
+    for (a, b) in before.iter().zip(est.outputs()) {
+        assert_eq!(a.value.to_bits(), b.value.to_bits());
+        assert!(!b.ok && b.estimated);
+    }
+    let (x, mut y) = sample(151);
+    y[0] = f64::INFINITY;
+    assert!(est.step(&x, &y, H).refused, "an infinite channel too");
+    let (x, y) = sample(152);
+    assert!(est.step(&x, &y, f64::NAN).refused, "a NaN step length too");
+    let (x, y) = sample(153);
+    assert!(!est.step(&x, &y, H).refused);
+    assert!(
+        est.outputs().iter().all(|o| o.ok),
+        "a good sample restores .ok"
+    );
+}
+
+#[test]
+fn constant_and_collinear_inputs_give_no_nan() {
+    for mode in [Mode::Thesis, Mode::Scaled, Mode::Adaptive] {
+        for method in [Method::Delta, Method::ModifiedDelta] {
+            let mut est = Estimator::new(config(mode.variant(), method, 30)).expect("settings");
+            // Everything constant: nothing to learn.
+            for _ in 0..60 {
+                est.step(&[0.25; N_INPUTS], &[1.0; N_CHANNELS], H);
+            }
+            assert!(
+                est.outputs()
+                    .iter()
+                    .all(|o| o.value.is_finite() && !o.estimated),
+                "{mode:?} {method:?}: {:?}",
+                est.outputs().iter().find(|o| o.estimated)
+            );
+            // Collinear: every state input the same signal, the controls another.
+            for k in 0..120 {
+                let (x, y) = sample(k);
+                let mut xc = x;
+                let (states, controls) = xc.split_at_mut(FIRST_CONTROL);
+                states.fill(x[0]);
+                controls.fill(x[FIRST_CONTROL]);
+                est.step(&xc, &y, H);
+            }
+            assert!(
+                est.outputs()
+                    .iter()
+                    .all(|o| o.value.is_finite() && o.ci95.is_finite()),
+                "{mode:?} {method:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn settings_out_of_range_are_refused() {
+    let bad = |f: fn(&mut Config)| {
+        let mut c = Config::for_mode(Mode::Adaptive);
+        f(&mut c);
+        Estimator::new(c).expect_err("refused")
+    };
+    assert!(matches!(
+        bad(|c| c.window = 5),
+        ConfigError::OutOfRange { name: "window", .. }
+    ));
+    assert!(matches!(
+        bad(|c| c.spread = 0.0),
+        ConfigError::OutOfRange { name: "spread", .. }
+    ));
+    assert!(matches!(
+        bad(|c| c.goal = f64::NAN),
+        ConfigError::OutOfRange { name: "goal", .. }
+    ));
+    assert!(matches!(
+        bad(|c| c.max_neurons = 0),
+        ConfigError::OutOfRange {
+            name: "max_neurons",
+            ..
+        }
+    ));
+    assert!(matches!(
+        bad(|c| c.variant.prefilter_hz = Some(-1.0)),
+        ConfigError::OutOfRange {
+            name: "prefilter_hz",
+            ..
+        }
+    ));
+    let msg = bad(|c| c.window = 501).to_string();
+    assert!(
+        msg.contains("window = 501") && msg.contains("10 to 500"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn same_data_same_bits_and_a_restored_state_continues_bit_for_bit() {
+    let cfg = config(without_servos(Mode::Variable), Method::ModifiedDelta, 60);
+    let a = run(&cfg, 200);
+    let b = run(&cfg, 200);
+    for (x, y) in a.outputs().iter().zip(b.outputs()) {
+        assert_eq!(x.value.to_bits(), y.value.to_bits());
+        assert_eq!(x.ci95.to_bits(), y.ci95.to_bits());
+    }
+    let mut original = run(&cfg, 150);
+    let bytes = bincode::serialize(&original).expect("serialize");
+    let mut restored: Estimator = bincode::deserialize(&bytes).expect("deserialize");
+    for k in 150..220 {
+        let (x, y) = sample(k);
+        original.step(&x, &y, H);
+        restored.step(&x, &y, H);
+    }
+    for (x, y) in original.outputs().iter().zip(restored.outputs()) {
+        assert_eq!(x.value.to_bits(), y.value.to_bits());
+    }
+    assert_eq!(original.retrains(), restored.retrains());
+}
+
+#[test]
+fn a_disabled_channel_is_never_trained() {
+    let mut cfg = config(without_servos(Mode::Adaptive), Method::ModifiedDelta, 50);
+    let az = CHANNELS.iter().position(|c| *c == "az").expect("az");
+    cfg.channels[az] = false;
+    let est = run(&cfg, 120);
+    for (k, d) in DERIVATIVES.iter().enumerate() {
+        assert_eq!(est.outputs()[k].estimated, d.channel != az, "{}", d.name);
+    }
+}

@@ -1,0 +1,333 @@
+//! The estimator's accuracy evaluation (issue 4): identification flights of the plant
+//! library (one 3211 multistep per control, thesis 4.6 and appendix C), fed sample by sample
+//! to the estimator library in every setting, and each derivative scored on the flight that
+//! excites it against the plant's own reference derivatives (`ref.*`).
+//!
+//! A flight is simulated once and replayed to every setting, so all settings see the same
+//! data; everything is deterministic (fixed seeds, no threads inside a run), so the table is
+//! reproducible bit for bit.
+
+use fmu_estimator::signals::{DERIVATIVES, N_CHANNELS, N_DERIVATIVES, N_INPUTS};
+use fmu_estimator::{Config, DerivativeOutput, Estimator, Method, Mode};
+use fmu_heli::plant::{Plant, PlantConfig};
+use fmu_heli::yaw_gyro::YawGyro;
+use fmu_heli::{Controls, Faults, Params};
+
+/// Communication step (s): 50 Hz, as the thesis records.
+pub const STEP: f64 = 0.02;
+/// Flight length (steps).
+pub const STEPS: usize = 500;
+/// The 3211 starts here (s) ...
+pub const START: f64 = 0.5;
+/// ... with this unit time (s).
+pub const UNIT_TIME: f64 = 0.5;
+/// Base seed of turbulence and noise; flight `f` at condition `c` uses BASE_SEED + 10 c + f.
+pub const BASE_SEED: u64 = 2011;
+/// Derivatives whose reference is smaller than this (SI) are not scored at that condition
+/// (M_col at hover is 0: relative errors mean nothing there).
+pub const NEGLIGIBLE_REFERENCE: f64 = 1e-3;
+
+/// Flight conditions (trim speed, m/s).
+pub const SPEEDS: [f64; 3] = [0.0, 10.0, 20.0];
+/// Window lengths of the thesis.
+pub const WINDOWS: [usize; 3] = [50, 100, 150];
+/// Methods.
+pub const METHODS: [Method; 2] = [Method::Delta, Method::ModifiedDelta];
+
+/// Ideal (calm, no noise) or noisy (light turbulence, 5% sensor noise), thesis 4.6.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Case {
+    /// Calm air, no sensor noise.
+    Ideal,
+    /// W20 = 7.6 m/s turbulence and 5% sensor noise.
+    Noisy,
+}
+
+impl Case {
+    /// Name in tables.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Ideal => "ideal",
+            Self::Noisy => "noisy",
+        }
+    }
+}
+
+/// One identification flight: a 3211 on one control.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Flight {
+    /// Name in tables.
+    pub name: &'static str,
+    /// Control index (lon, lat, col, ped, thr).
+    pub control: usize,
+    /// 3211 amplitude (rad; throttle 1).
+    pub amplitude: f64,
+    /// Whether the heading-lock gyro is on.
+    pub gyro: bool,
+    /// The derivatives this flight excites (appendix C's channel choice per control).
+    pub derivatives: &'static [&'static str],
+}
+
+/// The flights: one per control, and the pedal flight again with the gyro off (to show why
+/// the yaw damping cannot be identified with it on).
+pub const FLIGHTS: [Flight; 6] = [
+    Flight {
+        name: "lon",
+        control: 0,
+        amplitude: 0.004,
+        gyro: true,
+        derivatives: &["X_u", "X_theta", "X_a1", "M_a1", "A_a1", "A_lon"],
+    },
+    Flight {
+        name: "lat",
+        control: 1,
+        amplitude: 0.004,
+        gyro: true,
+        derivatives: &["Y_v", "Y_phi", "Y_b1", "L_v", "L_b1", "B_b1", "B_lat"],
+    },
+    Flight {
+        name: "col",
+        control: 2,
+        amplitude: 0.02,
+        gyro: true,
+        derivatives: &["Z_w", "Z_col", "M_col"],
+    },
+    Flight {
+        name: "ped",
+        control: 3,
+        amplitude: 0.05,
+        gyro: true,
+        derivatives: &["N_r", "N_ped"],
+    },
+    Flight {
+        name: "thr",
+        control: 4,
+        amplitude: 0.05,
+        gyro: true,
+        derivatives: &["N_thr"],
+    },
+    Flight {
+        name: "ped_gyro_off",
+        control: 3,
+        amplitude: 0.05,
+        gyro: false,
+        derivatives: &["N_r", "N_ped"],
+    },
+];
+
+/// The 3211 multistep: +A for 3 units, −A for 2, +A for 1, −A for 1 (thesis figure 4.2).
+pub fn multistep_3211(t: f64, start: f64, unit: f64, amplitude: f64) -> f64 {
+    let x = (t - start) / unit;
+    if !(0.0..7.0).contains(&x) {
+        0.0
+    } else if x < 3.0 {
+        amplitude
+    } else if x < 5.0 {
+        -amplitude
+    } else if x < 6.0 {
+        amplitude
+    } else {
+        -amplitude
+    }
+}
+
+/// A simulated flight: what the estimator is fed, and the references.
+#[derive(Debug, Clone)]
+pub struct FlightData {
+    /// Per step: network inputs (sensed states, commanded deltas) and channels (sensed).
+    pub samples: Vec<([f64; N_INPUTS], [f64; N_CHANNELS])>,
+    /// The plant's reference derivative for each of [`DERIVATIVES`].
+    pub references: [f64; N_DERIVATIVES],
+    /// The plant's N_r with the gyro's proportional path (diagnostics).
+    pub n_r_gyro: f64,
+    /// Seed used.
+    pub seed: u64,
+}
+
+/// Flies `flight` at `speed` in `case` with the plant library.
+pub fn simulate(speed_index: usize, case: Case, flight_index: usize) -> FlightData {
+    let flight = FLIGHTS[flight_index];
+    let seed = BASE_SEED + 10 * speed_index as u64 + flight_index as u64;
+    let config = PlantConfig {
+        trim_speed: SPEEDS[speed_index],
+        turbulence_w20: if case == Case::Noisy { 7.6 } else { 0.0 },
+        sensor_noise: if case == Case::Noisy { 0.05 } else { 0.0 },
+        seed,
+        ..PlantConfig::default()
+    };
+    let gyro = YawGyro {
+        on: flight.gyro,
+        ..YawGyro::default()
+    };
+    let mut plant =
+        Plant::new(Params::default(), gyro, config, Faults::default()).expect("the plant trims");
+    let refs = plant.reference_derivatives().to_vec();
+    let find = |name: &str| {
+        refs.iter()
+            .find(|d| d.name == name)
+            .map(|d| d.value)
+            .expect("a reference derivative")
+    };
+    let references = std::array::from_fn(|k| find(DERIVATIVES[k].name));
+    let mut samples = Vec::with_capacity(STEPS);
+    for k in 0..STEPS {
+        let t = k as f64 * STEP;
+        let mut c = [0.0; 5];
+        c[flight.control] = multistep_3211(t, START, UNIT_TIME, flight.amplitude);
+        let s = &plant.outputs().sensed;
+        // Sensed order: u v w phi theta psi p q r a1 b1 ax ay az p_dot q_dot r_dot a1_dot b1_dot.
+        let inputs = [
+            s[0], s[1], s[2], s[6], s[7], s[8], s[3], s[4], s[9], s[10], c[0], c[1], c[2], c[3],
+            c[4],
+        ];
+        let channels = [s[11], s[12], s[13], s[14], s[15], s[16], s[17], s[18]];
+        samples.push((inputs, channels));
+        plant.controls = Controls::from_array(c);
+        plant
+            .step(STEP)
+            .expect("the flight stays in the model's range");
+    }
+    FlightData {
+        samples,
+        references,
+        n_r_gyro: find("N_r_gyro"),
+        seed,
+    }
+}
+
+/// Every published derivative after each step of a replay.
+pub fn replay(data: &FlightData, config: &Config) -> Vec<[DerivativeOutput; N_DERIVATIVES]> {
+    let mut est = Estimator::new(config.clone()).expect("valid settings");
+    data.samples
+        .iter()
+        .map(|(x, y)| {
+            est.step(x, y, STEP);
+            *est.outputs()
+        })
+        .collect()
+}
+
+/// How one derivative fared over a flight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Score {
+    /// Share of scored steps (%) within 5% of the reference.
+    pub within_5: f64,
+    /// Share within 40%.
+    pub within_40: f64,
+    /// Median absolute percentage error (%).
+    pub median_ape: f64,
+    /// The estimate at the end of the flight.
+    pub last: f64,
+}
+
+/// Scores derivative `k` over the steps after the first full window (`window` samples).
+/// A step without an estimate counts with the published value (0).
+pub fn score(
+    series: &[[DerivativeOutput; N_DERIVATIVES]],
+    k: usize,
+    reference: f64,
+    window: usize,
+) -> Score {
+    let mut ape: Vec<f64> = series[window - 1..]
+        .iter()
+        .map(|o| ((o[k].value - reference) / reference).abs() * 100.0)
+        .collect();
+    let n = ape.len() as f64;
+    let share = |limit: f64| 100.0 * ape.iter().filter(|&&e| e <= limit).count() as f64 / n;
+    let (within_5, within_40) = (share(5.0), share(40.0));
+    ape.sort_by(f64::total_cmp);
+    Score {
+        within_5,
+        within_40,
+        median_ape: ape[ape.len() / 2],
+        last: series.last().map_or(0.0, |o| o[k].value),
+    }
+}
+
+/// One setting of the estimator.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Setting {
+    /// Mode.
+    pub mode: Mode,
+    /// Method.
+    pub method: Method,
+    /// Window (samples).
+    pub window: usize,
+}
+
+impl Setting {
+    /// The estimator configuration (defaults of the mode, this window and method).
+    pub fn config(&self) -> Config {
+        Config {
+            window: self.window,
+            method: self.method,
+            max_neurons: self.window,
+            ..Config::for_mode(self.mode)
+        }
+    }
+
+    /// "DM" or "MDM".
+    pub fn method_name(&self) -> &'static str {
+        match self.method {
+            Method::Delta => "DM",
+            Method::ModifiedDelta => "MDM",
+        }
+    }
+}
+
+/// One row of the table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Case.
+    pub case: Case,
+    /// Trim speed (m/s).
+    pub speed: f64,
+    /// Flight name.
+    pub flight: &'static str,
+    /// Seed of the flight.
+    pub seed: u64,
+    /// Setting.
+    pub setting: Setting,
+    /// Derivative name.
+    pub derivative: &'static str,
+    /// Reference value.
+    pub reference: f64,
+    /// Score.
+    pub score: Score,
+}
+
+/// Scores every setting on one flight (the rows of its derivatives with a reference worth
+/// scoring) and returns the rows and the replays (for plots).
+pub fn evaluate_flight(
+    data: &FlightData,
+    case: Case,
+    speed: f64,
+    flight: &Flight,
+    settings: &[Setting],
+) -> Vec<(Vec<Row>, Vec<[DerivativeOutput; N_DERIVATIVES]>)> {
+    settings
+        .iter()
+        .map(|setting| {
+            let series = replay(data, &setting.config());
+            let rows = flight
+                .derivatives
+                .iter()
+                .filter_map(|name| {
+                    let k = fmu_estimator::signals::derivative(name)?;
+                    let reference = data.references[k];
+                    (reference.abs() >= NEGLIGIBLE_REFERENCE).then(|| Row {
+                        case,
+                        speed,
+                        flight: flight.name,
+                        seed: data.seed,
+                        setting: *setting,
+                        derivative: DERIVATIVES[k].name,
+                        reference,
+                        score: score(&series, k, reference, setting.window),
+                    })
+                })
+                .collect();
+            (rows, series)
+        })
+        .collect()
+}
