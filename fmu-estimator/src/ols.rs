@@ -14,6 +14,10 @@
 //! All storage is sized once for the largest problem ([`OlsWorkspace::new`]); a selection
 //! allocates nothing.
 
+/// Error reduction ratios below this are rounding, not information: a double carries about
+/// 16 digits, and the bookkeeping of a selection loses a few.
+pub const MIN_ERR: f64 = 1e-13;
+
 /// Stopping rules of a selection.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stop {
@@ -229,10 +233,11 @@ impl OlsWorkspace {
         })
     }
 
-    /// The alive candidate with the largest error reduction ratio, if any reduces the error.
+    /// The alive candidate with the largest error reduction ratio, if any reduces the error
+    /// by more than [`MIN_ERR`] of the target's energy.
     fn best_candidate(&self, columns: usize, dd: f64) -> Option<usize> {
         let mut best = None;
-        let mut best_err = 0.0;
+        let mut best_err = MIN_ERR;
         for j in 0..columns {
             if self.alive[j] {
                 let err = self.qd[j] * self.qd[j] / (self.energy[j] * dd);
@@ -263,6 +268,7 @@ impl OlsWorkspace {
         self.alive[j] = false;
         self.chosen.push(j);
         self.g.push(gk);
+        let wd = self.qd[j];
         let (before, rest) = self.q.split_at_mut(j * rows);
         let (w, after) = rest.split_at_mut(rows);
         for i in 0..columns {
@@ -277,15 +283,18 @@ impl OlsWorkspace {
             };
             let a = dot(w, column) / h;
             self.alpha_by_candidate[k * self.max_columns + i] = a;
-            let mut e = 0.0;
-            let mut qd = 0.0;
-            for ((q, wr), dr) in column.iter_mut().zip(w.iter()).zip(d) {
-                *q -= a * wr;
-                e += *q * *q;
-                qd += *q * dr;
+            axpy(-a, w, column);
+            // |q - a w|^2 = |q|^2 - a^2 h and (q - a w)'d = q'd - a w'd, since w'q = a h;
+            // recomputed from the column when most of its energy went (the subtraction
+            // would then lose the digits the collinearity test needs).
+            let mut e = self.energy[i] - a * a * h;
+            if e < 1e-3 * self.energy[i] {
+                e = dot(column, column);
+                self.qd[i] = dot(column, d);
+            } else {
+                self.qd[i] -= a * wd;
             }
             self.energy[i] = e;
-            self.qd[i] = qd;
             // A NaN energy ends the candidate too.
             let significant = e > collinearity * self.energy0[i];
             self.alive[i] = significant;
@@ -322,7 +331,26 @@ impl OlsWorkspace {
     }
 }
 
-/// The dot product of two slices (over the shorter length).
+/// The dot product of two slices (over the shorter length), summed in four lanes so that
+/// it vectorizes.
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut lanes = [0.0; 4];
+    let (ac, bc) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ar, br) = (ac.remainder(), bc.remainder());
+    for (x, y) in ac.zip(bc) {
+        for l in 0..4 {
+            lanes[l] += x[l] * y[l];
+        }
+    }
+    let tail: f64 = ar.iter().zip(br).map(|(x, y)| x * y).sum();
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
+}
+
+/// y += a x.
+fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += a * xi;
+    }
 }

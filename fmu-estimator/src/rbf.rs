@@ -304,6 +304,12 @@ impl Trainer {
         columns
     }
 
+    /// The full candidate matrix as last built: values (column-major), rows, columns.
+    pub fn candidates(&self) -> (&[f64], usize, usize) {
+        let columns = 1 + self.tail + self.rows;
+        (&self.candidates[..self.rows * columns], self.rows, columns)
+    }
+
     /// Trains a network on the full candidate matrix (built for `b`) for target `d` to
     /// `training`'s goal, writing it into `net` (whose vectors are reused). `None` if the
     /// target is unusable.

@@ -50,7 +50,10 @@ fn a_sparse_model_is_recovered_exactly() {
             1,
             &d,
             Stop {
-                goal: 1e-20,
+                // The residual is bookkept as d'd minus what each pick explains: exact up to
+                // rounding of d'd (about 300 here), a few 1e-14.
+                goal: 1e-12,
+                max_regressors: 10,
                 ..STOP
             },
             None,
@@ -59,7 +62,7 @@ fn a_sparse_model_is_recovered_exactly() {
     assert_eq!(ws.chosen(), &[0, 3, 11]);
     let w = ws.weights();
     assert!((w[0] - 0.7).abs() < 1e-12 && (w[1] - 2.0).abs() < 1e-12 && (w[2] + 0.5).abs() < 1e-12);
-    assert!(sel.reached_goal && sel.mse < 1e-20, "{sel:?}");
+    assert!(sel.reached_goal && sel.mse < 1e-12, "{sel:?}");
 }
 
 #[test]

@@ -331,3 +331,59 @@ pub fn evaluate_flight(
         })
         .collect()
 }
+
+/// A candidate matrix from a real window, for comparing the OLS selection with other
+/// implementations: the hover lateral 3211 (ideal), samples 50 to 199 (the 3211 inside),
+/// the ten states and five deltas standardized, bias, linear tail and one Gaussian per
+/// sample at newrb's default spread; the target is b1_dot. Returns (matrix column-major,
+/// rows, columns, target).
+pub fn frols_problem() -> (Vec<f64>, usize, usize, Vec<f64>) {
+    use fmu_estimator::rbf::{SQRT_LN2, Scaling, Trainer};
+    use fmu_estimator::statistics::mean_std;
+    let data = simulate(0, Case::Ideal, 1);
+    let window = &data.samples[50..200];
+    let rows = window.len();
+    let flat: Vec<f64> = window.iter().flat_map(|(x, _)| x.iter().copied()).collect();
+    let mut inputs = Vec::new();
+    let mut scaling = Scaling {
+        offset: Vec::new(),
+        factor: Vec::new(),
+    };
+    for i in 0..N_INPUTS {
+        let column: Vec<f64> = window.iter().map(|(x, _)| x[i]).collect();
+        let (mean, std) = mean_std(&column);
+        if std > 1e-9 {
+            inputs.push(i);
+            scaling.offset.push(mean);
+            scaling.factor.push(1.0 / std);
+        }
+    }
+    let mut trainer = Trainer::new(rows, N_INPUTS);
+    assert!(trainer.load(&flat, N_INPUTS, rows, &inputs, &scaling, true));
+    trainer.build(SQRT_LN2 / 0.8326);
+    let (matrix, r, c) = trainer.candidates();
+    let b1_dot = fmu_estimator::signals::CHANNELS
+        .iter()
+        .position(|c| *c == "b1_dot")
+        .expect("b1_dot");
+    let target = window.iter().map(|(_, y)| y[b1_dot]).collect();
+    (matrix.to_vec(), r, c, target)
+}
+
+/// Writes a matrix (column-major) for `tests/python/tools/frols_select.py`: two
+/// little-endian u64 (rows, columns), then the values as little-endian f64.
+pub fn write_matrix(path: &std::path::Path, values: &[f64], rows: usize, columns: usize) {
+    let mut bytes = Vec::with_capacity(16 + 8 * values.len());
+    bytes.extend_from_slice(&(rows as u64).to_le_bytes());
+    bytes.extend_from_slice(&(columns as u64).to_le_bytes());
+    for v in values {
+        bytes.extend_from_slice(&v.to_le_bytes());
+    }
+    std::fs::write(path, bytes).expect("write the matrix");
+}
+
+/// Writes values as little-endian f64.
+pub fn write_values(path: &std::path::Path, values: &[f64]) {
+    let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_le_bytes()).collect();
+    std::fs::write(path, bytes).expect("write the values");
+}

@@ -1,0 +1,200 @@
+//! `cargo run --release -p testbed-tests --bin bench-estimator`: the estimator's cost per
+//! step against the 20 ms real-time budget, and its OLS centre selection against
+//! sysidentpy's FROLS on the same candidate matrix.
+//!
+//! 1. The 40 s hover identification flight of `scenarios/hover_estimation.toml` (3211s on
+//!    the collective, pedal, longitudinal and lateral cyclic), ideal and noisy, simulated
+//!    once and replayed to the estimator: all eight channels, window 150, every mode, DM and
+//!    MDM; the wall time of each `step` (median, 99th percentile, worst, mean) and the
+//!    real-time factor 20 ms / mean on one core.
+//! 2. The selection of 20 regressors from the 150 x 166 candidate matrix of
+//!    `testbed_tests::estimation::frols_problem`: this crate's OLS against
+//!    `FROLS.error_reduction_ratio` (sysidentpy 0.9.0, numpy), medians of repeated runs.
+//!
+//! Writes target/bench/estimator.json. Needs the Python environment (`cargo xtask setup`).
+
+use std::process::Command;
+use std::time::Instant;
+
+use fmu_estimator::ols::{OlsWorkspace, Stop};
+use fmu_estimator::signals::{N_CHANNELS, N_INPUTS};
+use fmu_estimator::{Config, Estimator, MODES, Method};
+use fmu_heli::plant::{Plant, PlantConfig};
+use fmu_heli::yaw_gyro::YawGyro;
+use fmu_heli::{Controls, Faults, Params};
+use testbed_tests::estimation::{STEP, frols_problem, multistep_3211, write_matrix, write_values};
+use testbed_tests::{venv_python, workspace_root};
+
+/// (control, start s, amplitude) of the hover estimation flight.
+const FLIGHT: [(usize, f64, f64); 4] = [
+    (2, 2.0, 0.02),
+    (3, 11.0, 0.05),
+    (0, 20.0, 0.004),
+    (1, 30.0, 0.004),
+];
+const STEPS: usize = 2000;
+const TERMS: usize = 20;
+
+type Samples = Vec<([f64; N_INPUTS], [f64; N_CHANNELS])>;
+
+fn fly(noisy: bool) -> Samples {
+    let config = PlantConfig {
+        turbulence_w20: if noisy { 7.6 } else { 0.0 },
+        sensor_noise: if noisy { 0.05 } else { 0.0 },
+        seed: 2011,
+        ..PlantConfig::default()
+    };
+    let mut plant = Plant::new(
+        Params::default(),
+        YawGyro::default(),
+        config,
+        Faults::default(),
+    )
+    .expect("trim");
+    (0..STEPS)
+        .map(|k| {
+            let t = k as f64 * STEP;
+            let mut c = [0.0; 5];
+            for (control, start, amplitude) in FLIGHT {
+                c[control] += multistep_3211(t, start, 0.5, amplitude);
+            }
+            let s = plant.outputs().sensed;
+            let sample = (
+                [
+                    s[0], s[1], s[2], s[6], s[7], s[8], s[3], s[4], s[9], s[10], c[0], c[1], c[2],
+                    c[3], c[4],
+                ],
+                [s[11], s[12], s[13], s[14], s[15], s[16], s[17], s[18]],
+            );
+            plant.controls = Controls::from_array(c);
+            plant.step(STEP).expect("step");
+            sample
+        })
+        .collect()
+}
+
+/// Step times (s) of one replay.
+fn replay(samples: &Samples, config: &Config) -> Vec<f64> {
+    let mut est = Estimator::new(config.clone()).expect("settings");
+    samples
+        .iter()
+        .map(|(x, y)| {
+            let t0 = Instant::now();
+            est.step(x, y, STEP);
+            t0.elapsed().as_secs_f64()
+        })
+        .collect()
+}
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    sorted[((sorted.len() - 1) as f64 * p).round() as usize]
+}
+
+fn main() {
+    let mut report = serde_json::Map::new();
+    println!(
+        "1. estimator step, hover estimation flight ({STEPS} steps of 20 ms), 8 channels, window 150"
+    );
+    println!(
+        "   case   mode      method   median µs      p99 µs    worst µs     mean µs   × real time"
+    );
+    let mut steps = Vec::new();
+    for noisy in [false, true] {
+        let samples = fly(noisy);
+        for mode in MODES {
+            for (method, name) in [(Method::Delta, "DM"), (Method::ModifiedDelta, "MDM")] {
+                let config = Config {
+                    window: 150,
+                    method,
+                    max_neurons: 150,
+                    ..Config::for_mode(mode)
+                };
+                let mut t = replay(&samples, &config);
+                let mean = t.iter().sum::<f64>() / t.len() as f64;
+                t.sort_by(f64::total_cmp);
+                let case = if noisy { "noisy" } else { "ideal" };
+                let (median, p99, worst) =
+                    (percentile(&t, 0.5), percentile(&t, 0.99), t[t.len() - 1]);
+                println!(
+                    "   {case:6} {:9} {name:6} {:11.1} {:11.1} {:11.1} {:11.1} {:13.0}",
+                    mode.name(),
+                    median * 1e6,
+                    p99 * 1e6,
+                    worst * 1e6,
+                    mean * 1e6,
+                    STEP / mean
+                );
+                steps.push(serde_json::json!({
+                    "case": case, "mode": mode.name(), "method": name,
+                    "median_us": median * 1e6, "p99_us": p99 * 1e6, "worst_us": worst * 1e6,
+                    "mean_us": mean * 1e6, "real_time_factor": STEP / mean,
+                }));
+            }
+        }
+    }
+    report.insert("step".into(), serde_json::Value::Array(steps));
+
+    let (matrix, rows, columns, target) = frols_problem();
+    let mut ws = OlsWorkspace::new(rows, columns);
+    let stop = Stop {
+        goal: 0.0,
+        max_regressors: TERMS,
+        collinearity: 1e-10,
+    };
+    let mut times: Vec<f64> = (0..200)
+        .map(|_| {
+            let t0 = Instant::now();
+            ws.select(&matrix, rows, columns, 0, &target, stop, None)
+                .expect("selection");
+            t0.elapsed().as_secs_f64()
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    let ours = percentile(&times, 0.5);
+    let chosen = ws.chosen().to_vec();
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let (m, t) = (dir.path().join("psi.bin"), dir.path().join("y.bin"));
+    write_matrix(&m, &matrix, rows, columns);
+    write_values(&t, &target);
+    let out = Command::new(venv_python())
+        .arg(workspace_root().join("tests/python/tools/frols_select.py"))
+        .arg(&m)
+        .arg(&t)
+        .arg(TERMS.to_string())
+        .arg("20")
+        .output()
+        .expect("run sysidentpy");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let theirs = json["seconds"].as_f64().unwrap_or(f64::NAN);
+    let same = json["chosen"].as_array().map(|a| {
+        a.iter()
+            .filter_map(|v| v.as_u64())
+            .map(|v| v as usize)
+            .collect::<Vec<_>>()
+    }) == Some(chosen);
+    println!(
+        "\n2. OLS selection of {TERMS} regressors from {rows} x {columns} candidates (medians)\n   this crate {:9.1} µs\n   sysidentpy {:9.1} µs   FROLS / OLS = {:.0}   same regressors: {same}",
+        ours * 1e6,
+        theirs * 1e6,
+        theirs / ours
+    );
+    report.insert(
+        "ols".into(),
+        serde_json::json!({"rows": rows, "columns": columns, "terms": TERMS, "ours_us": ours * 1e6,
+            "sysidentpy_us": theirs * 1e6, "ratio": theirs / ours, "same_regressors": same}),
+    );
+    let path = workspace_root().join("target/bench/estimator.json");
+    let _ = std::fs::create_dir_all(workspace_root().join("target/bench"));
+    match std::fs::write(
+        &path,
+        serde_json::to_string_pretty(&report).unwrap_or_default(),
+    ) {
+        Ok(()) => println!("\nwrote {}", path.display()),
+        Err(e) => eprintln!("could not write {}: {e}", path.display()),
+    }
+}
