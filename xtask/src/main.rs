@@ -27,7 +27,7 @@ fn main() -> ExitCode {
                 "usage: cargo xtask <package | setup | demo [--out DIR] | test [--quick]>\n\
                  package  build the FMUs into target/fmu/\n\
                  setup    create .venv (pinned Python requirements), install fmi-sim\n\
-                 demo     package and fly the main scenario through cosim (results in out/demo)\n\
+                 demo     package and fly the hover estimation flight through cosim (results in out/demo)\n\
                  test     format check, clippy, Rust and Python tests (what CI runs)"
             );
             return ExitCode::from(2);

@@ -104,8 +104,8 @@ fn out_dir(args: &[String]) -> PathBuf {
         .unwrap_or_else(|| root().join("out").join("demo"))
 }
 
-/// `cargo xtask demo [--out DIR]`: the README's main job, an open-loop identification
-/// flight at hover through `cosim` (thesis 4.6, noisy case).
+/// `cargo xtask demo [--out DIR]`: the README's main job, the hover identification flight
+/// (thesis 4.6, noisy case) through `cosim` with the plant and the online estimator.
 pub fn demo(args: &[String]) -> Result<(), TaskError> {
     crate::system::ensure_packages(crate::system::DEMO_PACKAGES)?;
     package()?;
@@ -120,9 +120,9 @@ pub fn demo(args: &[String]) -> Result<(), TaskError> {
     let out = out_dir(args);
     run(Command::new(root().join("target/release/cosim"))
         .arg("run")
-        .arg(root().join("target/ssp/heli.ssp"))
+        .arg(root().join("target/ssp/heli_estimator.ssp"))
         .arg("--scenario")
-        .arg(root().join("scenarios/hover_identification.toml"))
+        .arg(root().join("scenarios/hover_estimation.toml"))
         .arg("--out")
         .arg(&out))?;
     eprintln!("xtask: results in {}", out.display());

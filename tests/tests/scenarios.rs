@@ -1,0 +1,56 @@
+//! The scenarios the README runs, each against its system: they resolve (every target,
+//! parameter, recorded signal and plot exists) and fly to the end. The main job's scenario
+//! also has to leave the estimator with its lateral flapping derivatives near the plant's.
+
+use master::engine::Ending;
+use testbed_tests::cosim::run_master;
+use testbed_tests::workspace_root;
+
+fn scenario(name: &str) -> String {
+    let path = workspace_root().join("scenarios").join(name);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+fn ssp(name: &str) -> std::path::PathBuf {
+    let p = workspace_root().join("target/ssp").join(name);
+    assert!(
+        p.exists(),
+        "{} is missing: run `cargo xtask package`",
+        p.display()
+    );
+    p
+}
+
+#[test]
+fn hover_identification_flies_the_plant_alone() {
+    let dir = workspace_root().join("scenarios");
+    let run = run_master(
+        &ssp("heli.ssp"),
+        &scenario("hover_identification.toml"),
+        &dir,
+    );
+    assert_eq!(run.outcome.ending, Ending::Completed);
+    assert_eq!(run.table.rows.len(), 2001);
+}
+
+#[test]
+fn hover_estimation_flies_the_plant_with_the_estimator_and_finds_b_lat() {
+    let dir = workspace_root().join("scenarios");
+    let run = run_master(
+        &ssp("heli_estimator.ssp"),
+        &scenario("hover_estimation.toml"),
+        &dir,
+    );
+    assert_eq!(run.outcome.ending, Ending::Completed);
+    let t = &run.table;
+    let (estimate, reference) = (t.column("B_lat"), t.column("heli.ref.B_lat"));
+    let last = estimate.len() - 1;
+    // Noisy case: the goal is 40%; after the lateral 3211 (30 s to 33.5 s) the estimate is
+    // much closer than that.
+    assert!(
+        ((estimate[last] - reference[last]) / reference[last]).abs() < 0.2,
+        "B_lat {} for {}",
+        estimate[last],
+        reference[last]
+    );
+}
