@@ -68,3 +68,25 @@ def simulate(unzipdir, model_description):
         return simulate_fmu(unzipdir, model_description=model_description, **kwargs)
 
     return run
+
+
+# FMPy 0.3.32 formats FMU log messages through a native proxy that keeps ONE logger in a
+# global: simulate_fmu(logger=f) points it at a ctypes thunk of f that dies when the call
+# returns, and the next FMU that logs through FMPy's default callbacks (any FMU, any later
+# test) calls the dead thunk and crashes the interpreter. After every test the proxy is
+# pointed back at FMPy's own printer, through a thunk kept alive for the session.
+_DEFAULT_LOGGER_CALLBACKS = []
+
+
+@pytest.fixture(autouse=True)
+def restore_fmpy_logger_proxy():
+    yield
+    from ctypes import byref
+
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
+    from fmpy.logging import addLoggerProxy
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+    _DEFAULT_LOGGER_CALLBACKS[:] = [callbacks]
+    addLoggerProxy(byref(callbacks))
