@@ -1104,6 +1104,33 @@ fn scenario_typo_in_a_key_names_the_key() {
 }
 
 #[test]
+fn scenario_doublet_period_shorter_than_the_doublet() {
+    let doublet = "kind = \"doublet\"\nstart = 0.0\namplitude = 0.001\nduration = 0.2";
+    let spec = |extra: &str| {
+        replace_once(
+            SCENARIO,
+            "kind = \"constant\"\nvalue = 0.001",
+            &format!("{doublet}{extra}"),
+        )
+    };
+    assert!(Scenario::parse(&spec("\nperiod = 1.0"), Path::new(".")).is_ok());
+    let e = parse_err(&spec("\nperiod = 0.3"));
+    assert!(matches!(e, ScenarioError::Invalid { .. }), "{e:?}");
+    assert!(
+        e.to_string()
+            .contains("signal 3 (delta_lat): period = 0.3 must be at least the doublet's length 2 x duration = 0.4"),
+        "{e}"
+    );
+    // period belongs to doublets only.
+    let e = parse_err(&replace_once(
+        SCENARIO,
+        "value = 0.001",
+        "value = 0.001\nperiod = 1.0",
+    ));
+    assert!(e.to_string().contains("does not use period"), "{e}");
+}
+
+#[test]
 fn scenario_unknown_signal_kind() {
     let e = parse_err(&replace_once(
         SCENARIO,

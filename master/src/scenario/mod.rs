@@ -93,6 +93,7 @@ struct SignalSpec {
     amplitude: Option<f64>,
     unit_time: Option<f64>,
     duration: Option<f64>,
+    period: Option<f64>,
     f0: Option<f64>,
     f1: Option<f64>,
     sweep: Option<Sweep>,
@@ -268,6 +269,7 @@ fn only(spec: &SignalSpec, i: usize, allowed: &[&str]) -> Result<(), String> {
         ("amplitude", spec.amplitude.is_some()),
         ("unit_time", spec.unit_time.is_some()),
         ("duration", spec.duration.is_some()),
+        ("period", spec.period.is_some()),
         ("f0", spec.f0.is_some()),
         ("f1", spec.f1.is_some()),
         ("sweep", spec.sweep.is_some()),
@@ -306,11 +308,25 @@ fn shape(spec: &SignalSpec, i: usize, dir: &Path) -> Result<Shape, String> {
             }
         }
         "doublet" => {
-            only(spec, i, &["start", "amplitude", "duration"])?;
+            only(spec, i, &["start", "amplitude", "duration", "period"])?;
+            let duration = positive(spec, i, "duration", spec.duration)?;
+            let period = match spec.period {
+                None => None,
+                Some(p) if p.is_finite() && p >= 2.0 * duration => Some(p),
+                Some(p) => {
+                    return Err(format!(
+                        "signal {} ({}): period = {p} must be at least the doublet's length 2 x duration = {}",
+                        i + 1,
+                        spec.target,
+                        2.0 * duration
+                    ));
+                }
+            };
             Shape::Doublet {
                 start: need(spec, i, "start", spec.start)?,
                 amplitude: need(spec, i, "amplitude", spec.amplitude)?,
-                duration: positive(spec, i, "duration", spec.duration)?,
+                duration,
+                period,
             }
         }
         "3211" => {

@@ -63,6 +63,8 @@ pub enum Shape {
         amplitude: f64,
         /// Length of each half (s).
         duration: f64,
+        /// Repeat every this many seconds from `start` on (a zero-mean pulse train), if set.
+        period: Option<f64>,
     },
     /// +A for 3T, −A for 2T, +A for T, −A for T.
     Multistep3211 {
@@ -134,7 +136,14 @@ impl Shape {
                 start,
                 amplitude,
                 duration,
+                period,
             } => {
+                let start = match period {
+                    Some(p) if t >= start - EDGE_TOLERANCE => {
+                        start + ((t - start + EDGE_TOLERANCE) / p).floor() * p
+                    }
+                    _ => start,
+                };
                 if within(t, start, start + duration) {
                     Some(amplitude)
                 } else if within(t, start + duration, start + 2.0 * duration) {
@@ -319,11 +328,33 @@ mod tests {
             start: 0.0,
             amplitude: 1.0,
             duration: 1.0,
+            period: None,
         };
         assert_eq!(
             (d.value(0.5), d.value(1.5), d.value(2.5)),
             (Some(1.0), Some(-1.0), None)
         );
+    }
+
+    #[test]
+    fn a_doublet_with_a_period_repeats_from_its_start() {
+        let d = Shape::Doublet {
+            start: 1.0,
+            amplitude: 2.0,
+            duration: 0.2,
+            period: Some(1.0),
+        };
+        let at = |t: f64| d.value(t);
+        assert_eq!(
+            (at(0.9), at(1.1), at(1.3), at(1.5)),
+            (None, Some(2.0), Some(-2.0), None)
+        );
+        // The communication points of a 20 ms grid hit every edge the same way each period.
+        assert_eq!(
+            (at(41.0), at(41.2), at(41.4)),
+            (Some(2.0), Some(-2.0), None)
+        );
+        assert_eq!((at(1000.1), at(1000.3)), (Some(2.0), Some(-2.0)));
     }
 
     #[test]
