@@ -31,6 +31,11 @@ pub const FMUS: &[FmuCrate] = &[
         package: "fmu-estimator",
         lib: "fmu_estimator",
     },
+    FmuCrate {
+        name: "nnrfc",
+        package: "fmu-nnrfc",
+        lib: "fmu_nnrfc",
+    },
 ];
 
 /// What can go wrong while packaging.

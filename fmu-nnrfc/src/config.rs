@@ -1,0 +1,186 @@
+//! The controller's settings, their defaults (and why), and their checks.
+
+use serde::{Deserialize, Serialize};
+
+/// A third-order characteristic polynomial (s + a)(s² + 2ζωs + ω²): the error dynamics the
+/// inversion imposes on one axis, or the reference model's response to a command.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DesiredDynamics {
+    /// The real pole a (rad/s).
+    pub pole: f64,
+    /// Damping ratio ζ of the complex pair (1).
+    pub zeta: f64,
+    /// Natural frequency ω of the complex pair (rad/s).
+    pub omega: f64,
+}
+
+/// The error dynamics of one axis: a slow real pole and a complex pair placed relative to
+/// the axis's own flapping mode (ω = ratio · √spring), so the loop keeps its shape when the
+/// spring changes (a hub-stiffness loss, another flight condition).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AxisDesign {
+    /// The real pole a (rad/s).
+    pub pole: f64,
+    /// Damping ratio ζ of the complex pair (1).
+    pub zeta: f64,
+    /// ω of the complex pair as a fraction of √L_b1 (roll) or √M_a1 (pitch) (1).
+    pub omega_ratio: f64,
+}
+
+impl AxisDesign {
+    /// The error dynamics for a flapping spring `spring` (1/s²).
+    pub fn dynamics(&self, spring: f64) -> DesiredDynamics {
+        DesiredDynamics {
+            pole: self.pole,
+            zeta: self.zeta,
+            omega: self.omega_ratio * spring.abs().sqrt(),
+        }
+    }
+
+    fn check(&self, what: &'static str) -> Result<(), ConfigError> {
+        DesiredDynamics {
+            pole: self.pole,
+            zeta: self.zeta,
+            omega: self.omega_ratio,
+        }
+        .check(what)
+    }
+}
+
+impl DesiredDynamics {
+    /// The coefficients [k0, k1, k2] of s³ + k2 s² + k1 s + k0.
+    pub fn gains(&self) -> [f64; 3] {
+        let (a, z, w) = (self.pole, self.zeta, self.omega);
+        [a * w * w, w * w + 2.0 * z * w * a, a + 2.0 * z * w]
+    }
+
+    fn check(&self, what: &'static str) -> Result<(), ConfigError> {
+        for (name, v, lo, hi) in [
+            ("pole", self.pole, 0.01, 200.0),
+            ("zeta", self.zeta, 0.01, 5.0),
+            ("omega", self.omega, 0.01, 200.0),
+        ] {
+            if !(lo..=hi).contains(&v) {
+                return Err(ConfigError::OutOfRange {
+                    name: format!("{what}.{name}"),
+                    value: v,
+                    min: lo,
+                    max: hi,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// All settings of the controller.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Config {
+    /// Forward speed of the flight condition the a priori model is trimmed at (m/s).
+    pub trim_speed: f64,
+    /// Use the estimator's derivatives when they are valid (else a priori only).
+    pub use_estimates: bool,
+    /// Run the neural-network adaptive element (else plain dynamic inversion).
+    pub adaptation: bool,
+    /// Track the measured angular accelerations p', q' (else the model's L_b1 b1, M_a1 a1).
+    pub measured_acceleration: bool,
+    /// Roll error dynamics.
+    pub roll: AxisDesign,
+    /// Pitch error dynamics.
+    pub pitch: AxisDesign,
+    /// The command filter both attitude references pass through.
+    pub reference: DesiredDynamics,
+    /// Cyclic authority the controller uses, each way (rad).
+    pub cyclic_limit: f64,
+    /// Learning rate Γ of the adaptive element: a constant inversion error is learnt at Γ/2 (1/s).
+    pub learning_rate: f64,
+    /// e-modification gain κ (1).
+    pub e_modification: f64,
+    /// Largest norm of each output's weight vector (projection bound, rad/s³).
+    pub weight_bound: f64,
+    /// Time constant with which the model moves to a newly accepted estimate (s).
+    pub estimate_tau: f64,
+    /// An estimate is accepted only within this factor of its a priori value, same sign (1).
+    pub estimate_ratio: f64,
+}
+
+impl Default for Config {
+    /// Defaults designed on the plant's linearization at 0, 10 and 20 m/s with the cyclic
+    /// servo and 30 ms of delay (README "How the controller was designed"): roll a = 3 rad/s,
+    /// ζ = 0.4, ω = 0.8 √L_b1; pitch a = 3, ζ = 0.3, ω = √M_a1; reference a = 6, ζ = 0.9,
+    /// ω = 4 rad/s.
+    fn default() -> Self {
+        Self {
+            trim_speed: 0.0,
+            use_estimates: true,
+            adaptation: true,
+            measured_acceleration: true,
+            roll: AxisDesign {
+                pole: 3.0,
+                zeta: 0.4,
+                omega_ratio: 0.8,
+            },
+            pitch: AxisDesign {
+                pole: 3.0,
+                zeta: 0.3,
+                omega_ratio: 1.0,
+            },
+            reference: DesiredDynamics {
+                pole: 6.0,
+                zeta: 0.9,
+                omega: 4.0,
+            },
+            cyclic_limit: 0.1,
+            learning_rate: 2.0,
+            e_modification: 0.1,
+            weight_bound: 500.0,
+            estimate_tau: 0.5,
+            estimate_ratio: 4.0,
+        }
+    }
+}
+
+/// A setting out of its range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ConfigError {
+    /// The value lies outside [min, max] or is not finite.
+    #[error("{name} = {value} is outside [{min}, {max}]")]
+    OutOfRange {
+        /// The setting.
+        name: String,
+        /// Its value.
+        value: f64,
+        /// Smallest allowed.
+        min: f64,
+        /// Largest allowed.
+        max: f64,
+    },
+}
+
+impl Config {
+    /// Checks every setting; the first out of range is the error.
+    pub fn check(&self) -> Result<(), ConfigError> {
+        self.roll.check("roll")?;
+        self.pitch.check("pitch")?;
+        self.reference.check("reference")?;
+        for (name, v, lo, hi) in [
+            ("trim_speed", self.trim_speed, 0.0, 25.0),
+            ("cyclic_limit", self.cyclic_limit, 1e-3, 0.3),
+            ("learning_rate", self.learning_rate, 0.0, 1e6),
+            ("e_modification", self.e_modification, 0.0, 1e3),
+            ("weight_bound", self.weight_bound, 0.0, 1e9),
+            ("estimate_tau", self.estimate_tau, 0.0, 100.0),
+            ("estimate_ratio", self.estimate_ratio, 1.0, 100.0),
+        ] {
+            if !(lo..=hi).contains(&v) {
+                return Err(ConfigError::OutOfRange {
+                    name: name.to_string(),
+                    value: v,
+                    min: lo,
+                    max: hi,
+                });
+            }
+        }
+        Ok(())
+    }
+}

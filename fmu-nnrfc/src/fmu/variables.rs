@@ -1,0 +1,519 @@
+//! The FMU's variables: the Rust side of `modelDescription/nnrfc/modelDescription.xml`.
+
+use std::sync::LazyLock;
+
+use fmi2_export::{
+    Causality, Initial, SlotBuilder, SlottedVariables, Start, VarType, Variability, VariableSpec,
+};
+
+use crate::config::Config;
+use crate::derivatives::{N_DERIVATIVES, NAMES, UNITS};
+
+/// Where a variable's value lives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Slot {
+    /// A sensed state or attitude command (index into [`INPUTS`]).
+    Input(usize),
+    /// An estimated derivative (index into [`NAMES`]).
+    Estimate(usize),
+    /// Its `.ok` flag.
+    EstimateOk(usize),
+    /// A setting.
+    Param(Param),
+    /// The trim the controller works about: φ, θ, a1, b1.
+    Trim(usize),
+    /// An a priori derivative (index into [`NAMES`]).
+    Apriori(usize),
+    /// A computed output.
+    Output(Out),
+    /// The derivative the inversion uses (index into [`NAMES`]).
+    Model(usize),
+    /// Whether that derivative's latest estimate was taken.
+    FromEstimate(usize),
+}
+
+/// The settings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(missing_docs)] // each is the FMU parameter of the same name
+pub enum Param {
+    TrimSpeed,
+    UseEstimates,
+    Adaptation,
+    RollPole,
+    RollZeta,
+    RollOmegaRatio,
+    PitchPole,
+    PitchZeta,
+    PitchOmegaRatio,
+    ReferencePole,
+    ReferenceZeta,
+    ReferenceOmega,
+    CyclicLimit,
+    LearningRate,
+    EModification,
+    WeightBound,
+    EstimateTau,
+    EstimateRatio,
+    MeasuredAcceleration,
+}
+
+/// The computed outputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(missing_docs)] // each is the FMU output of the same name
+pub enum Out {
+    DeltaLon,
+    DeltaLat,
+    NuAdRoll,
+    NuAdPitch,
+    HedgeRoll,
+    HedgePitch,
+    PhiRm,
+    ThetaRm,
+    WeightsRoll,
+    WeightsPitch,
+    SaturatedRoll,
+    SaturatedPitch,
+    HeldSteps,
+}
+
+/// The real inputs: sensed states, the attitude commands, the cyclic excitation.
+pub const INPUTS: [(&str, &str, &str); 12] = [
+    ("phi", "rad", "roll angle (sensed)"),
+    ("theta", "rad", "pitch angle (sensed)"),
+    ("p", "rad/s", "roll rate (sensed)"),
+    ("q", "rad/s", "pitch rate (sensed)"),
+    ("a1", "rad", "longitudinal flapping (sensed)"),
+    ("b1", "rad", "lateral flapping (sensed)"),
+    ("p_dot", "rad/s2", "roll acceleration (sensed)"),
+    ("q_dot", "rad/s2", "pitch acceleration (sensed)"),
+    (
+        "phi_ref",
+        "rad",
+        "roll attitude command about trim.phi (0 holds the trim)",
+    ),
+    (
+        "theta_ref",
+        "rad",
+        "pitch attitude command about trim.theta (0 holds the trim)",
+    ),
+    (
+        "excitation.lon",
+        "rad",
+        "added to delta_lon after the law and its limit (test input)",
+    ),
+    (
+        "excitation.lat",
+        "rad",
+        "added to delta_lat after the law and its limit (test input)",
+    ),
+];
+
+/// Value reference blocks, unique across types.
+pub mod vr {
+    /// First sensed state (then the commands).
+    pub const INPUTS: u32 = 1;
+    /// First estimate.
+    pub const ESTIMATE: u32 = 20;
+    /// First `.ok` input.
+    pub const ESTIMATE_OK: u32 = 30;
+    /// First setting.
+    pub const PARAMS: u32 = 100;
+    /// First trim value.
+    pub const TRIM: u32 = 150;
+    /// First a priori derivative.
+    pub const APRIORI: u32 = 160;
+    /// First computed output.
+    pub const OUTPUTS: u32 = 200;
+    /// First derivative in use.
+    pub const MODEL: u32 = 220;
+    /// First `from_estimate` flag.
+    pub const FROM_ESTIMATE: u32 = 230;
+}
+
+/// The table and the slot of each variable.
+pub type NnrfcVariables = SlottedVariables<Slot>;
+
+fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+fn real_param(name: &'static str, vr: u32, start: f64, min: f64, max: f64) -> VariableSpec {
+    VariableSpec::real(name, vr, Causality::Parameter, Variability::Fixed)
+        .start(Start::Real(start))
+        .bounds(min, max)
+}
+
+fn bool_param(name: &'static str, vr: u32, start: bool) -> VariableSpec {
+    VariableSpec::real(name, vr, Causality::Parameter, Variability::Fixed)
+        .of_type(VarType::Boolean)
+        .start(Start::Boolean(start))
+}
+
+fn params() -> Vec<(VariableSpec, Param)> {
+    use Param::*;
+    let c = Config::default();
+    let p = vr::PARAMS;
+    vec![
+        (
+            real_param("trim_speed", p, c.trim_speed, 0.0, 25.0)
+                .unit("m/s")
+                .describe("forward speed of the flight condition the a priori model is trimmed at"),
+            TrimSpeed,
+        ),
+        (
+            bool_param("use_estimates", p + 1, c.use_estimates)
+                .describe("use the estimator's derivatives while valid (false: a priori only)"),
+            UseEstimates,
+        ),
+        (
+            bool_param("adaptation", p + 2, c.adaptation)
+                .describe("run the neural-network adaptive element (false: plain dynamic inversion)"),
+            Adaptation,
+        ),
+        (
+            real_param("roll.pole", p + 3, c.roll.pole, 0.01, 200.0)
+                .unit("rad/s")
+                .describe("roll error dynamics: real pole"),
+            RollPole,
+        ),
+        (
+            real_param("roll.zeta", p + 4, c.roll.zeta, 0.01, 5.0)
+                .unit("1")
+                .describe("roll error dynamics: damping of the complex pair"),
+            RollZeta,
+        ),
+        (
+            real_param("roll.omega_ratio", p + 5, c.roll.omega_ratio, 0.01, 200.0)
+                .unit("1")
+                .describe("roll error dynamics: frequency of the complex pair over sqrt(L_b1)"),
+            RollOmegaRatio,
+        ),
+        (
+            real_param("pitch.pole", p + 6, c.pitch.pole, 0.01, 200.0)
+                .unit("rad/s")
+                .describe("pitch error dynamics: real pole"),
+            PitchPole,
+        ),
+        (
+            real_param("pitch.zeta", p + 7, c.pitch.zeta, 0.01, 5.0)
+                .unit("1")
+                .describe("pitch error dynamics: damping of the complex pair"),
+            PitchZeta,
+        ),
+        (
+            real_param("pitch.omega_ratio", p + 8, c.pitch.omega_ratio, 0.01, 200.0)
+                .unit("1")
+                .describe("pitch error dynamics: frequency of the complex pair over sqrt(M_a1)"),
+            PitchOmegaRatio,
+        ),
+        (
+            real_param("reference.pole", p + 9, c.reference.pole, 0.01, 200.0)
+                .unit("rad/s")
+                .describe("attitude command filter: real pole"),
+            ReferencePole,
+        ),
+        (
+            real_param("reference.zeta", p + 10, c.reference.zeta, 0.01, 5.0)
+                .unit("1")
+                .describe("attitude command filter: damping of the complex pair"),
+            ReferenceZeta,
+        ),
+        (
+            real_param("reference.omega", p + 11, c.reference.omega, 0.01, 200.0)
+                .unit("rad/s")
+                .describe("attitude command filter: frequency of the complex pair"),
+            ReferenceOmega,
+        ),
+        (
+            real_param("cyclic_limit", p + 12, c.cyclic_limit, 1e-3, 0.3)
+                .unit("rad")
+                .describe("cyclic authority the controller uses, each way (hedged beyond)"),
+            CyclicLimit,
+        ),
+        (
+            real_param("learning_rate", p + 13, c.learning_rate, 0.0, 1e6)
+                .unit("1")
+                .describe("adaptive element learning rate: a constant inversion error is learnt at half this rate (1/s)"),
+            LearningRate,
+        ),
+        (
+            real_param("e_modification", p + 14, c.e_modification, 0.0, 1e3)
+                .unit("1")
+                .describe("e-modification gain of the weight update"),
+            EModification,
+        ),
+        (
+            real_param("weight_bound", p + 15, c.weight_bound, 0.0, 1e9)
+                .unit("rad/s3")
+                .describe("projection bound on each output's weight norm"),
+            WeightBound,
+        ),
+        (
+            real_param("estimate_tau", p + 16, c.estimate_tau, 0.0, 100.0)
+                .unit("s")
+                .describe("time constant with which the model moves to an accepted estimate"),
+            EstimateTau,
+        ),
+        (
+            real_param("estimate_ratio", p + 17, c.estimate_ratio, 1.0, 100.0)
+                .unit("1")
+                .describe("an estimate is accepted only within this factor of its a priori value, same sign"),
+            EstimateRatio,
+        ),
+        (
+            bool_param("measured_acceleration", p + 18, c.measured_acceleration).describe(
+                "track the sensed p_dot, q_dot (false: the model's L_b1 b1, M_a1 a1, as the thesis's model)",
+            ),
+            MeasuredAcceleration,
+        ),
+    ]
+}
+
+fn build() -> NnrfcVariables {
+    use Causality::*;
+    use Variability::*;
+    let mut b = SlotBuilder::default();
+    for (i, (name, unit, doc)) in INPUTS.iter().enumerate() {
+        b.push(
+            VariableSpec::real(name, vr::INPUTS + i as u32, Input, Continuous)
+                .start(Start::Real(0.0))
+                .unit(unit)
+                .describe(doc)
+                .non_finite_allowed(),
+            Slot::Input(i),
+        );
+    }
+    for (k, name) in NAMES.iter().enumerate() {
+        b.push(
+            VariableSpec::real(name, vr::ESTIMATE + k as u32, Input, Discrete)
+                .start(Start::Real(0.0))
+                .unit(UNITS[k])
+                .describe("estimate from estimator.fmu")
+                .non_finite_allowed(),
+            Slot::Estimate(k),
+        );
+    }
+    for (k, name) in NAMES.iter().enumerate() {
+        b.push(
+            VariableSpec::real(
+                leak(format!("{name}.ok")),
+                vr::ESTIMATE_OK + k as u32,
+                Input,
+                Discrete,
+            )
+            .of_type(VarType::Boolean)
+            .start(Start::Boolean(false))
+            .describe("whether the estimate is valid (estimator.fmu's .ok)"),
+            Slot::EstimateOk(k),
+        );
+    }
+    for (spec, param) in params() {
+        b.push(spec, Slot::Param(param));
+    }
+    let trim = [
+        (
+            "trim.phi",
+            "rad",
+            "roll angle at trim of the a priori model",
+        ),
+        (
+            "trim.theta",
+            "rad",
+            "pitch angle at trim of the a priori model",
+        ),
+        (
+            "trim.a1",
+            "rad",
+            "longitudinal flapping at trim of the a priori model",
+        ),
+        (
+            "trim.b1",
+            "rad",
+            "lateral flapping at trim of the a priori model",
+        ),
+    ];
+    for (i, (name, unit, doc)) in trim.iter().enumerate() {
+        b.push(
+            VariableSpec::real(name, vr::TRIM + i as u32, CalculatedParameter, Fixed)
+                .unit(unit)
+                .describe(doc),
+            Slot::Trim(i),
+        );
+    }
+    for (k, name) in NAMES.iter().enumerate() {
+        b.push(
+            VariableSpec::real(
+                leak(format!("apriori.{name}")),
+                vr::APRIORI + k as u32,
+                CalculatedParameter,
+                Fixed,
+            )
+            .unit(UNITS[k])
+            .describe("a priori value: the nominal model linearized at trim_speed"),
+            Slot::Apriori(k),
+        );
+    }
+    let o = vr::OUTPUTS;
+    let outputs = [
+        (
+            "delta_lon",
+            o,
+            "rad",
+            Continuous,
+            VarType::Real,
+            "longitudinal cyclic perturbation about trim",
+            Out::DeltaLon,
+        ),
+        (
+            "delta_lat",
+            o + 1,
+            "rad",
+            Continuous,
+            VarType::Real,
+            "lateral cyclic perturbation about trim",
+            Out::DeltaLat,
+        ),
+        (
+            "nu_ad.roll",
+            o + 2,
+            "rad/s3",
+            Continuous,
+            VarType::Real,
+            "adaptive element's correction of the roll pseudo-control",
+            Out::NuAdRoll,
+        ),
+        (
+            "nu_ad.pitch",
+            o + 3,
+            "rad/s3",
+            Continuous,
+            VarType::Real,
+            "adaptive element's correction of the pitch pseudo-control",
+            Out::NuAdPitch,
+        ),
+        (
+            "hedge.roll",
+            o + 4,
+            "rad/s3",
+            Continuous,
+            VarType::Real,
+            "roll pseudo-control lost to the cyclic limit",
+            Out::HedgeRoll,
+        ),
+        (
+            "hedge.pitch",
+            o + 5,
+            "rad/s3",
+            Continuous,
+            VarType::Real,
+            "pitch pseudo-control lost to the cyclic limit",
+            Out::HedgePitch,
+        ),
+        (
+            "phi_rm",
+            o + 6,
+            "rad",
+            Discrete,
+            VarType::Real,
+            "reference model roll attitude (absolute: trim.phi plus the filtered command)",
+            Out::PhiRm,
+        ),
+        (
+            "theta_rm",
+            o + 7,
+            "rad",
+            Discrete,
+            VarType::Real,
+            "reference model pitch attitude (absolute: trim.theta plus the filtered command)",
+            Out::ThetaRm,
+        ),
+        (
+            "weights.roll",
+            o + 8,
+            "rad/s3",
+            Discrete,
+            VarType::Real,
+            "norm of the roll output's network weights",
+            Out::WeightsRoll,
+        ),
+        (
+            "weights.pitch",
+            o + 9,
+            "rad/s3",
+            Discrete,
+            VarType::Real,
+            "norm of the pitch output's network weights",
+            Out::WeightsPitch,
+        ),
+        (
+            "saturated.roll",
+            o + 10,
+            "",
+            Discrete,
+            VarType::Boolean,
+            "lateral cyclic at its limit",
+            Out::SaturatedRoll,
+        ),
+        (
+            "saturated.pitch",
+            o + 11,
+            "",
+            Discrete,
+            VarType::Boolean,
+            "longitudinal cyclic at its limit",
+            Out::SaturatedPitch,
+        ),
+        (
+            "held_steps",
+            o + 12,
+            "",
+            Discrete,
+            VarType::Integer,
+            "steps with NaN or infinite measurements (outputs held)",
+            Out::HeldSteps,
+        ),
+    ];
+    for (name, vr, unit, variability, ty, doc, out) in outputs {
+        let mut spec = VariableSpec::real(name, vr, Output, variability)
+            .of_type(ty)
+            .initial(Initial::Calculated)
+            .describe(doc);
+        if !unit.is_empty() {
+            spec = spec.unit(unit);
+        }
+        b.push(spec, Slot::Output(out));
+    }
+    for (k, name) in NAMES.iter().enumerate() {
+        b.push(
+            VariableSpec::real(
+                leak(format!("model.{name}")),
+                vr::MODEL + k as u32,
+                Output,
+                Discrete,
+            )
+            .initial(Initial::Calculated)
+            .unit(UNITS[k])
+            .describe("the value the inversion uses"),
+            Slot::Model(k),
+        );
+    }
+    for (k, name) in NAMES.iter().enumerate() {
+        b.push(
+            VariableSpec::real(
+                leak(format!("from_estimate.{name}")),
+                vr::FROM_ESTIMATE + k as u32,
+                Output,
+                Discrete,
+            )
+            .of_type(VarType::Boolean)
+            .initial(Initial::Calculated)
+            .describe("whether the latest estimate was taken"),
+            Slot::FromEstimate(k),
+        );
+    }
+    debug_assert_eq!(NAMES.len(), N_DERIVATIVES);
+    b.finish()
+}
+
+/// The FMU's variables, built once.
+pub static VARIABLES: LazyLock<NnrfcVariables> = LazyLock::new(build);

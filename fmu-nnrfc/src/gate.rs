@@ -1,0 +1,125 @@
+//! Which derivative the inversion uses: the estimator's value while it is valid (`.ok`,
+//! finite, the a priori sign, within a factor of the a priori value), else the last value
+//! accepted, else the a priori one; approached through a first-order lag so that a new
+//! estimate never steps the loop gain.
+
+use serde::{Deserialize, Serialize};
+
+/// One derivative's estimate as the estimator reports it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Estimate {
+    /// The value (SI).
+    pub value: f64,
+    /// The estimator's `.ok`.
+    pub ok: bool,
+}
+
+/// Why an estimate was not taken.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Verdict {
+    /// Taken.
+    Accepted,
+    /// Estimates are switched off.
+    Disabled,
+    /// `.ok` is false.
+    NotOk,
+    /// NaN or infinite.
+    NotFinite,
+    /// The opposite sign of the a priori value, or beyond the ratio.
+    Implausible,
+}
+
+/// The value in use for one derivative.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Gate {
+    apriori: f64,
+    target: f64,
+    value: f64,
+    verdict: Verdict,
+}
+
+impl Gate {
+    /// Starts on the a priori value.
+    pub fn new(apriori: f64) -> Self {
+        Self {
+            apriori,
+            target: apriori,
+            value: apriori,
+            verdict: Verdict::Disabled,
+        }
+    }
+
+    /// The value the inversion uses now.
+    pub fn value(&self) -> f64 {
+        self.value
+    }
+
+    /// The verdict on the latest estimate.
+    pub fn verdict(&self) -> Verdict {
+        self.verdict
+    }
+
+    /// Judges `estimate` and moves the value toward the target over `h` seconds with time
+    /// constant `tau` (s); `ratio` is the largest factor from the a priori value accepted.
+    pub fn update(&mut self, estimate: Option<Estimate>, ratio: f64, tau: f64, h: f64) {
+        self.verdict = match estimate {
+            None => Verdict::Disabled,
+            Some(e) if !e.ok => Verdict::NotOk,
+            Some(e) if !e.value.is_finite() => Verdict::NotFinite,
+            Some(e) => {
+                let q = e.value / self.apriori;
+                if q > 0.0 && q <= ratio && q >= 1.0 / ratio {
+                    self.target = e.value;
+                    Verdict::Accepted
+                } else {
+                    Verdict::Implausible
+                }
+            }
+        };
+        let k = if tau > 0.0 {
+            1.0 - (-h / tau).exp()
+        } else {
+            1.0
+        };
+        self.value += k * (self.target - self.value);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn est(value: f64, ok: bool) -> Option<Estimate> {
+        Some(Estimate { value, ok })
+    }
+
+    #[test]
+    fn only_valid_plausible_estimates_move_the_value() {
+        let mut g = Gate::new(35.0);
+        g.update(est(20.0, false), 4.0, 0.0, 0.02);
+        assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotOk));
+        g.update(est(f64::NAN, true), 4.0, 0.0, 0.02);
+        assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotFinite));
+        g.update(est(-20.0, true), 4.0, 0.0, 0.02);
+        assert_eq!((g.value(), g.verdict()), (35.0, Verdict::Implausible));
+        g.update(est(200.0, true), 4.0, 0.0, 0.02);
+        assert_eq!(g.verdict(), Verdict::Implausible);
+        g.update(est(17.5, true), 4.0, 0.0, 0.02);
+        assert_eq!((g.value(), g.verdict()), (17.5, Verdict::Accepted));
+        // The last good value is kept when the estimator stops.
+        g.update(est(0.0, false), 4.0, 0.0, 0.02);
+        assert_eq!(g.value(), 17.5);
+        g.update(None, 4.0, 0.0, 0.02);
+        assert_eq!(g.value(), 17.5);
+    }
+
+    #[test]
+    fn the_value_lags_with_the_time_constant() {
+        let mut g = Gate::new(10.0);
+        for _ in 0..25 {
+            g.update(est(20.0, true), 4.0, 0.5, 0.02);
+        }
+        let expected = 20.0 - 10.0 * (-1.0f64).exp();
+        assert!((g.value() - expected).abs() < 1e-9, "{}", g.value());
+    }
+}
