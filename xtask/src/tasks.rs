@@ -104,8 +104,9 @@ fn out_dir(args: &[String]) -> PathBuf {
         .unwrap_or_else(|| root().join("out").join("demo"))
 }
 
-/// `cargo xtask demo [--out DIR]`: the README's main job, the hover identification flight
-/// (thesis 4.6, noisy case) through `cosim` with the plant and the online estimator.
+/// `cargo xtask demo [--out DIR]`: the README's main job, the closed-loop hover demonstration
+/// through `cosim` (plant, online estimator, NN-RFC: attitude doublets, a lateral cyclic
+/// fault at t = 20 s), then the fault scenarios' metrics for every controller variant.
 pub fn demo(args: &[String]) -> Result<(), TaskError> {
     crate::system::ensure_packages(crate::system::DEMO_PACKAGES)?;
     package()?;
@@ -120,11 +121,24 @@ pub fn demo(args: &[String]) -> Result<(), TaskError> {
     let out = out_dir(args);
     run(Command::new(root().join("target/release/cosim"))
         .arg("run")
-        .arg(root().join("target/ssp/heli_estimator.ssp"))
+        .arg(root().join("target/ssp/closed_loop.ssp"))
         .arg("--scenario")
-        .arg(root().join("scenarios/hover_estimation.toml"))
+        .arg(root().join("scenarios/hover_fault.toml"))
         .arg("--out")
         .arg(&out))?;
+    run(cargo()
+        .args([
+            "run",
+            "--release",
+            "--package",
+            "testbed-tests",
+            "--bin",
+            "closed-loop-eval",
+            "--",
+            "--faults-only",
+            "--out",
+        ])
+        .arg(out.join("metrics")))?;
     eprintln!("xtask: results in {}", out.display());
     Ok(())
 }
