@@ -2,8 +2,11 @@
 //! the Python environment and fmi-sim, and a reader of the facts of a model description.
 //! (The C test FMUs and the C build helpers are the `c-fmus` crate.)
 
+pub mod closed_loop;
+pub mod closed_loop_cases;
 pub mod cosim;
 pub mod estimation;
+pub mod loop_metrics;
 pub mod model_description;
 
 use std::collections::HashMap;

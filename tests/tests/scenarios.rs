@@ -54,3 +54,22 @@ fn hover_estimation_flies_the_plant_with_the_estimator_and_finds_b_lat() {
         reference[last]
     );
 }
+
+#[test]
+fn hover_fault_flies_the_closed_loop_and_reconfigures() {
+    let dir = workspace_root().join("scenarios");
+    let run = run_master(&ssp("closed_loop.ssp"), &scenario("hover_fault.toml"), &dir);
+    assert_eq!(run.outcome.ending, Ending::Completed);
+    let t = &run.table;
+    let (model, reference) = (t.column("nnrfc.model.B_lat"), t.column("heli.ref.B_lat"));
+    let last = model.len() - 1;
+    // The inversion flies on the estimate of the damaged B_lat: half the plant's undamaged
+    // reference, within 10%.
+    let ratio = model[last] / reference[last];
+    assert!(
+        (ratio - 0.5).abs() < 0.05,
+        "B_lat in use {} for {}",
+        model[last],
+        reference[last]
+    );
+}

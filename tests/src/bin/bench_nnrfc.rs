@@ -1,0 +1,162 @@
+//! `cargo run --release -p testbed-tests --bin bench-nnrfc`: the controller's cost per step
+//! against the 20 ms budget, and the closed loop's real-time factor through cosim against
+//! the same loop as direct Rust calls.
+//!
+//! The flight is the CI fault scenario (hover, 5 degree roll and pitch doublets, cyclic
+//! excitation, lateral cyclic effectiveness 50% at 20 s, NN-RFC with the estimator at
+//! window 150, adaptive MDM; 2000 steps of 20 ms). Direct: plant, estimator and controller
+//! libraries called in a loop (`testbed_tests::closed_loop::fly`), each controller and
+//! estimator step timed. cosim: `closed_loop.ssp` with the scenario of
+//! `closed_loop_cases::scenario`, run in memory. Runs alternate, medians of 5 each.
+//! Writes target/bench/nnrfc.json.
+
+use std::time::Instant;
+
+use fmu_heli::Faults;
+use fmu_heli::plant::PlantConfig;
+use fmu_nnrfc::Config;
+use testbed_tests::closed_loop::{FaultEvent, Run, fly};
+use testbed_tests::closed_loop_cases::{VARIANTS, fault_cases, scenario};
+use testbed_tests::cosim::run_master;
+use testbed_tests::workspace_root;
+
+const REPEATS: usize = 5;
+const DURATION: f64 = 40.0;
+
+fn commands(t: f64) -> [f64; 2] {
+    let a = 5f64.to_radians();
+    let doublet = |t0: f64| {
+        if (t0..t0 + 2.0).contains(&t) {
+            a
+        } else if (t0 + 2.0..t0 + 4.0).contains(&t) {
+            -a
+        } else {
+            0.0
+        }
+    };
+    [doublet(2.0) + doublet(22.0), doublet(10.0) + doublet(30.0)]
+}
+
+fn excitation(t: f64) -> [f64; 2] {
+    let pulse = |t0: f64| {
+        let u = (t - t0).rem_euclid(1.0);
+        if u < 0.2 {
+            0.002
+        } else if u < 0.4 {
+            -0.002
+        } else {
+            0.0
+        }
+    };
+    [pulse(0.5), pulse(0.0)]
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn percentile(v: &mut [u64], q: f64) -> f64 {
+    v.sort_unstable();
+    let i = ((v.len() as f64 - 1.0) * q).round() as usize;
+    v[i] as f64 / 1e3
+}
+
+fn main() {
+    let ssp = workspace_root().join("target/ssp/closed_loop.ssp");
+    if !ssp.exists() {
+        eprintln!(
+            "bench-nnrfc: {} is missing: run `cargo xtask package`",
+            ssp.display()
+        );
+        std::process::exit(2);
+    }
+    let nn_rfc = VARIANTS[3];
+    let text = scenario(&fault_cases()[0], &nn_rfc);
+    let dir = workspace_root().join("scenarios");
+    let run = Run {
+        plant: PlantConfig {
+            seed: 2011,
+            ..PlantConfig::default()
+        },
+        controller: Config::default(),
+        estimator: Some(fmu_estimator::Config {
+            window: 150,
+            ..fmu_estimator::Config::for_mode(fmu_estimator::Mode::Adaptive)
+        }),
+        commands,
+        excitation,
+        fault: Some(FaultEvent {
+            time: 20.0,
+            faults: Faults {
+                eff_lat: 0.5,
+                ..Faults::default()
+            },
+        }),
+        duration: DURATION,
+    };
+    let (mut direct, mut cosim) = (Vec::new(), Vec::new());
+    let (mut controller_ns, mut estimator_ns) = (Vec::new(), Vec::new());
+    for _ in 0..REPEATS {
+        let clock = Instant::now();
+        let trace = fly(&run);
+        direct.push(clock.elapsed().as_secs_f64());
+        controller_ns.extend(trace.controller_ns);
+        estimator_ns.extend(trace.estimator_ns);
+        let clock = Instant::now();
+        let m = run_master(&ssp, &text, &dir);
+        cosim.push(clock.elapsed().as_secs_f64());
+        assert_eq!(m.table.rows.len(), 2001, "the cosim run completes");
+    }
+    let (d, c) = (median(&mut direct), median(&mut cosim));
+    let ctl = [
+        percentile(&mut controller_ns, 0.5),
+        percentile(&mut controller_ns, 0.99),
+        percentile(&mut controller_ns, 1.0),
+    ];
+    let est = [
+        percentile(&mut estimator_ns, 0.5),
+        percentile(&mut estimator_ns, 0.99),
+        percentile(&mut estimator_ns, 1.0),
+    ];
+    println!(
+        "1. controller step (NN-RFC, 2 axes, 30-unit network), {} steps",
+        controller_ns.len()
+    );
+    println!(
+        "   median {:.2} µs, p99 {:.2} µs, worst {:.2} µs: {:.0} times inside the 20 ms budget (median)",
+        ctl[0],
+        ctl[1],
+        ctl[2],
+        20_000.0 / ctl[0]
+    );
+    println!(
+        "   estimator step beside it: median {:.1} µs, p99 {:.0} µs, worst {:.0} µs",
+        est[0], est[1], est[2]
+    );
+    println!("2. closed loop, 40 s at 50 Hz (medians of {REPEATS})");
+    println!(
+        "   direct Rust calls  {:.3} s   real-time factor {:.0}",
+        d,
+        DURATION / d
+    );
+    println!(
+        "   cosim (in memory)  {:.3} s   real-time factor {:.0}   cosim / direct = {:.3}",
+        c,
+        DURATION / c,
+        c / d
+    );
+    let json = serde_json::json!({
+        "controller_step_us": {"median": ctl[0], "p99": ctl[1], "worst": ctl[2]},
+        "estimator_step_us": {"median": est[0], "p99": est[1], "worst": est[2]},
+        "direct_s": d, "cosim_s": c,
+        "direct_rtf": DURATION / d, "cosim_rtf": DURATION / c,
+    });
+    let out = workspace_root().join("target/bench");
+    let written = std::fs::create_dir_all(&out)
+        .and_then(|()| std::fs::write(out.join("nnrfc.json"), json.to_string()));
+    match written {
+        Ok(()) => println!("wrote {}", out.join("nnrfc.json").display()),
+        Err(e) => eprintln!("bench-nnrfc: target/bench/nnrfc.json: {e}"),
+    }
+}

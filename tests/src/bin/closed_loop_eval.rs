@@ -1,0 +1,213 @@
+//! The closed-loop evaluation (issue 5): every scenario of
+//! `testbed_tests::closed_loop_cases` flown by cosim on `target/ssp/closed_loop.ssp` with each
+//! controller variant; writes `table.csv` and `table.md` (metrics per run, and the fault
+//! goal: the NN-RFC's RMS error after the fault at most half that of plain DI on a priori
+//! derivatives) into `--out` (default `out/closed_loop`).
+//!
+//! `cargo run --release -p testbed-tests --bin closed-loop-eval [-- --faults-only] [--out DIR]`
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use master::engine::Ending;
+use testbed_tests::closed_loop_cases::{
+    Case, Metrics, SEED, VARIANTS, all_cases, fault_cases, fault_error, metrics, scenario,
+};
+use testbed_tests::cosim::run_master;
+use testbed_tests::workspace_root;
+
+fn opt(x: Option<f64>, digits: usize) -> String {
+    x.map_or("-".into(), |v| format!("{v:.digits$}"))
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let faults_only = args.iter().any(|a| a == "--faults-only");
+    let out = args
+        .iter()
+        .position(|a| a == "--out")
+        .and_then(|i| args.get(i + 1))
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace_root().join("out/closed_loop"));
+    let ssp = workspace_root().join("target/ssp/closed_loop.ssp");
+    if !ssp.exists() {
+        eprintln!(
+            "closed-loop-eval: {} is missing: run `cargo xtask package`",
+            ssp.display()
+        );
+        std::process::exit(2);
+    }
+    if let Err(e) = std::fs::create_dir_all(&out) {
+        eprintln!("closed-loop-eval: {}: {e}", out.display());
+        std::process::exit(5);
+    }
+    let cases = if faults_only {
+        fault_cases()
+    } else {
+        all_cases()
+    };
+    let dir = workspace_root().join("scenarios");
+    let mut results: Vec<(Case, &str, Metrics)> = Vec::new();
+    // The derivatives the NN-RFC flew on at the end of the calm 5 degree run at each speed.
+    let mut estimates = serde_json::Map::new();
+    for case in &cases {
+        for v in &VARIANTS {
+            let run = run_master(&ssp, &scenario(case, v), &dir);
+            if v.name == "NN-RFC"
+                && case.fault.is_none()
+                && !case.noisy
+                && case.name.starts_with("5 ")
+            {
+                let last = run.table.rows.len().saturating_sub(1);
+                let model: serde_json::Map<String, serde_json::Value> =
+                    fmu_nnrfc::derivatives::NAMES
+                        .iter()
+                        .map(|n| {
+                            (
+                                n.to_string(),
+                                run.table.column(&format!("nnrfc.model.{n}"))[last].into(),
+                            )
+                        })
+                        .collect();
+                estimates.insert(format!("{}", case.speed), model.into());
+            }
+            let m = metrics(case, &run.table, run.outcome.ending == Ending::Completed);
+            eprintln!(
+                "closed-loop-eval: {} m/s {} / {}: rms after {:.3} {:.3} deg{}",
+                case.speed,
+                case.name,
+                v.name,
+                m.rms_after_deg[0],
+                m.rms_after_deg[1],
+                if m.safe { "" } else { "  NOT SAFE" }
+            );
+            results.push((case.clone(), v.name, m));
+        }
+    }
+    let mut csv = String::from(
+        "speed,case,variant,completed,safe,largest_excursion_deg,rise_time_s,overshoot_percent,settling_time_s,rms_before_roll_deg,rms_before_pitch_deg,rms_after_roll_deg,rms_after_pitch_deg,activity_lon_rad_s,activity_lat_rad_s\n",
+    );
+    let mut md = format!(
+        "# Closed-loop evaluation\n\nEvery run: 40 s at 50 Hz through cosim on closed_loop.ssp (plant, estimator adaptive MDM window 150, NN-RFC), cyclic excitation of repeating 0.2 s doublets of 0.002 rad; noisy = W20 7.6 m/s and 5% sensor noise; seed {SEED}. RMS: model-following error (reference model − true attitude), before and after t = 20 s. Rise (10–90%), overshoot and settling (10% band) of the true attitude on each step or first doublet half. Command: `cargo run --release -p testbed-tests --bin closed-loop-eval`.\n\n| speed | case | variant | safe | max att. ° | rise s | overshoot % | settling s | RMS roll/pitch before ° | RMS roll/pitch after ° | activity lon/lat rad/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n"
+    );
+    for (c, v, m) in &results {
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{},{:.3},{},{:.2},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4}",
+            c.speed,
+            c.name,
+            v,
+            m.completed,
+            m.safe,
+            m.largest_excursion_deg,
+            opt(m.rise_time, 3),
+            m.overshoot_percent,
+            opt(m.settling_time, 2),
+            m.rms_before_deg[0],
+            m.rms_before_deg[1],
+            m.rms_after_deg[0],
+            m.rms_after_deg[1],
+            m.activity[0],
+            m.activity[1]
+        );
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {:.1} | {} | {:.0} | {} | {:.3} / {:.3} | {:.3} / {:.3} | {:.3} / {:.3} |",
+            c.speed,
+            c.name,
+            v,
+            if m.safe { "yes" } else { "**no**" },
+            m.largest_excursion_deg,
+            opt(m.rise_time, 2),
+            m.overshoot_percent,
+            opt(m.settling_time, 1),
+            m.rms_before_deg[0],
+            m.rms_before_deg[1],
+            m.rms_after_deg[0],
+            m.rms_after_deg[1],
+            m.activity[0],
+            m.activity[1]
+        );
+    }
+    md.push_str("\n## Fault goal\n\nAfter the fault, the NN-RFC's RMS error on the affected axis (lateral: roll, longitudinal: pitch, else the larger of the two) against plain DI on a priori derivatives (goal ≤ 0.5), and whether each stayed safe.\n\n| fault | DI a priori RMS ° | NN-RFC RMS ° | ratio | goal | DI safe | NN-RFC safe |\n|---|---|---|---|---|---|---|\n");
+    for c in cases.iter().filter(|c| c.fault.is_some()) {
+        let find = |v: &str| {
+            results
+                .iter()
+                .find(|(k, name, _)| k == c && *name == v)
+                .map(|(_, _, m)| m)
+        };
+        if let (Some(di), Some(nn)) = (find("DI a priori"), find("NN-RFC")) {
+            let worst = |m: &Metrics| fault_error(c, m);
+            let ratio = worst(nn) / worst(di);
+            let _ = writeln!(
+                md,
+                "| {} | {:.3} | {:.3} | {:.2} | {} | {} | {} |",
+                c.name,
+                worst(di),
+                worst(nn),
+                ratio,
+                if ratio <= 0.5 && (nn.safe || !di.safe) {
+                    "met"
+                } else {
+                    "**not met**"
+                },
+                di.safe,
+                nn.safe
+            );
+        }
+    }
+    for (name, text) in [("table.csv", &csv), ("table.md", &md)] {
+        let path = out.join(name);
+        if let Err(e) = std::fs::write(&path, text) {
+            eprintln!("closed-loop-eval: {}: {e}", path.display());
+            std::process::exit(5);
+        }
+    }
+    if !estimates.is_empty() {
+        specifications(&out, estimates);
+    }
+    eprintln!(
+        "closed-loop-eval: {} runs; wrote {}",
+        results.len(),
+        out.display()
+    );
+}
+
+/// The specification table (thesis 5.3) with a priori and in-flight derivatives, by
+/// `tests/python/tools/loop_specs.py` through the FMUs: `specs.md` and `specs.json`.
+fn specifications(out: &std::path::Path, estimates: serde_json::Map<String, serde_json::Value>) {
+    let est = out.join("estimates.json");
+    let json = out.join("specs.json");
+    if let Err(e) = std::fs::write(&est, serde_json::Value::from(estimates).to_string()) {
+        eprintln!("closed-loop-eval: {}: {e}", est.display());
+        return;
+    }
+    let root = workspace_root();
+    let result = std::process::Command::new(root.join(".venv/bin/python"))
+        .arg(root.join("tests/python/tools/loop_specs.py"))
+        .arg(root.join("target/fmu/heli.fmu"))
+        .arg(root.join("target/fmu/nnrfc.fmu"))
+        .arg("--estimates")
+        .arg(&est)
+        .arg("--json")
+        .arg(&json)
+        .output();
+    match result {
+        Ok(o) => {
+            let table = String::from_utf8_lossy(&o.stdout);
+            let md = format!(
+                "# Attitude-control specifications (thesis 5.3)\n\nheli.fmu linearized through Model Exchange, nnrfc.fmu through its directional derivatives, loop by python-control (`tests/python/tools/loop_specs.py`); one loop broken at a time at the actuator, the other closed. Estimated: the derivatives the NN-RFC flew on at the end of the calm 5 degree run at that speed. Specs: max Re(λ) ≤ 0, GM ≥ 6 dB, PM ≥ 45°, ωc ≤ 10 rad/s.\n\n{table}"
+            );
+            if let Err(e) = std::fs::write(out.join("specs.md"), md) {
+                eprintln!("closed-loop-eval: specs.md: {e}");
+            }
+            if !o.status.success() {
+                eprintln!("closed-loop-eval: a specification is not met:\n{table}");
+            }
+        }
+        Err(e) => {
+            eprintln!("closed-loop-eval: cannot run loop_specs.py ({e}): run `cargo xtask setup`")
+        }
+    }
+}

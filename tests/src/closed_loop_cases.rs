@@ -1,0 +1,334 @@
+//! The closed-loop scenarios of the evaluation as scenario files for `cosim` on
+//! `closed_loop.ssp`: attitude steps and doublets at each flight condition, calm and noisy,
+//! and the fault cases, each for every controller variant; and the metrics of a run.
+
+use std::fmt::Write;
+
+use crate::cosim::Table;
+use crate::loop_metrics::{
+    Axis, Manoeuvre, SAFE_ATTITUDE, control_activity, largest_excursion, rms_following_error,
+    step_response,
+};
+
+/// Flight conditions (m/s).
+pub const SPEEDS: [f64; 3] = [0.0, 10.0, 20.0];
+/// Length of every run (s).
+pub const DURATION: f64 = 40.0;
+/// When faults strike (s).
+pub const FAULT_TIME: f64 = 20.0;
+/// Seed of turbulence and noise (reported with the tables).
+pub const SEED: u64 = 2011;
+
+/// A controller variant: which derivatives, and whether the network adapts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Variant {
+    /// Short name for tables.
+    pub name: &'static str,
+    /// `nnrfc.use_estimates`.
+    pub use_estimates: bool,
+    /// `nnrfc.adaptation`.
+    pub adaptation: bool,
+}
+
+/// Plain DI on a priori derivatives, DI on estimates, NN on a priori, and the NN-RFC.
+pub const VARIANTS: [Variant; 4] = [
+    Variant {
+        name: "DI a priori",
+        use_estimates: false,
+        adaptation: false,
+    },
+    Variant {
+        name: "DI estimates",
+        use_estimates: true,
+        adaptation: false,
+    },
+    Variant {
+        name: "NN a priori",
+        use_estimates: false,
+        adaptation: true,
+    },
+    Variant {
+        name: "NN-RFC",
+        use_estimates: true,
+        adaptation: true,
+    },
+];
+
+/// What happens at [`FAULT_TIME`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Fault {
+    /// A plant input (fault multiplier) takes a value.
+    Input(&'static str, f64),
+    /// The flight condition changes: the attitude commands step to the trim attitude of
+    /// another speed (perturbations about the start trim, rad).
+    Condition {
+        /// The new speed (m/s).
+        speed: f64,
+        /// Δφ, Δθ to its trim (rad).
+        attitude: [f64; 2],
+    },
+}
+
+/// One scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// Name for tables.
+    pub name: String,
+    /// Flight condition (m/s).
+    pub speed: f64,
+    /// Light turbulence and 5% sensor noise.
+    pub noisy: bool,
+    /// Attitude manoeuvres (perturbations about trim).
+    pub manoeuvres: Vec<Manoeuvre>,
+    /// The fault, if any.
+    pub fault: Option<Fault>,
+    /// The axis the fault acts on (None: both), for the fault goal.
+    pub affected: Option<Axis>,
+}
+
+/// Steps (held 6 s) then doublets (2 s halves) of `degrees` in roll and pitch.
+pub fn attitude_case(speed: f64, degrees: f64, noisy: bool) -> Case {
+    let a = degrees.to_radians();
+    let m = |axis, start, amplitude, hold| Manoeuvre {
+        axis,
+        start,
+        amplitude,
+        hold,
+    };
+    Case {
+        name: format!(
+            "{degrees:.0} deg steps and doublets, {}",
+            if noisy { "noisy" } else { "calm" }
+        ),
+        speed,
+        noisy,
+        manoeuvres: vec![
+            m(Axis::Roll, 2.0, a, 6.0),
+            m(Axis::Pitch, 14.0, a, 6.0),
+            m(Axis::Roll, 26.0, a, 2.0),
+            m(Axis::Pitch, 32.0, a, 2.0),
+        ],
+        fault: None,
+        affected: None,
+    }
+}
+
+/// 5 degree doublets in roll and pitch before and after `fault` at hover.
+pub fn fault_case(name: &str, fault: Fault, affected: Option<Axis>) -> Case {
+    let a = 5f64.to_radians();
+    let d = |axis, start| Manoeuvre {
+        axis,
+        start,
+        amplitude: a,
+        hold: 2.0,
+    };
+    Case {
+        name: name.to_string(),
+        speed: 0.0,
+        noisy: false,
+        manoeuvres: vec![
+            d(Axis::Roll, 2.0),
+            d(Axis::Pitch, 10.0),
+            d(Axis::Roll, 22.0),
+            d(Axis::Pitch, 30.0),
+        ],
+        fault: Some(fault),
+        affected,
+    }
+}
+
+/// The four fault scenarios of the issue.
+pub fn fault_cases() -> Vec<Case> {
+    // Trim attitude at 10 m/s minus hover (heli-trim: φ 4.34° vs 5.10°, θ −4.19° vs 0°).
+    let to_10 = [(4.34f64 - 5.10).to_radians(), (-4.19f64).to_radians()];
+    vec![
+        fault_case(
+            "lateral cyclic effectiveness 50%",
+            Fault::Input("eff_lat", 0.5),
+            Some(Axis::Roll),
+        ),
+        fault_case(
+            "longitudinal cyclic effectiveness 60%",
+            Fault::Input("eff_lon", 0.6),
+            Some(Axis::Pitch),
+        ),
+        fault_case(
+            "hub stiffness -20%",
+            Fault::Input("fault_hub_stiffness", 0.8),
+            None,
+        ),
+        fault_case(
+            "hover to 10 m/s",
+            Fault::Condition {
+                speed: 10.0,
+                attitude: to_10,
+            },
+            None,
+        ),
+    ]
+}
+
+/// Every case: steps and doublets of 5 and 10 degrees at each speed, calm and noisy, then
+/// the faults.
+pub fn all_cases() -> Vec<Case> {
+    let mut cases = Vec::new();
+    for speed in SPEEDS {
+        for degrees in [5.0, 10.0] {
+            for noisy in [false, true] {
+                cases.push(attitude_case(speed, degrees, noisy));
+            }
+        }
+    }
+    cases.extend(fault_cases());
+    cases
+}
+
+fn signal(out: &mut String, target: &str, kind: &str, add: bool, fields: &[(&str, f64)]) {
+    let _ = writeln!(
+        out,
+        "\n[[signal]]\ntarget = \"{target}\"\nkind = \"{kind}\""
+    );
+    if add {
+        let _ = writeln!(out, "mode = \"add\"");
+    }
+    for (k, v) in fields {
+        let _ = writeln!(out, "{k} = {v:?}");
+    }
+}
+
+/// The scenario file of `case` flown by `variant`.
+pub fn scenario(case: &Case, variant: &Variant) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "description = \"{} at {} m/s, {}\"\n\n[experiment]\nstart = 0.0\nstop = {DURATION:?}\nstep = 0.02\nalgorithm = \"jacobi\"\n\n[parameters]",
+        case.name, case.speed, variant.name
+    );
+    let (w20, noise) = if case.noisy { (7.6, 0.05) } else { (0.0, 0.0) };
+    for (k, v) in [
+        ("heli.trim_speed", format!("{:?}", case.speed)),
+        ("heli.turbulence_W20", format!("{w20:?}")),
+        ("heli.sensor_noise", format!("{noise:?}")),
+        ("heli.seed", SEED.to_string()),
+        ("nnrfc.trim_speed", format!("{:?}", case.speed)),
+        ("nnrfc.use_estimates", variant.use_estimates.to_string()),
+        ("nnrfc.adaptation", variant.adaptation.to_string()),
+        ("estimator.mode", "4".into()),
+        ("estimator.method", "1".into()),
+        ("estimator.window", "150".into()),
+    ] {
+        let _ = writeln!(s, "\"{k}\" = {v}");
+    }
+    let mut used = [false; 2];
+    for m in &case.manoeuvres {
+        let (target, k) = match m.axis {
+            Axis::Roll => ("phi_ref", 0),
+            Axis::Pitch => ("theta_ref", 1),
+        };
+        let fields = [("start", m.start), ("value", m.amplitude)];
+        signal(&mut s, target, "step", used[k], &fields);
+        let back = [("start", m.start + m.hold), ("value", -m.amplitude)];
+        if m.hold >= 6.0 {
+            signal(&mut s, target, "step", true, &back);
+        } else {
+            // A doublet: +A for the hold, −A for as long, then back.
+            let fields = [("start", m.start + m.hold), ("value", -2.0 * m.amplitude)];
+            signal(&mut s, target, "step", true, &fields);
+            let fields = [("start", m.start + 2.0 * m.hold), ("value", m.amplitude)];
+            signal(&mut s, target, "step", true, &fields);
+        }
+        used[k] = true;
+    }
+    for (target, start) in [("excitation_lat", 0.0), ("excitation_lon", 0.5)] {
+        let fields = [
+            ("start", start),
+            ("amplitude", 0.002),
+            ("duration", 0.2),
+            ("period", 1.0),
+        ];
+        signal(&mut s, target, "doublet", false, &fields);
+    }
+    match case.fault {
+        Some(Fault::Input(name, value)) => {
+            let _ = writeln!(
+                s,
+                "\n[[fault]]\ntarget = \"heli.{name}\"\ntime = {FAULT_TIME:?}\nvalue = {value:?}"
+            );
+        }
+        Some(Fault::Condition { attitude, .. }) => {
+            for (target, v, k) in [("phi_ref", attitude[0], 0), ("theta_ref", attitude[1], 1)] {
+                let fields = [("start", FAULT_TIME), ("value", v)];
+                signal(&mut s, target, "step", used[k], &fields);
+                used[k] = true;
+            }
+        }
+        None => {}
+    }
+    let _ = writeln!(
+        s,
+        "\n[record]\nsignals = [\"heli.truth.phi\", \"heli.truth.theta\", \"heli.truth.u\", \"nnrfc.phi_rm\", \"nnrfc.theta_rm\", \"nnrfc.trim.phi\", \"nnrfc.trim.theta\", \"nnrfc.delta_lon\", \"nnrfc.delta_lat\", \"nnrfc.model.L_b1\", \"nnrfc.model.M_a1\", \"nnrfc.model.A_a1\", \"nnrfc.model.B_b1\", \"nnrfc.model.A_lon\", \"nnrfc.model.B_lat\", \"nnrfc.nu_ad.roll\", \"nnrfc.nu_ad.pitch\"]"
+    );
+    s
+}
+
+/// The figures of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Metrics {
+    /// Whether the run reached its end (no Discard or error).
+    pub completed: bool,
+    /// Largest attitude excursion from trim (deg).
+    pub largest_excursion_deg: f64,
+    /// Whether that stayed within [`SAFE_ATTITUDE`] and the run completed.
+    pub safe: bool,
+    /// Mean rise time over the manoeuvres that rose (s).
+    pub rise_time: Option<f64>,
+    /// Largest overshoot (%).
+    pub overshoot_percent: f64,
+    /// Largest settling time, if every manoeuvre settled (s).
+    pub settling_time: Option<f64>,
+    /// RMS model-following error, roll and pitch, before the fault time (deg).
+    pub rms_before_deg: [f64; 2],
+    /// The same after it (deg).
+    pub rms_after_deg: [f64; 2],
+    /// RMS cyclic rate [lon, lat] over the run (rad/s).
+    pub activity: [f64; 2],
+}
+
+/// Metrics of a recorded run of `case`.
+pub fn metrics(case: &Case, table: &Table, completed: bool) -> Metrics {
+    let steps: Vec<_> = case
+        .manoeuvres
+        .iter()
+        .map(|m| step_response(table, m))
+        .collect();
+    let rises: Vec<f64> = steps.iter().filter_map(|s| s.rise_time).collect();
+    let settling: Option<Vec<f64>> = steps.iter().map(|s| s.settling_time).collect();
+    let end = table.times.last().copied().unwrap_or(0.0) + 1e-9;
+    let excursion = largest_excursion(table);
+    let rms = |from, to| {
+        [Axis::Roll, Axis::Pitch].map(|a| rms_following_error(table, a, from, to).to_degrees())
+    };
+    Metrics {
+        completed,
+        largest_excursion_deg: excursion.to_degrees(),
+        safe: completed && excursion < SAFE_ATTITUDE,
+        rise_time: (!rises.is_empty()).then(|| rises.iter().sum::<f64>() / rises.len() as f64),
+        overshoot_percent: steps
+            .iter()
+            .map(|s| s.overshoot_percent)
+            .fold(0.0, f64::max),
+        settling_time: settling.map(|v| v.into_iter().fold(0.0, f64::max)),
+        rms_before_deg: rms(0.0, FAULT_TIME),
+        rms_after_deg: rms(FAULT_TIME, end),
+        activity: [Axis::Pitch, Axis::Roll].map(|a| control_activity(table, a, 0.0, end)),
+    }
+}
+
+/// The after-fault RMS error the fault goal compares: the affected axis, else the larger (deg).
+pub fn fault_error(case: &Case, m: &Metrics) -> f64 {
+    match case.affected {
+        Some(Axis::Roll) => m.rms_after_deg[0],
+        Some(Axis::Pitch) => m.rms_after_deg[1],
+        None => m.rms_after_deg[0].max(m.rms_after_deg[1]),
+    }
+}
