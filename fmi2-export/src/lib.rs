@@ -24,4 +24,6 @@ pub use model::{Fmi2Model, InstanceInfo, ModelError};
 pub use slots::{SlotBuilder, SlottedVariables};
 pub use status::{FmuKind, Status, StatusKind};
 pub use uri::resource_dir_from_uri;
-pub use variables::{Causality, Initial, Start, VarType, Variability, VariableSpec, VariableTable};
+pub use variables::{
+    Causality, Initial, Start, VarType, Variability, VariableSpec, VariableTable, static_name,
+};

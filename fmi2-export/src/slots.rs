@@ -2,6 +2,7 @@
 //! found by base type and value reference in constant time: the part of a model's variable
 //! list every FMU here needs beside the table the export layer checks calls against.
 
+use crate::model::ModelError;
 use crate::variables::{VarType, VariableSpec, VariableTable};
 
 /// A [`VariableTable`] and a tag of type `S` per variable.
@@ -20,6 +21,26 @@ impl<S: Copy> SlottedVariables<S> {
             .get(vr as usize)
             .copied()
             .flatten()
+    }
+}
+
+impl<S: Copy> SlottedVariables<S> {
+    /// Fills `values` with `read(slot)` for each value reference of base type `ty`; a
+    /// reference with no such variable, or one `read` gives nothing for, is an error naming it.
+    pub fn fill<T>(
+        &self,
+        ty: VarType,
+        vrs: &[u32],
+        values: &mut [T],
+        mut read: impl FnMut(S) -> Option<T>,
+    ) -> Result<(), ModelError> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = self
+                .slot(ty, *vr)
+                .and_then(&mut read)
+                .ok_or_else(|| ModelError::Failed(format!("no {} variable {vr}", ty.name())))?;
+        }
+        Ok(())
     }
 }
 

@@ -144,6 +144,12 @@ pub struct VariableSpec {
     pub non_finite_allowed: bool,
 }
 
+/// A name built at run time (`format!("{name}.ok")`), kept for the life of the program as
+/// variable tables need `&'static str`; tables are built once, so this leaks a bounded amount.
+pub fn static_name(name: String) -> &'static str {
+    Box::leak(name.into_boxed_str())
+}
+
 impl VariableSpec {
     /// A Real variable with no start, bounds, unit or description: the base the builders refine.
     pub const fn real(
@@ -167,6 +173,19 @@ impl VariableSpec {
             derivative_of: None,
             non_finite_allowed: false,
         }
+    }
+
+    /// A fixed parameter whose base type is that of its start value.
+    pub const fn parameter(name: &'static str, vr: u32, start: Start) -> Self {
+        let var_type = match &start {
+            Start::Real(_) => VarType::Real,
+            Start::Integer(_) => VarType::Integer,
+            Start::Boolean(_) => VarType::Boolean,
+            Start::String(_) => VarType::String,
+        };
+        Self::real(name, vr, Causality::Parameter, Variability::Fixed)
+            .of_type(var_type)
+            .start(start)
     }
 
     /// The same variable with another base type.

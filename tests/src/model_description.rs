@@ -88,6 +88,26 @@ fn attr(list: &[(String, String)], key: &str) -> Option<String> {
 }
 
 impl ModelDescriptionFacts {
+    /// The value of capability attribute `key` of interface element `element`
+    /// (`CoSimulation`, `ModelExchange`), if declared.
+    pub fn capability(&self, element: &str, key: &str) -> Option<&str> {
+        self.capabilities
+            .iter()
+            .find(|(e, k, _)| e == element && k == key)
+            .map(|(_, _, v)| v.as_str())
+    }
+
+    /// Checks the header every FMU here shares: the GUID, FMI 2.0, one model identifier, the
+    /// standard log categories followed by the model's own.
+    pub fn assert_header(&self, guid: &str, identifier: &str, own_categories: &[&str]) {
+        assert_eq!(self.guid, guid);
+        assert_eq!(self.fmi_version, "2.0");
+        assert_eq!(self.model_identifiers, vec![identifier]);
+        let mut categories: Vec<&str> = fmi2_export::logger::STANDARD_CATEGORIES.to_vec();
+        categories.extend_from_slice(own_categories);
+        assert_eq!(self.log_categories, categories);
+    }
+
     /// Reads the facts; panics with the parser's message on malformed XML.
     pub fn parse(xml: &str) -> Self {
         let mut reader = Reader::from_str(xml);

@@ -17,19 +17,13 @@ fn facts() -> ModelDescriptionFacts {
 #[test]
 fn header_matches_the_rust_model() {
     let f = facts();
-    assert_eq!(f.guid, EstimatorFmu::GUID);
-    assert_eq!(f.fmi_version, "2.0");
-    assert_eq!(f.model_identifiers, vec!["estimator"]);
+    f.assert_header(
+        EstimatorFmu::GUID,
+        "estimator",
+        EstimatorFmu::LOG_CATEGORIES,
+    );
     const { assert!(!EstimatorFmu::SUPPORTS_MODEL_EXCHANGE && EstimatorFmu::SUPPORTS_CO_SIMULATION) };
-    let mut categories: Vec<&str> = fmi2_export::logger::STANDARD_CATEGORIES.to_vec();
-    categories.extend_from_slice(EstimatorFmu::LOG_CATEGORIES);
-    assert_eq!(f.log_categories, categories);
-    let cap = |key: &str| {
-        f.capabilities
-            .iter()
-            .find(|(e, k, _)| e == "CoSimulation" && k == key)
-            .map(|(_, _, v)| v.as_str())
-    };
+    let cap = |key: &str| f.capability("CoSimulation", key);
     assert_eq!(cap("canGetAndSetFMUstate"), Some("true"));
     assert_eq!(cap("canSerializeFMUstate"), Some("true"));
 }

@@ -17,18 +17,8 @@ fn facts() -> ModelDescriptionFacts {
 #[test]
 fn header_matches_the_rust_model() {
     let f = facts();
-    assert_eq!(f.guid, NnrfcFmu::GUID);
-    assert_eq!(f.fmi_version, "2.0");
-    assert_eq!(f.model_identifiers, vec!["nnrfc"]);
-    let mut categories: Vec<&str> = fmi2_export::logger::STANDARD_CATEGORIES.to_vec();
-    categories.extend_from_slice(NnrfcFmu::LOG_CATEGORIES);
-    assert_eq!(f.log_categories, categories);
-    let cap = |key: &str| {
-        f.capabilities
-            .iter()
-            .find(|(e, k, _)| e == "CoSimulation" && k == key)
-            .map(|(_, _, v)| v.as_str())
-    };
+    f.assert_header(NnrfcFmu::GUID, "nnrfc", NnrfcFmu::LOG_CATEGORIES);
+    let cap = |key: &str| f.capability("CoSimulation", key);
     assert_eq!(cap("providesDirectionalDerivative"), Some("true"));
     assert_eq!(cap("canGetAndSetFMUstate"), Some("true"));
     assert_eq!(cap("canSerializeFMUstate"), Some("true"));

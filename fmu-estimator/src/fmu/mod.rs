@@ -187,13 +187,9 @@ impl Fmi2Model for EstimatorFmu {
         values: &mut [f64],
         _log: &mut Logger,
     ) -> Result<(), ModelError> {
-        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let slot = VARIABLES
-                .slot(VarType::Real, *vr)
-                .ok_or_else(|| ModelError::Failed(format!("no Real variable {vr}")))?;
-            *out = self.read_real(slot);
-        }
-        Ok(())
+        VARIABLES.fill(VarType::Real, vrs, values, |slot| {
+            Some(self.read_real(slot))
+        })
     }
 
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) {
@@ -215,13 +211,9 @@ impl Fmi2Model for EstimatorFmu {
     }
 
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), ModelError> {
-        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            *out = VARIABLES
-                .slot(VarType::Integer, *vr)
-                .and_then(|slot| self.read_integer(slot))
-                .ok_or_else(|| ModelError::Failed(format!("no Integer variable {vr}")))?;
-        }
-        Ok(())
+        VARIABLES.fill(VarType::Integer, vrs, values, |slot| {
+            self.read_integer(slot)
+        })
     }
 
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {

@@ -4,6 +4,7 @@ use std::sync::LazyLock;
 
 use fmi2_export::{
     Causality, Initial, SlotBuilder, SlottedVariables, Start, VarType, Variability, VariableSpec,
+    static_name,
 };
 
 use crate::signals::{CHANNELS, DERIVATIVES, INPUTS};
@@ -106,21 +107,12 @@ const CHANNEL_DOCS: [(&str, &str); 8] = [
 /// The table and the slot of each variable.
 pub type EstimatorVariables = SlottedVariables<Slot>;
 
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
-}
-
 fn integer(name: &'static str, vr: u32, start: i32, min: f64, max: f64) -> VariableSpec {
-    VariableSpec::real(name, vr, Causality::Parameter, Variability::Fixed)
-        .of_type(VarType::Integer)
-        .start(Start::Integer(start))
-        .bounds(min, max)
+    VariableSpec::parameter(name, vr, Start::Integer(start)).bounds(min, max)
 }
 
 fn real_param(name: &'static str, vr: u32, start: f64, min: f64, max: f64) -> VariableSpec {
-    VariableSpec::real(name, vr, Causality::Parameter, Variability::Fixed)
-        .start(Start::Real(start))
-        .bounds(min, max)
+    VariableSpec::parameter(name, vr, Start::Real(start)).bounds(min, max)
 }
 
 fn build() -> EstimatorVariables {
@@ -214,10 +206,7 @@ fn build() -> EstimatorVariables {
             Param::PrefilterHz,
         ),
         (
-            VariableSpec::real("gyro_model", p + 10, Parameter, Fixed)
-                .of_type(VarType::Boolean)
-                .start(Start::Boolean(false))
-                .describe(
+            VariableSpec::parameter("gyro_model", p + 10, Start::Boolean(false)).describe(
                     "modes past the thesis: model the heading-lock gyro between pedal and tail servo",
                 ),
             Param::GyroModel,
@@ -228,14 +217,11 @@ fn build() -> EstimatorVariables {
     }
     for (i, name) in CHANNELS.iter().enumerate() {
         b.push(
-            VariableSpec::real(
-                leak(format!("enable.{name}")),
+            VariableSpec::parameter(
+                static_name(format!("enable.{name}")),
                 vr::ENABLE + i as u32,
-                Parameter,
-                Fixed,
+                Start::Boolean(true),
             )
-            .of_type(VarType::Boolean)
-            .start(Start::Boolean(true))
             .describe("whether this channel is identified"),
             Slot::Enable(i),
         );
@@ -253,7 +239,7 @@ fn build() -> EstimatorVariables {
     }
     for (k, d) in DERIVATIVES.iter().enumerate() {
         b.push(
-            output(leak(format!("{}.ci95", d.name)), vr::CI95 + k as u32)
+            output(static_name(format!("{}.ci95", d.name)), vr::CI95 + k as u32)
                 .unit(d.unit)
                 .describe("95% confidence half-width of the estimate (1.96 sigma / sqrt(n))"),
             Slot::Ci95(k),
@@ -261,7 +247,7 @@ fn build() -> EstimatorVariables {
     }
     for (k, d) in DERIVATIVES.iter().enumerate() {
         b.push(
-            output(leak(format!("{}.ok", d.name)), vr::OK + k as u32)
+            output(static_name(format!("{}.ok", d.name)), vr::OK + k as u32)
                 .of_type(VarType::Boolean)
                 .describe("an estimate exists and the newest sample was usable"),
             Slot::Ok(k),
@@ -269,9 +255,12 @@ fn build() -> EstimatorVariables {
     }
     for (i, name) in CHANNELS.iter().enumerate() {
         b.push(
-            output(leak(format!("net_size.{name}")), vr::NET_SIZE + i as u32)
-                .of_type(VarType::Integer)
-                .describe("neurons of this channel's network (0 without one)"),
+            output(
+                static_name(format!("net_size.{name}")),
+                vr::NET_SIZE + i as u32,
+            )
+            .of_type(VarType::Integer)
+            .describe("neurons of this channel's network (0 without one)"),
             Slot::NetSize(i),
         );
     }

@@ -8,6 +8,7 @@ use std::sync::LazyLock;
 
 use fmi2_export::{
     Causality, Initial, SlotBuilder, SlottedVariables, Start, VarType, Variability, VariableSpec,
+    static_name,
 };
 
 use crate::linearize::DERIVATIVES;
@@ -181,10 +182,6 @@ pub type HeliVariables = SlottedVariables<Slot>;
 /// Whether a state is one of the sensed signals (its variable is a `truth.*` output).
 fn state_is_truth_output(name: &str) -> bool {
     name.starts_with("truth.")
-}
-
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
 }
 
 fn real(name: &'static str, vr: u32, c: Causality, v: Variability) -> VariableSpec {
@@ -404,7 +401,7 @@ fn build() -> HeliVariables {
         b.push(
             real(SENSED[i], vr::SENSED + i as u32, Output, Continuous)
                 .unit(SENSED_UNITS[i])
-                .describe(leak(format!(
+                .describe(static_name(format!(
                     "sensed {}; Co-Simulation adds the configured sensor noise",
                     SENSED_DESCRIPTIONS[i]
                 ))),
@@ -413,7 +410,7 @@ fn build() -> HeliVariables {
     }
     // Truth outputs: the first 11 are plant states (Model Exchange states).
     for i in 0..N_SENSED {
-        let name = leak(format!("truth.{}", SENSED[i]));
+        let name = static_name(format!("truth.{}", SENSED[i]));
         let slot = match STATE_NAMES.iter().position(|s| *s == name) {
             Some(state) => Slot::State(state),
             None => Slot::Truth(i),
@@ -421,7 +418,10 @@ fn build() -> HeliVariables {
         b.push(
             real(name, vr::TRUTH + i as u32, Output, Continuous)
                 .unit(SENSED_UNITS[i])
-                .describe(leak(format!("noise-free {}", SENSED_DESCRIPTIONS[i]))),
+                .describe(static_name(format!(
+                    "noise-free {}",
+                    SENSED_DESCRIPTIONS[i]
+                ))),
             slot,
         );
     }
@@ -539,7 +539,7 @@ fn build() -> HeliVariables {
     for state in 0..N_PLANT {
         b.push(
             real(
-                leak(derivative_name(state)),
+                static_name(derivative_name(state)),
                 vr::DERIVATIVE + state as u32,
                 Local,
                 Continuous,
@@ -560,7 +560,7 @@ fn build() -> HeliVariables {
     for (i, d) in DERIVATIVES.iter().enumerate() {
         b.push(
             real(
-                leak(format!("ref.{}", d.name)),
+                static_name(format!("ref.{}", d.name)),
                 vr::REFERENCE + i as u32,
                 CalculatedParameter,
                 Fixed,

@@ -218,13 +218,9 @@ impl Fmi2Model for NnrfcFmu {
         values: &mut [f64],
         _log: &mut Logger,
     ) -> Result<(), ModelError> {
-        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let slot = VARIABLES
-                .slot(VarType::Real, *vr)
-                .ok_or_else(|| ModelError::Failed(format!("no Real variable {vr}")))?;
-            *out = self.read_real(slot);
-        }
-        Ok(())
+        VARIABLES.fill(VarType::Real, vrs, values, |slot| {
+            Some(self.read_real(slot))
+        })
     }
 
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) {

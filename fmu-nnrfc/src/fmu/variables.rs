@@ -4,6 +4,7 @@ use std::sync::LazyLock;
 
 use fmi2_export::{
     Causality, Initial, SlotBuilder, SlottedVariables, Start, VarType, Variability, VariableSpec,
+    static_name,
 };
 
 use crate::config::Config;
@@ -133,20 +134,12 @@ pub mod vr {
 /// The table and the slot of each variable.
 pub type NnrfcVariables = SlottedVariables<Slot>;
 
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
-}
-
 fn real_param(name: &'static str, vr: u32, start: f64, min: f64, max: f64) -> VariableSpec {
-    VariableSpec::real(name, vr, Causality::Parameter, Variability::Fixed)
-        .start(Start::Real(start))
-        .bounds(min, max)
+    VariableSpec::parameter(name, vr, Start::Real(start)).bounds(min, max)
 }
 
 fn bool_param(name: &'static str, vr: u32, start: bool) -> VariableSpec {
-    VariableSpec::real(name, vr, Causality::Parameter, Variability::Fixed)
-        .of_type(VarType::Boolean)
-        .start(Start::Boolean(start))
+    VariableSpec::parameter(name, vr, Start::Boolean(start))
 }
 
 fn params() -> Vec<(VariableSpec, Param)> {
@@ -296,7 +289,7 @@ fn build() -> NnrfcVariables {
     for (k, name) in NAMES.iter().enumerate() {
         b.push(
             VariableSpec::real(
-                leak(format!("{name}.ok")),
+                static_name(format!("{name}.ok")),
                 vr::ESTIMATE_OK + k as u32,
                 Input,
                 Discrete,
@@ -343,7 +336,7 @@ fn build() -> NnrfcVariables {
     for (k, name) in NAMES.iter().enumerate() {
         b.push(
             VariableSpec::real(
-                leak(format!("apriori.{name}")),
+                static_name(format!("apriori.{name}")),
                 vr::APRIORI + k as u32,
                 CalculatedParameter,
                 Fixed,
@@ -486,7 +479,7 @@ fn build() -> NnrfcVariables {
     for (k, name) in NAMES.iter().enumerate() {
         b.push(
             VariableSpec::real(
-                leak(format!("model.{name}")),
+                static_name(format!("model.{name}")),
                 vr::MODEL + k as u32,
                 Output,
                 Discrete,
@@ -500,7 +493,7 @@ fn build() -> NnrfcVariables {
     for (k, name) in NAMES.iter().enumerate() {
         b.push(
             VariableSpec::real(
-                leak(format!("from_estimate.{name}")),
+                static_name(format!("from_estimate.{name}")),
                 vr::FROM_ESTIMATE + k as u32,
                 Output,
                 Discrete,
