@@ -7,6 +7,7 @@ pub mod closed_loop_cases;
 pub mod cosim;
 pub mod estimation;
 pub mod loop_metrics;
+pub mod loop_sweep;
 pub mod model_description;
 
 use std::collections::HashMap;

@@ -1,12 +1,15 @@
 //! The closed loop of plant, estimator and NN-RFC through cosim on `closed_loop.ssp`: the
 //! fault scenario CI runs (lateral cyclic effectiveness halved at t = 20 s), the
-//! specifications with the derivatives the estimator found in flight, and determinism.
+//! specifications with the derivatives the estimator found in flight, the broken-loop
+//! frequency sweep against the linearization, and determinism.
 
 use master::engine::Ending;
 use testbed_tests::closed_loop_cases::{
     VARIANTS, Variant, attitude_case, fault_cases, fault_error, metrics, scenario,
 };
 use testbed_tests::cosim::{run_master, run_python_tool};
+use testbed_tests::loop_metrics::Axis;
+use testbed_tests::loop_sweep as sweep;
 use testbed_tests::{fmu_path, workspace_root};
 
 fn closed_loop_ssp() -> std::path::PathBuf {
@@ -41,7 +44,7 @@ fn after_a_lateral_cyclic_fault_the_nn_rfc_halves_the_error_of_plain_inversion()
 }
 
 #[test]
-fn specifications_hold_with_the_derivatives_estimated_in_flight() {
+fn specifications_hold_with_the_derivatives_estimated_in_flight_and_the_sweep_agrees() {
     let dir = tempfile::tempdir().expect("temporary directory");
     let mut estimates = serde_json::Map::new();
     for speed in [0.0, 10.0, 20.0] {
@@ -80,6 +83,50 @@ fn specifications_hold_with_the_derivatives_estimated_in_flight() {
     // 3 speeds × (a priori, estimated) × (no delay, 30 ms).
     assert_eq!(rows.len(), 12);
     assert!(rows.iter().any(|r| r["derivatives"] == "estimated"));
+    // The broken-loop sweep through cosim at hover against the linearization with the
+    // 30 ms sample delay. Tolerances: crossover 10% (log-log interpolation between points
+    // a factor √2 apart), phase margin 3°, gain margin 1 dB (the 50 Hz hold is modelled as a
+    // 30 ms Padé delay; measured 0.2° and 0.2 dB at hover).
+    let linear = rows
+        .iter()
+        .find(|r| r["speed"] == 0.0 && r["derivatives"] == "a priori" && r["delay_s"] != 0.0)
+        .expect("hover, a priori, with delay");
+    let frequencies = [
+        1.0, 1.4, 2.0, 2.8, 4.0, 5.6, 8.0, 12.5, 16.0, 20.0, 25.0, 28.0, 32.0, 40.0,
+    ];
+    for axis in [Axis::Roll, Axis::Pitch] {
+        let points: Vec<_> = frequencies
+            .iter()
+            .map(|&w| {
+                let run = run_master(
+                    &closed_loop_ssp(),
+                    &sweep::scenario(0.0, axis, w),
+                    dir.path(),
+                );
+                (w, sweep::loop_transfer(&run.table, axis, w))
+            })
+            .collect();
+        let m = sweep::margins(&points);
+        let l = &linear[axis.name()];
+        let (wc, pm, gm) = (
+            m.crossover.expect("a crossover"),
+            m.phase_margin.expect("a phase margin"),
+            m.gain_margin_db.expect("a gain margin"),
+        );
+        let f = |k: &str| l[k].as_f64().expect("a number");
+        assert!(
+            (wc / f("crossover_rad_s") - 1.0).abs() < 0.1,
+            "{axis:?} crossover {wc} vs {l}"
+        );
+        assert!(
+            (pm - f("phase_margin_deg")).abs() < 3.0,
+            "{axis:?} PM {pm} vs {l}"
+        );
+        assert!(
+            (gm - f("gain_margin_db")).abs() < 1.0,
+            "{axis:?} GM {gm} vs {l}"
+        );
+    }
 }
 
 #[test]

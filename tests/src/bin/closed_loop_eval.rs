@@ -4,7 +4,10 @@
 //! goal: the NN-RFC's RMS error after the fault at most half that of plain DI on a priori
 //! derivatives) into `--out` (default `out/closed_loop`).
 //!
-//! `cargo run --release -p testbed-tests --bin closed-loop-eval [-- --faults-only] [--out DIR]`
+//! Then the specification table through the FMUs (`specs.md`) and the broken-loop frequency
+//! sweep through cosim beside it (`sweep.md`).
+//!
+//! `cargo run --release -p testbed-tests --bin closed-loop-eval [-- --faults-only | --sweep-only] [--out DIR]`
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -23,6 +26,9 @@ fn opt(x: Option<f64>, digits: usize) -> String {
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let faults_only = args.iter().any(|a| a == "--faults-only");
+    let sweep_only = args.iter().any(|a| a == "--sweep-only");
+    // `--sweep-only` runs the frequency sweep alone (needs specs.json from a full run to
+    // show the linearization beside it).
     let out = args
         .iter()
         .position(|a| a == "--out")
@@ -40,6 +46,10 @@ fn main() {
     if let Err(e) = std::fs::create_dir_all(&out) {
         eprintln!("closed-loop-eval: {}: {e}", out.display());
         std::process::exit(5);
+    }
+    if sweep_only {
+        sweeps(&ssp, &out);
+        return;
     }
     let cases = if faults_only {
         fault_cases()
@@ -167,6 +177,9 @@ fn main() {
     if !estimates.is_empty() {
         specifications(&out, estimates);
     }
+    if !faults_only {
+        sweeps(&ssp, &out);
+    }
     eprintln!(
         "closed-loop-eval: {} runs; wrote {}",
         results.len(),
@@ -209,5 +222,76 @@ fn specifications(out: &std::path::Path, estimates: serde_json::Map<String, serd
         Err(e) => {
             eprintln!("closed-loop-eval: cannot run loop_specs.py ({e}): run `cargo xtask setup`")
         }
+    }
+}
+
+/// Frequencies of the broken-loop sweep (rad/s): log-spaced over the crossovers and the
+/// phase crossovers.
+const SWEEP_FREQUENCIES: [f64; 17] = [
+    0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0, 5.6, 8.0, 10.0, 12.5, 16.0, 20.0, 25.0, 28.0, 32.0, 40.0,
+];
+
+/// The broken-loop sweep through cosim at every speed and axis, beside the linearization's
+/// margins (`specs.json` if present): `sweep.md`.
+fn sweeps(ssp: &std::path::Path, out: &std::path::Path) {
+    use testbed_tests::loop_metrics::Axis;
+    use testbed_tests::loop_sweep::{loop_transfer, margins, scenario as sweep_scenario};
+    let linear: Vec<serde_json::Value> = std::fs::read_to_string(out.join("specs.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or_default();
+    let lin = |speed: f64, axis: &str, key: &str| {
+        linear
+            .iter()
+            .find(|r| {
+                r["speed"].as_f64() == Some(speed)
+                    && r["derivatives"] == "a priori"
+                    && r["delay_s"].as_f64().is_some_and(|d| d > 0.0)
+            })
+            .and_then(|r| r[axis][key].as_f64())
+    };
+    let dir = workspace_root().join("scenarios");
+    let mut md = String::from(
+        "# Broken-loop frequency sweep through the co-simulation\n\nA sine of 0.002 rad injected at the loop break (`excitation_lat` or `excitation_lon`, added to the controller's cyclic), 10 periods (at least 12 s) per frequency, the last 60% fitted at the injected frequency; L(jω) = −C/U with C the controller's part and U the total cyclic. Controller on a priori derivatives, no adaptation (the linear controller the linearization describes). Beside it, the linearization through ME and directional derivatives with the 30 ms sample delay (`specs.md`). Command: `cargo run --release -p testbed-tests --bin closed-loop-eval`.\n\n| speed | axis | ωc sweep | ωc linear | PM sweep ° | PM linear ° | GM sweep dB | GM linear dB |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    let mut points_md = String::from("\n## Measured points |L|, ∠L\n\n| speed | axis | ");
+    for w in SWEEP_FREQUENCIES {
+        let _ = write!(points_md, "{w} rad/s | ");
+    }
+    points_md.push_str("\n|---|---|");
+    points_md.push_str(&"---|".repeat(SWEEP_FREQUENCIES.len()));
+    points_md.push('\n');
+    for speed in [0.0, 10.0, 20.0] {
+        for axis in [Axis::Roll, Axis::Pitch] {
+            let points: Vec<_> = SWEEP_FREQUENCIES
+                .iter()
+                .map(|&w| {
+                    let run = run_master(ssp, &sweep_scenario(speed, axis, w), &dir);
+                    (w, loop_transfer(&run.table, axis, w))
+                })
+                .collect();
+            let m = margins(&points);
+            let name = axis.name();
+            let _ = writeln!(
+                md,
+                "| {speed} | {name} | {} | {} | {} | {} | {} | {} |",
+                opt(m.crossover, 2),
+                opt(lin(speed, name, "crossover_rad_s"), 2),
+                opt(m.phase_margin, 1),
+                opt(lin(speed, name, "phase_margin_deg"), 1),
+                opt(m.gain_margin_db, 1),
+                opt(lin(speed, name, "gain_margin_db"), 1),
+            );
+            let _ = write!(points_md, "| {speed} | {name} | ");
+            for (_, l) in &points {
+                let _ = write!(points_md, "{:.3}, {:.0}° | ", l.abs(), l.phase_deg());
+            }
+            points_md.push('\n');
+            eprintln!("closed-loop-eval: sweep {speed} m/s {name}: {m:?}");
+        }
+    }
+    md.push_str(&points_md);
+    if let Err(e) = std::fs::write(out.join("sweep.md"), md) {
+        eprintln!("closed-loop-eval: sweep.md: {e}");
     }
 }

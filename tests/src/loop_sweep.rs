@@ -1,0 +1,253 @@
+//! The broken-loop frequency sweep through the co-simulation: a sine injected at the
+//! cyclic's loop break (`excitation_lat` or `excitation_lon`, added to the controller's
+//! output after its law), the controller's own part `c = δ − x` and the total `u = δ` fitted
+//! at the injected frequency, and the loop transfer at the break `L(jω) = −C/U`; then the
+//! gain-crossover frequency, phase margin and gain margin read off the measured points, to
+//! set beside the linearization's.
+
+use std::f64::consts::PI;
+use std::fmt::Write;
+
+use crate::cosim::Table;
+use crate::loop_metrics::Axis;
+
+/// Amplitude of the injected sine (rad of cyclic): small enough to stay linear.
+pub const AMPLITUDE: f64 = 0.002;
+
+/// A complex number (re, im), enough for phasors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Phasor {
+    /// Real part.
+    pub re: f64,
+    /// Imaginary part.
+    pub im: f64,
+}
+
+impl Phasor {
+    /// |z|.
+    pub fn abs(self) -> f64 {
+        self.re.hypot(self.im)
+    }
+
+    /// arg z (deg, in (−180, 180]).
+    pub fn phase_deg(self) -> f64 {
+        self.im.atan2(self.re).to_degrees()
+    }
+
+    fn div(self, o: Phasor) -> Phasor {
+        let d = o.re * o.re + o.im * o.im;
+        Phasor {
+            re: (self.re * o.re + self.im * o.im) / d,
+            im: (self.im * o.re - self.re * o.im) / d,
+        }
+    }
+}
+
+/// Seconds simulated at `omega` (rad/s): 4 periods to settle and 6 to fit, at least 12 s.
+pub fn duration(omega: f64) -> f64 {
+    (10.0 * 2.0 * PI / omega).max(12.0)
+}
+
+/// The scenario of one sweep point: no commands, a sine of [`AMPLITUDE`] at `omega` on the
+/// loop break of `axis`, the controller on a priori derivatives without adaptation (the
+/// linear controller the linearization describes).
+pub fn scenario(speed: f64, axis: Axis, omega: f64) -> String {
+    let target = match axis {
+        Axis::Roll => "excitation_lat",
+        Axis::Pitch => "excitation_lon",
+    };
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        "description = \"loop-break sweep, {} at {omega} rad/s, {speed} m/s\"\n\
+         [experiment]\nstart = 0.0\nstop = {stop:?}\nstep = 0.02\nalgorithm = \"jacobi\"\n\
+         [parameters]\n\"heli.trim_speed\" = {speed:?}\n\"nnrfc.trim_speed\" = {speed:?}\n\
+         \"nnrfc.use_estimates\" = false\n\"nnrfc.adaptation\" = false\n\
+         [[signal]]\ntarget = \"{target}\"\nkind = \"sine_sweep\"\nstart = 0.0\n\
+         amplitude = {AMPLITUDE:?}\nduration = {stop:?}\nf0 = {f:?}\nf1 = {f:?}\n\
+         [record]\nsignals = [\"{target}\", \"nnrfc.delta_lon\", \"nnrfc.delta_lat\"]\n",
+        axis.name(),
+        stop = duration(omega),
+        f = omega / (2.0 * PI),
+    );
+    s
+}
+
+/// The phasor at `omega` of `values` over rows from `from` (s): least squares of
+/// a sin ωt + b cos ωt + c + d t, returned as b − j a (so that x(t) = Re{P e^{jωt}}).
+pub fn fit(times: &[f64], values: &[f64], omega: f64, from: f64) -> Phasor {
+    // Normal equations of the 4-parameter fit, solved by Gaussian elimination.
+    let mut m = [[0.0; 5]; 4];
+    for (&t, &y) in times.iter().zip(values) {
+        if t < from {
+            continue;
+        }
+        let row = [(omega * t).sin(), (omega * t).cos(), 1.0, t];
+        for i in 0..4 {
+            for j in 0..4 {
+                m[i][j] += row[i] * row[j];
+            }
+            m[i][4] += row[i] * y;
+        }
+    }
+    for col in 0..4 {
+        let pivot = (col..4)
+            .max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))
+            .unwrap_or(col);
+        m.swap(col, pivot);
+        let p = m[col][col];
+        if p.abs() < 1e-300 {
+            return Phasor {
+                re: f64::NAN,
+                im: f64::NAN,
+            };
+        }
+        for v in m[col].iter_mut().skip(col) {
+            *v /= p;
+        }
+        let pivot_row = m[col];
+        for (r, row) in m.iter_mut().enumerate() {
+            if r != col {
+                let f = row[col];
+                for (v, pv) in row.iter_mut().zip(pivot_row.iter()).skip(col) {
+                    *v -= f * pv;
+                }
+            }
+        }
+    }
+    Phasor {
+        re: m[1][4],
+        im: -m[0][4],
+    }
+}
+
+/// L(jω) = −C/U from a sweep run's table (`axis`'s injected signal and cyclic).
+pub fn loop_transfer(table: &Table, axis: Axis, omega: f64) -> Phasor {
+    let (x, delta) = match axis {
+        Axis::Roll => ("excitation_lat", "nnrfc.delta_lat"),
+        Axis::Pitch => ("excitation_lon", "nnrfc.delta_lon"),
+    };
+    let (x, u) = (table.column(x), table.column(delta));
+    let c: Vec<f64> = u.iter().zip(&x).map(|(u, x)| u - x).collect();
+    let from = 0.4 * duration(omega);
+    let (pc, pu) = (
+        fit(&table.times, &c, omega, from),
+        fit(&table.times, &u, omega, from),
+    );
+    let l = pc.div(pu);
+    Phasor {
+        re: -l.re,
+        im: -l.im,
+    }
+}
+
+/// Margins read off measured points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepMargins {
+    /// Where |L| crosses 1 (rad/s), log-log interpolated.
+    pub crossover: Option<f64>,
+    /// 180° + ∠L there (deg).
+    pub phase_margin: Option<f64>,
+    /// The smallest −20 log10 |L| where ∠L crosses −180° (mod 360°) (dB), interpolated.
+    pub gain_margin_db: Option<f64>,
+    /// Where that crossing is (rad/s).
+    pub phase_crossover: Option<f64>,
+}
+
+/// The margins of `points` (ω rad/s, L), sorted by ω.
+pub fn margins(points: &[(f64, Phasor)]) -> SweepMargins {
+    // Unwrapped phase, starting from the first point's.
+    let mut phases = Vec::with_capacity(points.len());
+    for (i, (_, l)) in points.iter().enumerate() {
+        let mut p = l.phase_deg();
+        if i > 0 {
+            let prev: f64 = phases[i - 1];
+            while p - prev > 180.0 {
+                p -= 360.0;
+            }
+            while p - prev < -180.0 {
+                p += 360.0;
+            }
+        }
+        phases.push(p);
+    }
+    let mut out = SweepMargins {
+        crossover: None,
+        phase_margin: None,
+        gain_margin_db: None,
+        phase_crossover: None,
+    };
+    for i in 1..points.len() {
+        let (w0, l0) = points[i - 1];
+        let (w1, l1) = points[i];
+        let (m0, m1) = (l0.abs().log10(), l1.abs().log10());
+        if out.crossover.is_none() && m0 >= 0.0 && m1 < 0.0 {
+            let f = m0 / (m0 - m1);
+            let w = 10f64.powf(w0.log10() + f * (w1.log10() - w0.log10()));
+            out.crossover = Some(w);
+            out.phase_margin = Some(180.0 + phases[i - 1] + f * (phases[i] - phases[i - 1]));
+        }
+        // Every crossing of −180° (mod 360°); the gain margin is the smallest.
+        let (lo, hi) = (phases[i - 1].min(phases[i]), phases[i - 1].max(phases[i]));
+        let mut k = ((hi + 180.0) / 360.0).floor();
+        while -180.0 + 360.0 * k >= lo {
+            let target = -180.0 + 360.0 * k;
+            if target <= hi && (phases[i] - phases[i - 1]).abs() > 0.0 {
+                let f = (target - phases[i - 1]) / (phases[i] - phases[i - 1]);
+                let gm = -20.0 * (m0 + f * (m1 - m0));
+                if out.gain_margin_db.is_none_or(|g| gm < g) {
+                    out.gain_margin_db = Some(gm);
+                    out.phase_crossover =
+                        Some(10f64.powf(w0.log10() + f * (w1.log10() - w0.log10())));
+                }
+            }
+            k -= 1.0;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fit_recovers_a_phasor_under_drift() {
+        let omega = 3.0;
+        let times: Vec<f64> = (0..1000).map(|k| k as f64 * 0.02).collect();
+        let values: Vec<f64> = times
+            .iter()
+            .map(|t| 0.7 * (omega * t + 0.4).cos() + 0.1 + 0.01 * t)
+            .collect();
+        let p = fit(&times, &values, omega, 0.0);
+        assert!((p.abs() - 0.7).abs() < 1e-9);
+        assert!((p.phase_deg() - 0.4f64.to_degrees()).abs() < 1e-7);
+    }
+
+    #[test]
+    fn margins_of_an_integrator_with_delay() {
+        // L = k e^{−sT}/s: crossover k, PM 90° − kT, phase crossover π/(2T).
+        let (k, t) = (2.0, 0.1);
+        let points: Vec<(f64, Phasor)> = (0..200)
+            .map(|i| {
+                let w = 0.5 * 1.03f64.powi(i);
+                let mag = k / w;
+                let ph = -PI / 2.0 - w * t;
+                (
+                    w,
+                    Phasor {
+                        re: mag * ph.cos(),
+                        im: mag * ph.sin(),
+                    },
+                )
+            })
+            .collect();
+        let m = margins(&points);
+        assert!((m.crossover.expect("crossover") - k).abs() < 0.01);
+        assert!((m.phase_margin.expect("pm") - (90.0 - (k * t).to_degrees())).abs() < 0.2);
+        let wpc = PI / (2.0 * t);
+        assert!((m.phase_crossover.expect("wpc") - wpc).abs() < 0.05 * wpc);
+        let gm = -20.0 * (k / wpc).log10();
+        assert!((m.gain_margin_db.expect("gm") - gm).abs() < 0.3);
+    }
+}
