@@ -1,6 +1,5 @@
 //! The closed loop of plant, estimator and controller as plain library calls at the
-//! communication rate (the reference the co-simulation must reproduce), and the tracking
-//! metrics of a run.
+//! communication rate: the direct-call peer of the co-simulation in `bench-nnrfc`.
 
 use std::time::Instant;
 
@@ -161,33 +160,4 @@ pub fn fly(run: &Run) -> Trace {
         }
     }
     trace
-}
-
-/// RMS over [from, to) of `reference` − true attitude, per axis (rad), with `reference` the
-/// recorded command or reference model.
-fn rms_against(trace: &Trace, reference: &[[f64; 2]], from: f64, to: f64) -> [f64; 2] {
-    let rows = || {
-        trace
-            .time
-            .iter()
-            .zip(reference.iter().zip(&trace.attitude))
-            .filter(move |(t, _)| **t >= from && **t < to)
-            .map(|(_, pair)| pair)
-    };
-    let n = rows().count().max(1) as f64;
-    [0, 1].map(|a| {
-        let sum: f64 = rows().map(|(r, x)| (r[a] - x[a]) * (r[a] - x[a])).sum();
-        (sum / n).sqrt()
-    })
-}
-
-/// RMS of the attitude tracking error against the command, per axis, over [from, to) (rad).
-pub fn rms_error(trace: &Trace, from: f64, to: f64) -> [f64; 2] {
-    rms_against(trace, &trace.command, from, to)
-}
-
-/// RMS of the model-following error (reference model − attitude), per axis, over
-/// [from, to) (rad): what the controller is responsible for, without the command filter's lag.
-pub fn rms_following_error(trace: &Trace, from: f64, to: f64) -> [f64; 2] {
-    rms_against(trace, &trace.reference, from, to)
 }
