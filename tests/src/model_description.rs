@@ -97,12 +97,13 @@ impl ModelDescriptionFacts {
             .map(|(_, _, v)| v.as_str())
     }
 
-    /// Checks the header every FMU here shares: the GUID, FMI 2.0, one model identifier, the
-    /// standard log categories followed by the model's own.
-    pub fn assert_header(&self, guid: &str, identifier: &str, own_categories: &[&str]) {
+    /// Checks the header every FMU here shares: the GUID, FMI 2.0, the model identifier of
+    /// each interface element in order, the standard log categories followed by the model's
+    /// own.
+    pub fn assert_header(&self, guid: &str, identifiers: &[&str], own_categories: &[&str]) {
         assert_eq!(self.guid, guid);
         assert_eq!(self.fmi_version, "2.0");
-        assert_eq!(self.model_identifiers, vec![identifier]);
+        assert_eq!(self.model_identifiers, identifiers);
         let mut categories: Vec<&str> = fmi2_export::logger::STANDARD_CATEGORIES.to_vec();
         categories.extend_from_slice(own_categories);
         assert_eq!(self.log_categories, categories);

@@ -19,7 +19,7 @@ fn header_matches_the_rust_model() {
     let f = facts();
     f.assert_header(
         EstimatorFmu::GUID,
-        "estimator",
+        &["estimator"],
         EstimatorFmu::LOG_CATEGORIES,
     );
     const { assert!(!EstimatorFmu::SUPPORTS_MODEL_EXCHANGE && EstimatorFmu::SUPPORTS_CO_SIMULATION) };

@@ -20,15 +20,8 @@ fn facts() -> ModelDescriptionFacts {
 #[test]
 fn header_matches_the_rust_model() {
     let f = facts();
-    assert_eq!(f.guid, HeliFmu::GUID);
-    assert_eq!(f.fmi_version, "2.0");
-    assert_eq!(f.model_identifiers, vec!["heli", "heli"]);
-    let cap = |elem: &str, key: &str| {
-        f.capabilities
-            .iter()
-            .find(|(e, k, _)| e == elem && k == key)
-            .map(|(_, _, v)| v.as_str())
-    };
+    f.assert_header(HeliFmu::GUID, &["heli", "heli"], HeliFmu::LOG_CATEGORIES);
+    let cap = |elem: &str, key: &str| f.capability(elem, key);
     for elem in ["ModelExchange", "CoSimulation"] {
         assert_eq!(cap(elem, "canGetAndSetFMUstate"), Some("true"), "{elem}");
         assert_eq!(cap(elem, "canSerializeFMUstate"), Some("true"), "{elem}");
@@ -41,9 +34,6 @@ fn header_matches_the_rust_model() {
     }
     assert_eq!(cap("CoSimulation", "canInterpolateInputs"), Some("false"));
     const { assert!(HeliFmu::SUPPORTS_MODEL_EXCHANGE && HeliFmu::SUPPORTS_CO_SIMULATION) };
-    let mut categories: Vec<&str> = fmi2_export::logger::STANDARD_CATEGORIES.to_vec();
-    categories.extend_from_slice(HeliFmu::LOG_CATEGORIES);
-    assert_eq!(f.log_categories, categories);
 }
 
 #[test]

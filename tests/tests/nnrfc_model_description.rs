@@ -17,7 +17,7 @@ fn facts() -> ModelDescriptionFacts {
 #[test]
 fn header_matches_the_rust_model() {
     let f = facts();
-    f.assert_header(NnrfcFmu::GUID, "nnrfc", NnrfcFmu::LOG_CATEGORIES);
+    f.assert_header(NnrfcFmu::GUID, &["nnrfc"], NnrfcFmu::LOG_CATEGORIES);
     let cap = |key: &str| f.capability("CoSimulation", key);
     assert_eq!(cap("providesDirectionalDerivative"), Some("true"));
     assert_eq!(cap("canGetAndSetFMUstate"), Some("true"));
