@@ -2,6 +2,7 @@
 //! the Python environment and fmi-sim, and a reader of the facts of a model description.
 //! (The C test FMUs and the C build helpers are the `c-fmus` crate.)
 
+pub mod bench;
 pub mod closed_loop;
 pub mod closed_loop_cases;
 pub mod cosim;

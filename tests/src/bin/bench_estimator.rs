@@ -22,6 +22,7 @@ use fmu_estimator::{Config, Estimator, MODES, Method};
 use fmu_heli::plant::{Plant, PlantConfig};
 use fmu_heli::yaw_gyro::YawGyro;
 use fmu_heli::{Controls, Faults, Params};
+use testbed_tests::bench::percentile;
 use testbed_tests::estimation::{STEP, frols_problem, multistep_3211, write_matrix, write_values};
 use testbed_tests::{venv_python, workspace_root};
 
@@ -84,10 +85,6 @@ fn replay(samples: &Samples, config: &Config) -> Vec<f64> {
             t0.elapsed().as_secs_f64()
         })
         .collect()
-}
-
-fn percentile(sorted: &[f64], p: f64) -> f64 {
-    sorted[((sorted.len() - 1) as f64 * p).round() as usize]
 }
 
 fn main() {

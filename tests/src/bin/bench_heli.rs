@@ -11,16 +11,12 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmu_heli::plant::{Plant, PlantConfig};
 use fmu_heli::{Faults, Params, yaw_gyro::YawGyro};
+use testbed_tests::bench::median;
 use testbed_tests::{fmu_path, value_references, workspace_root};
 
 const H: f64 = 0.02;
 const STEPS_PER_BLOCK: usize = 3000; // 60 s of flight
 const BLOCKS: usize = 7;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
 
 fn lat_input(k: usize) -> f64 {
     if k % 100 < 50 { 0.01 } else { -0.01 }

@@ -20,15 +20,11 @@ use master::engine::{RowSink, RunOptions, Simulation};
 use master::record::CsvSink;
 use master::scenario::Scenario;
 use master::system::ResolvedSystem;
+use testbed_tests::bench::median;
 use testbed_tests::cosim::{heli_ssp, package_ssp, test_system};
 use testbed_tests::{fmu_path, venv_python, workspace_root};
 
 const BLOCKS: usize = 7;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
 
 /// One cosim run: (wall seconds per step, master seconds per step outside the FMUs).
 fn cosim(system: &Path, scenario: &Scenario, csv: &Path) -> (f64, f64) {

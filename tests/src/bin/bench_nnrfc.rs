@@ -15,6 +15,7 @@ use std::time::Instant;
 use fmu_heli::Faults;
 use fmu_heli::plant::PlantConfig;
 use fmu_nnrfc::Config;
+use testbed_tests::bench::{median, percentile};
 use testbed_tests::closed_loop::{FaultEvent, Run, fly};
 use testbed_tests::closed_loop_cases::{VARIANTS, fault_cases, scenario};
 use testbed_tests::cosim::run_master;
@@ -51,15 +52,11 @@ fn excitation(t: f64) -> [f64; 2] {
     [pulse(0.5), pulse(0.0)]
 }
 
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
-fn percentile(v: &mut [u64], q: f64) -> f64 {
-    v.sort_unstable();
-    let i = ((v.len() as f64 - 1.0) * q).round() as usize;
-    v[i] as f64 / 1e3
+/// Nanosecond timings as ascending microseconds.
+fn sorted_us(ns: &[u64]) -> Vec<f64> {
+    let mut us: Vec<f64> = ns.iter().map(|&t| t as f64 / 1e3).collect();
+    us.sort_by(f64::total_cmp);
+    us
 }
 
 fn main() {
@@ -108,17 +105,10 @@ fn main() {
         cosim.push(clock.elapsed().as_secs_f64());
         assert_eq!(m.table.rows.len(), 2001, "the cosim run completes");
     }
-    let (d, c) = (median(&mut direct), median(&mut cosim));
-    let ctl = [
-        percentile(&mut controller_ns, 0.5),
-        percentile(&mut controller_ns, 0.99),
-        percentile(&mut controller_ns, 1.0),
-    ];
-    let est = [
-        percentile(&mut estimator_ns, 0.5),
-        percentile(&mut estimator_ns, 0.99),
-        percentile(&mut estimator_ns, 1.0),
-    ];
+    let (d, c) = (median(direct), median(cosim));
+    let (controller_us, estimator_us) = (sorted_us(&controller_ns), sorted_us(&estimator_ns));
+    let quantiles = |v: &[f64]| [0.5, 0.99, 1.0].map(|p| percentile(v, p));
+    let (ctl, est) = (quantiles(&controller_us), quantiles(&estimator_us));
     println!(
         "1. controller step (NN-RFC, 2 axes, 30-unit network), {} steps",
         controller_ns.len()
