@@ -102,6 +102,9 @@ pub struct Config {
     pub estimate_tau: f64,
     /// An estimate is accepted only within this factor of its a priori value, same sign (1).
     pub estimate_ratio: f64,
+    /// The flapping terms A_a1, B_b1 (−1/τ_e, rotor properties no fault here changes) are
+    /// accepted only within this tighter factor of a priori (1).
+    pub rotor_ratio: f64,
 }
 
 impl Default for Config {
@@ -136,6 +139,7 @@ impl Default for Config {
             weight_bound: 500.0,
             estimate_tau: 0.5,
             estimate_ratio: 4.0,
+            rotor_ratio: 1.3,
         }
     }
 }
@@ -171,6 +175,7 @@ impl Config {
             ("weight_bound", self.weight_bound, 0.0, 1e9),
             ("estimate_tau", self.estimate_tau, 0.0, 100.0),
             ("estimate_ratio", self.estimate_ratio, 1.0, 100.0),
+            ("rotor_ratio", self.rotor_ratio, 1.0, 100.0),
         ] {
             if !(lo..=hi).contains(&v) {
                 return Err(ConfigError::OutOfRange {

@@ -12,7 +12,7 @@ use crate::adaptive::{AdaptiveElement, AdaptiveError, N_INPUTS};
 use crate::apriori::{AprioriError, AprioriModel};
 use crate::axis::{AxisCommand, AxisModel, AxisState, invert, state_gains};
 use crate::config::{Config, ConfigError};
-use crate::derivatives::{AttitudeDerivatives, N_DERIVATIVES};
+use crate::derivatives::{AttitudeDerivatives, FLAPPING_TERMS, N_DERIVATIVES};
 use crate::gate::{Estimate, Gate, Verdict};
 use crate::reference_model::ReferenceModel;
 
@@ -339,9 +339,14 @@ impl Controller {
             self.network.update(&ev.network_inputs, &errors, h);
         }
         let cfg = &self.config;
-        for (g, e) in self.gates.iter_mut().zip(estimates) {
+        for (k, (g, e)) in self.gates.iter_mut().zip(estimates).enumerate() {
             let e = if cfg.use_estimates { *e } else { None };
-            g.update(e, cfg.estimate_ratio, cfg.estimate_tau, h);
+            let ratio = if FLAPPING_TERMS.contains(&k) {
+                cfg.rotor_ratio
+            } else {
+                cfg.estimate_ratio
+            };
+            g.update(e, ratio, cfg.estimate_tau, h);
         }
         self.hedge = ev.outputs.hedge;
         self.last_commands = c;
@@ -391,5 +396,49 @@ impl Controller {
             }
         }
         j
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flapping_terms_are_held_to_the_tighter_rotor_ratio() {
+        let config = Config {
+            use_estimates: true,
+            estimate_tau: 0.0,
+            ..Config::default()
+        };
+        let mut c = Controller::new(config).expect("controller");
+        let apriori = c.model().to_array();
+        // B_lat halved (a lateral effectiveness fault) is taken; B_b1 off by 40% is not,
+        // A_a1 off by 20% is.
+        let mut values = apriori;
+        values[5] *= 0.5;
+        values[3] *= 0.6;
+        values[2] *= 0.8;
+        let estimates = values.map(|value| Some(Estimate { value, ok: true }));
+        let trim = c.apriori().trim;
+        let m = Measurements {
+            phi: trim.phi,
+            theta: trim.theta,
+            p: 0.0,
+            q: 0.0,
+            a1: trim.a1,
+            b1: trim.b1,
+            p_dot: 0.0,
+            q_dot: 0.0,
+        };
+        c.step(&m, &Commands::default(), &estimates, 0.02);
+        let used = c.model().to_array();
+        assert_eq!(used[5], values[5]);
+        assert_eq!(used[3], apriori[3]);
+        assert_eq!(used[2], values[2]);
+        assert_eq!(
+            c.accepted(),
+            [true, true, true, false, true, true],
+            "{used:?}"
+        );
     }
 }

@@ -15,6 +15,10 @@ pub const N_DERIVATIVES: usize = 6;
 /// Their names, as estimator.fmu outputs them, in [`AttitudeDerivatives::to_array`] order.
 pub const NAMES: [&str; N_DERIVATIVES] = ["L_b1", "M_a1", "A_a1", "B_b1", "A_lon", "B_lat"];
 
+/// Indices in [`NAMES`] of the flapping terms A_a1 and B_b1 (−1/τ_e, τ_e = 16/(γΩ) of
+/// thesis 2.3: set by the rotor's Lock number and speed, which the governor holds).
+pub const FLAPPING_TERMS: [usize; 2] = [2, 3];
+
 /// Their units, in the same order.
 pub const UNITS: [&str; N_DERIVATIVES] = ["1/s2", "1/s2", "1/s", "1/s", "1/s", "1/s"];
 

@@ -235,142 +235,146 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 44 -->
+    <ScalarVariable name="rotor_ratio" valueReference="119" description="the flapping terms A_a1, B_b1 (rotor properties) are accepted only within this factor of a priori" causality="parameter" variability="fixed">
+      <Real unit="1" min="1" max="100" start="1.3"/>
+    </ScalarVariable>
+    <!-- 45 -->
     <ScalarVariable name="trim.phi" valueReference="150" description="roll angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 46 -->
     <ScalarVariable name="trim.theta" valueReference="151" description="pitch angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 47 -->
     <ScalarVariable name="trim.a1" valueReference="152" description="longitudinal flapping at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 48 -->
     <ScalarVariable name="trim.b1" valueReference="153" description="lateral flapping at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 49 -->
     <ScalarVariable name="apriori.L_b1" valueReference="160" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 50 -->
     <ScalarVariable name="apriori.M_a1" valueReference="161" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 51 -->
     <ScalarVariable name="apriori.A_a1" valueReference="162" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 52 -->
     <ScalarVariable name="apriori.B_b1" valueReference="163" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 53 -->
     <ScalarVariable name="apriori.A_lon" valueReference="164" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 54 -->
     <ScalarVariable name="apriori.B_lat" valueReference="165" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 55 -->
     <ScalarVariable name="delta_lon" valueReference="200" description="longitudinal cyclic perturbation about trim" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 56 -->
     <ScalarVariable name="delta_lat" valueReference="201" description="lateral cyclic perturbation about trim" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 57 -->
     <ScalarVariable name="nu_ad.roll" valueReference="202" description="adaptive element's correction of the roll pseudo-control" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 58 -->
     <ScalarVariable name="nu_ad.pitch" valueReference="203" description="adaptive element's correction of the pitch pseudo-control" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 59 -->
     <ScalarVariable name="hedge.roll" valueReference="204" description="roll pseudo-control lost to the cyclic limit" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 60 -->
     <ScalarVariable name="hedge.pitch" valueReference="205" description="pitch pseudo-control lost to the cyclic limit" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 61 -->
     <ScalarVariable name="phi_rm" valueReference="206" description="reference model roll attitude (absolute: trim.phi plus the filtered command)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 62 -->
     <ScalarVariable name="theta_rm" valueReference="207" description="reference model pitch attitude (absolute: trim.theta plus the filtered command)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 63 -->
     <ScalarVariable name="weights.roll" valueReference="208" description="norm of the roll output's network weights" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 64 -->
     <ScalarVariable name="weights.pitch" valueReference="209" description="norm of the pitch output's network weights" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 65 -->
     <ScalarVariable name="saturated.roll" valueReference="210" description="lateral cyclic at its limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 66 -->
     <ScalarVariable name="saturated.pitch" valueReference="211" description="longitudinal cyclic at its limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 67 -->
     <ScalarVariable name="held_steps" valueReference="212" description="steps with NaN or infinite measurements (outputs held)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 68 -->
     <ScalarVariable name="model.L_b1" valueReference="220" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 69 -->
     <ScalarVariable name="model.M_a1" valueReference="221" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 70 -->
     <ScalarVariable name="model.A_a1" valueReference="222" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 71 -->
     <ScalarVariable name="model.B_b1" valueReference="223" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 72 -->
     <ScalarVariable name="model.A_lon" valueReference="224" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 73 -->
     <ScalarVariable name="model.B_lat" valueReference="225" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 74 -->
     <ScalarVariable name="from_estimate.L_b1" valueReference="230" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 75 -->
     <ScalarVariable name="from_estimate.M_a1" valueReference="231" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 76 -->
     <ScalarVariable name="from_estimate.A_a1" valueReference="232" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 77 -->
     <ScalarVariable name="from_estimate.B_b1" valueReference="233" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 78 -->
     <ScalarVariable name="from_estimate.A_lon" valueReference="234" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 79 -->
     <ScalarVariable name="from_estimate.B_lat" valueReference="235" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -378,19 +382,18 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 8 10 11"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 9 12"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 8 10 11"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 9 12"/>
       <Unknown index="57" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="60" dependencies=""/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="66" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
@@ -403,9 +406,9 @@
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
@@ -415,19 +418,19 @@
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 8 10 11"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 9 12"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="54"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 8 10 11"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 9 12"/>
       <Unknown index="57" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="60" dependencies=""/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="66" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
@@ -440,6 +443,7 @@
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

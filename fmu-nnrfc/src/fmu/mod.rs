@@ -84,6 +84,7 @@ impl NnrfcFmu {
             Param::WeightBound => c.weight_bound,
             Param::EstimateTau => c.estimate_tau,
             Param::EstimateRatio => c.estimate_ratio,
+            Param::RotorRatio => c.rotor_ratio,
             Param::UseEstimates | Param::Adaptation | Param::MeasuredAcceleration => 0.0,
         }
     }
@@ -107,6 +108,7 @@ impl NnrfcFmu {
             Param::WeightBound => &mut c.weight_bound,
             Param::EstimateTau => &mut c.estimate_tau,
             Param::EstimateRatio => &mut c.estimate_ratio,
+            Param::RotorRatio => &mut c.rotor_ratio,
             Param::UseEstimates | Param::Adaptation | Param::MeasuredAcceleration => return,
         };
         *slot = v;

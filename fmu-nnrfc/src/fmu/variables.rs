@@ -56,6 +56,7 @@ pub enum Param {
     EstimateTau,
     EstimateRatio,
     MeasuredAcceleration,
+    RotorRatio,
 }
 
 /// The computed outputs.
@@ -258,6 +259,12 @@ fn params() -> Vec<(VariableSpec, Param)> {
                 "track the sensed p_dot, q_dot (false: the model's L_b1 b1, M_a1 a1, as the thesis's model)",
             ),
             MeasuredAcceleration,
+        ),
+        (
+            real_param("rotor_ratio", p + 19, c.rotor_ratio, 1.0, 100.0)
+                .unit("1")
+                .describe("the flapping terms A_a1, B_b1 (rotor properties) are accepted only within this factor of a priori"),
+            RotorRatio,
         ),
     ]
 }
