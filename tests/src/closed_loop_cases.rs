@@ -18,6 +18,31 @@ pub const DURATION: f64 = 40.0;
 pub const FAULT_TIME: f64 = 20.0;
 /// Seed of turbulence and noise (reported with the tables).
 pub const SEED: u64 = 2011;
+/// Amplitude of the cyclic excitation, each axis (rad).
+pub const EXCITATION_AMPLITUDE: f64 = 0.002;
+/// Half period of the square-wave excitation [lon, lat] (s): 31 and 39 rad/s.
+///
+/// Above the flapping corner 1/τ_e ≈ 8.4 rad/s the flapping answers the cyclic as an
+/// integrator (b1 ≈ B_lat δ/jω), which fixes the scale of B_lat and A_lon; slower
+/// excitation (0.2 s doublets) only fixes the ratio B_lat/B_b1 along the quasi-steady
+/// flapping the closed-loop manoeuvres produce, and the estimator then sometimes returns
+/// both halved. Near the servo bandwidth (33 rad/s) the servos still pass it, and the
+/// attitude answers it as 1/ω³: about 0.1 deg RMS of model-following error instead of 0.4.
+/// Different frequencies on the two axes keep them uncorrelated over the window.
+pub const EXCITATION_HALF_PERIOD: [f64; 2] = [0.1, 0.08];
+
+/// The excitation [lon, lat] at `t` (rad): the square waves the scenarios give cosim as
+/// repeating doublets (+A for a half period, then −A), for loops flown without cosim.
+pub fn excitation(t: f64) -> [f64; 2] {
+    EXCITATION_HALF_PERIOD.map(|half| {
+        // As cosim, a time within a nanosecond of an edge is past it.
+        if ((t + 1e-9) / half).floor().rem_euclid(2.0) < 1.0 {
+            EXCITATION_AMPLITUDE
+        } else {
+            -EXCITATION_AMPLITUDE
+        }
+    })
+}
 
 /// A controller variant: which derivatives, and whether the network adapts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -239,12 +264,15 @@ pub fn scenario(case: &Case, variant: &Variant) -> String {
         }
         used[k] = true;
     }
-    for (target, start) in [("excitation_lat", 0.0), ("excitation_lon", 0.5)] {
+    for (target, half_period) in [
+        ("excitation_lat", EXCITATION_HALF_PERIOD[1]),
+        ("excitation_lon", EXCITATION_HALF_PERIOD[0]),
+    ] {
         let fields = [
-            ("start", start),
-            ("amplitude", 0.002),
-            ("duration", 0.2),
-            ("period", 1.0),
+            ("start", 0.0),
+            ("amplitude", EXCITATION_AMPLITUDE),
+            ("duration", half_period),
+            ("period", 2.0 * half_period),
         ];
         signal(&mut s, target, "doublet", false, &fields);
     }
@@ -330,5 +358,24 @@ pub fn fault_error(case: &Case, m: &Metrics) -> f64 {
         Some(Axis::Roll) => m.rms_after_deg[0],
         Some(Axis::Pitch) => m.rms_after_deg[1],
         None => m.rms_after_deg[0].max(m.rms_after_deg[1]),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_excitation_is_the_square_wave_the_scenarios_describe() {
+        // Lon: +A on [0, 0.1), −A on [0.1, 0.2); lat with 0.08 s halves; on the 50 Hz grid.
+        let at = |k: u32| excitation(f64::from(k) * 0.02);
+        let a = EXCITATION_AMPLITUDE;
+        assert_eq!(at(0), [a, a]);
+        assert_eq!(at(4), [a, -a]);
+        assert_eq!(at(5), [-a, -a]);
+        assert_eq!(at(8), [-a, a]);
+        assert_eq!(at(10), [a, a]);
+        let text = scenario(&fault_cases()[0], &VARIANTS[0]);
+        assert!(text.contains("target = \"excitation_lat\"\nkind = \"doublet\"\nstart = 0.0\namplitude = 0.002\nduration = 0.08\nperiod = 0.16"), "{text}");
     }
 }

@@ -17,7 +17,7 @@ use fmu_heli::plant::PlantConfig;
 use fmu_nnrfc::Config;
 use testbed_tests::bench::{median, percentile};
 use testbed_tests::closed_loop::{FaultEvent, Run, fly};
-use testbed_tests::closed_loop_cases::{VARIANTS, fault_cases, scenario};
+use testbed_tests::closed_loop_cases::{VARIANTS, excitation, fault_cases, scenario};
 use testbed_tests::cosim::run_master;
 use testbed_tests::workspace_root;
 
@@ -36,20 +36,6 @@ fn commands(t: f64) -> [f64; 2] {
         }
     };
     [doublet(2.0) + doublet(22.0), doublet(10.0) + doublet(30.0)]
-}
-
-fn excitation(t: f64) -> [f64; 2] {
-    let pulse = |t0: f64| {
-        let u = (t - t0).rem_euclid(1.0);
-        if u < 0.2 {
-            0.002
-        } else if u < 0.4 {
-            -0.002
-        } else {
-            0.0
-        }
-    };
-    [pulse(0.5), pulse(0.0)]
 }
 
 /// Nanosecond timings as ascending microseconds.
