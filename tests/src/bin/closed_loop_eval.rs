@@ -14,7 +14,8 @@ use std::path::PathBuf;
 
 use master::engine::Ending;
 use testbed_tests::closed_loop_cases::{
-    Case, Metrics, SEED, VARIANTS, all_cases, fault_cases, fault_error, metrics, scenario,
+    Case, EXCITATION_AMPLITUDE, EXCITATION_HALF_PERIOD, Metrics, SEED, VARIANTS, all_cases,
+    fault_cases, fault_error, metrics, scenario,
 };
 use testbed_tests::cosim::run_master;
 use testbed_tests::workspace_root;
@@ -98,7 +99,8 @@ fn main() {
         "speed,case,variant,completed,safe,largest_excursion_deg,rise_time_s,overshoot_percent,settling_time_s,rms_before_roll_deg,rms_before_pitch_deg,rms_after_roll_deg,rms_after_pitch_deg,activity_lon_rad_s,activity_lat_rad_s\n",
     );
     let mut md = format!(
-        "# Closed-loop evaluation\n\nEvery run: 40 s at 50 Hz through cosim on closed_loop.ssp (plant, estimator adaptive MDM window 150, NN-RFC), cyclic excitation of repeating 0.2 s doublets of 0.002 rad; noisy = W20 7.6 m/s and 5% sensor noise; seed {SEED}. RMS: model-following error (reference model − true attitude), before and after t = 20 s. Rise (10–90%), overshoot and settling (10% band) of the true attitude on each step or first doublet half. Command: `cargo run --release -p testbed-tests --bin closed-loop-eval`.\n\n| speed | case | variant | safe | max att. ° | rise s | overshoot % | settling s | RMS roll/pitch before ° | RMS roll/pitch after ° | activity lon/lat rad/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n"
+        "# Closed-loop evaluation\n\nEvery run: 40 s at 50 Hz through cosim on closed_loop.ssp (plant, estimator adaptive MDM window 150, NN-RFC), cyclic excitation: square waves of {EXCITATION_AMPLITUDE} rad, half periods {:?} s (lon, lat); noisy = W20 7.6 m/s and 5% sensor noise; seed {SEED}. RMS: model-following error (reference model − true attitude), before and after t = 20 s. Rise (10–90%), overshoot and settling (10% band) of the true attitude on each step or first doublet half. Command: `cargo run --release -p testbed-tests --bin closed-loop-eval`.\n\n| speed | case | variant | safe | max att. ° | rise s | overshoot % | settling s | RMS roll/pitch before ° | RMS roll/pitch after ° | activity lon/lat rad/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+        EXCITATION_HALF_PERIOD
     );
     for (c, v, m) in &results {
         let _ = writeln!(
