@@ -55,18 +55,33 @@ fn companion(d: &DesiredDynamics) -> Matrix3<f64> {
     Matrix3::new(0.0, 1.0, 0.0, 0.0, 0.0, 1.0, -k0, -k1, -k2)
 }
 
+/// Weight ε of the rate and acceleration errors in Q, [roll, pitch] (1): Q = diag(k0²,
+/// (ε k1)², (ε k2)²).
+///
+/// The training signal r = eᵀPb leans on the rate and acceleration errors in proportion to ε,
+/// and those are what the servos and the sample delay lag by most near each axis's error
+/// dynamics frequency. `tests/python/tools/adaptive_margin.py` linearizes the weight update
+/// through the closed loop (heli.fmu through Model Exchange, nnrfc.fmu through its
+/// directional derivatives, 30 ms delay) and gives the learning rate at which it loses
+/// stability: with ε = 1 on both axes, pitch 2.1 (14.5 rad/s) and roll 6.5 at hover, flown
+/// as a 16 rad/s pitch cycle from Γ = 2.5; with pitch ε = 0.5, pitch 7.3–9.1 at 0–20 m/s.
+/// Roll keeps ε = 1: its tracking lives on the rate error (ε 0.8 raises its RMS error by a
+/// quarter).
+pub const RATE_ERROR_WEIGHT: [f64; N_OUTPUTS] = [1.0, 0.5];
+
 /// P b for ė = A e + b (·), A the companion matrix of `d`, b = e3, where Aᵀ P + P A = −Q,
-/// Q = diag(k0², k1², k2²): each error weighted in jerk units, which makes P b's first entry
-/// k0/2, so a constant inversion error is learnt at the rate Γ/2 (1/s) whatever the gains;
-/// `None` unless `d` is stable (P positive definite).
-fn lyapunov_pb(d: &DesiredDynamics) -> Option<[f64; 3]> {
-    let p = lyapunov(d)?;
+/// Q = diag(k0², (ε k1)², (ε k2)²): errors weighted in jerk units, which makes P b's first
+/// entry k0/2 whatever ε, so a constant inversion error is learnt at the rate Γ/2 (1/s)
+/// whatever the gains; `None` unless `d` is stable (P positive definite).
+fn lyapunov_pb(d: &DesiredDynamics, eps: f64) -> Option<[f64; 3]> {
+    let p = lyapunov(d, eps)?;
     p.cholesky()?;
     Some([p[(0, 2)], p[(1, 2)], p[(2, 2)]])
 }
 
-/// The solution P of Aᵀ P + P A = −diag(k0², k1², k2²) for the companion matrix of `d`.
-fn lyapunov(d: &DesiredDynamics) -> Option<Matrix3<f64>> {
+/// The solution P of Aᵀ P + P A = −diag(k0², (ε k1)², (ε k2)²) for the companion matrix of
+/// `d`.
+fn lyapunov(d: &DesiredDynamics, eps: f64) -> Option<Matrix3<f64>> {
     let a = companion(d);
     // Column-major vec: vec(AᵀP) = (I ⊗ Aᵀ) vec(P), vec(PA) = (Aᵀ ⊗ I) vec(P).
     let mut m = SMatrix::<f64, 9, 9>::zeros();
@@ -80,8 +95,9 @@ fn lyapunov(d: &DesiredDynamics) -> Option<Matrix3<f64>> {
     }
     let k = d.gains();
     let mut q = SVector::<f64, 9>::zeros();
+    let weights = [1.0, eps, eps];
     for i in 0..3 {
-        q[3 * i + i] = -k[i] * k[i];
+        q[3 * i + i] = -(weights[i] * k[i]).powi(2);
     }
     let p = m.lu().solve(&q)?;
     Some(Matrix3::from_column_slice(p.as_slice()))
@@ -109,8 +125,8 @@ impl AdaptiveElement {
         e_modification: f64,
         bound: f64,
     ) -> Result<Self, AdaptiveError> {
-        let pb = |axis, d: &DesiredDynamics| {
-            lyapunov_pb(d).ok_or(AdaptiveError::Unstable { axis, dynamics: *d })
+        let pb = |axis, d: &DesiredDynamics, eps| {
+            lyapunov_pb(d, eps).ok_or(AdaptiveError::Unstable { axis, dynamics: *d })
         };
         const BASES: [usize; N_INPUTS] = [2, 3, 5, 7, 11, 13, 17, 19];
         let centres = (1..=N_CENTRES)
@@ -119,7 +135,10 @@ impl AdaptiveElement {
         Ok(Self {
             centres,
             weights: [[0.0; UNITS]; N_OUTPUTS],
-            pb: [pb("roll", roll)?, pb("pitch", pitch)?],
+            pb: [
+                pb("roll", roll, RATE_ERROR_WEIGHT[0])?,
+                pb("pitch", pitch, RATE_ERROR_WEIGHT[1])?,
+            ],
             learning_rate,
             e_modification,
             bound,
@@ -207,14 +226,26 @@ mod tests {
     #[test]
     fn the_lyapunov_matrix_solves_the_equation() {
         let a = companion(&D);
-        let p = lyapunov(&D).expect("solvable");
         let [k0, k1, k2] = D.gains();
-        let q = Matrix3::from_diagonal(&nalgebra::Vector3::new(k0 * k0, k1 * k1, k2 * k2));
-        let residual = a.transpose() * p + p * a + q;
-        assert!(residual.amax() < 1e-9 * p.amax(), "{residual}");
-        assert!((p - p.transpose()).amax() < 1e-9 * p.amax());
-        let pb = lyapunov_pb(&D).expect("stable");
-        assert!((pb[0] - k0 / 2.0).abs() < 1e-9 * k0);
+        for eps in [1.0, 0.5] {
+            let p = lyapunov(&D, eps).expect("solvable");
+            let q = Matrix3::from_diagonal(&nalgebra::Vector3::new(
+                k0 * k0,
+                (eps * k1).powi(2),
+                (eps * k2).powi(2),
+            ));
+            let residual = a.transpose() * p + p * a + q;
+            assert!(residual.amax() < 1e-9 * p.amax(), "{residual}");
+            assert!((p - p.transpose()).amax() < 1e-9 * p.amax());
+            let pb = lyapunov_pb(&D, eps).expect("stable");
+            // The rate of learning a constant error does not depend on ε; the weight of the
+            // rate and acceleration errors falls with it.
+            assert!((pb[0] - k0 / 2.0).abs() < 1e-9 * k0);
+            if eps < 1.0 {
+                let full = lyapunov_pb(&D, 1.0).expect("stable");
+                assert!(pb[1] < full[1] && pb[2] < full[2]);
+            }
+        }
     }
 
     #[test]

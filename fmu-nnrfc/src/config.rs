@@ -134,7 +134,7 @@ impl Default for Config {
                 omega: 4.0,
             },
             cyclic_limit: 0.1,
-            learning_rate: 2.0,
+            learning_rate: 4.0,
             e_modification: 0.1,
             weight_bound: 500.0,
             estimate_tau: 0.5,

@@ -212,7 +212,7 @@
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="learning_rate" valueReference="113" description="adaptive element learning rate: a constant inversion error is learnt at half this rate (1/s)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0" max="1000000" start="2"/>
+      <Real unit="1" min="0" max="1000000" start="4"/>
     </ScalarVariable>
     <!-- 39 -->
     <ScalarVariable name="e_modification" valueReference="114" description="e-modification gain of the weight update" causality="parameter" variability="fixed">
