@@ -22,6 +22,7 @@ NNRFC = REPO_ROOT / "target" / "fmu" / "nnrfc.fmu"
 HELI = REPO_ROOT / "target" / "fmu" / "heli.fmu"
 sys.path.insert(0, str(REPO_ROOT / "tests" / "python" / "tools"))
 
+import adaptive_margin  # noqa: E402
 import loop_specs  # noqa: E402
 
 
@@ -76,3 +77,15 @@ def test_specifications_with_a_priori_derivatives(nnrfc_fmu):
     print("\n" + loop_specs.table(results))
     for r in results:
         assert loop_specs.meets(r), r
+
+
+def test_the_learning_rate_keeps_a_margin_against_the_adaptive_loop_instability(nnrfc_fmu):
+    # tools/adaptive_margin.py: the weight update linearized through the closed loop with the
+    # 30 ms delay. Flown, the prediction holds to about 10%: roll cycles from Gamma = 6
+    # (predicted 6.5); with the earlier rate-error weight 1 on pitch, pitch cycled from 2.5
+    # (predicted 2.1, the default was then 2). Measured margins now 1.63-2.27.
+    results = adaptive_margin.margins(str(HELI), str(nnrfc_fmu), [0.0, 10.0, 20.0])
+    for r in results:
+        assert r["learning_rate_margin"] >= 1.5, r
+        # The update integrates the errors with the sign that reduces them.
+        assert all(g < 0 for g in r["update_gains"]), r
