@@ -24,8 +24,6 @@ import json
 
 import control as ct
 import numpy as np
-from fmpy.fmi2 import FMU2Slave
-
 import loop_specs as ls
 
 H = 0.02
@@ -39,15 +37,8 @@ AXES = {
 
 def update_gains(nnrfc, speed, y0):
     """Per axis, g = d(nu_ad')/d(e) (rad/s^3 per s per unit error), and the model in use."""
-    s = FMU2Slave(guid=nnrfc.md.guid, unzipDirectory=nnrfc.dir,
-                  modelIdentifier=nnrfc.identifier, instanceName="gain")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.setReal([nnrfc.vr["trim_speed"]], [float(speed)])
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s = ls.controller_at_trim(nnrfc, speed, y0, "gain")
     inputs = [nnrfc.vr[k] for k in ls.MEASURED]
-    s.setReal(inputs, list(y0))
     model = {k: s.getReal([nnrfc.vr["model." + k]])[0] for k in ls.DERIVATIVES}
     learning_rate = s.getReal([nnrfc.vr["learning_rate"]])[0]
     start = s.getFMUstate()

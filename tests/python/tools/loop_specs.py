@@ -95,19 +95,26 @@ def plant_linearization(heli, speed):
     return A, B, C, D, y0
 
 
+def controller_at_trim(nnrfc, speed, y0, name, parameters=None):
+    """An initialized nnrfc.fmu slave trimmed at `speed` with the trim outputs `y0` as its
+    measurements; `parameters` (name -> value) set before initialization."""
+    s = FMU2Slave(guid=nnrfc.md.guid, unzipDirectory=nnrfc.dir,
+                  modelIdentifier=nnrfc.identifier, instanceName=name)
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    settings = {"trim_speed": float(speed), **(parameters or {})}
+    s.setReal([nnrfc.vr[k] for k in settings], list(settings.values()))
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.setReal([nnrfc.vr[k] for k in MEASURED], list(y0))
+    return s
+
+
 def controller_gain(nnrfc, speed, y0, estimates=None):
     """K = d(delta_lon, delta_lat)/d(MEASURED) of nnrfc.fmu at the trim outputs `y0`, from
     fmi2GetDirectionalDerivative; with `estimates` (name -> value) fed as valid estimates
     and taken (estimate_tau 0) by one step first."""
-    s = FMU2Slave(guid=nnrfc.md.guid, unzipDirectory=nnrfc.dir,
-                  modelIdentifier=nnrfc.identifier, instanceName="ctl")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.setReal([nnrfc.vr["trim_speed"]], [float(speed)])
-    s.setReal([nnrfc.vr["estimate_tau"]], [0.0])
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-    s.setReal([nnrfc.vr[k] for k in MEASURED], list(y0))
+    s = controller_at_trim(nnrfc, speed, y0, "ctl", {"estimate_tau": 0.0})
     model = {k: s.getReal([nnrfc.vr["apriori." + k]])[0] for k in DERIVATIVES}
     if estimates is not None:
         s.setReal([nnrfc.vr[k] for k in DERIVATIVES], [estimates[k] for k in DERIVATIVES])
