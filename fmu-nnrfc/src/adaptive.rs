@@ -60,7 +60,7 @@ fn companion(d: &DesiredDynamics) -> Matrix3<f64> {
 ///
 /// The training signal r = eᵀPb leans on the rate and acceleration errors in proportion to ε,
 /// and those are what the servos and the sample delay lag by most near each axis's error
-/// dynamics frequency. `tests/python/tools/adaptive_margin.py` linearizes the weight update
+/// dynamics frequency. `evaluation/python/adaptive_margin.py` linearizes the weight update
 /// through the closed loop (heli.fmu through Model Exchange, nnrfc.fmu through its
 /// directional derivatives, 30 ms delay) and gives the learning rate at which it loses
 /// stability: with ε = 1 on both axes, pitch 2.1 (14.5 rad/s) and roll 6.5 at hover, flown

@@ -1,7 +1,7 @@
 """nnrfc.fmu through FMPy: validation, its directional derivatives against FMPy-side finite
 differences, and the specifications of thesis 5.3 at 0, 10 and 20 m/s with the a priori
 derivatives (heli.fmu linearized through Model Exchange, nnrfc.fmu through
-fmi2GetDirectionalDerivative, margins by python-control; tools/loop_specs.py). The same
+fmi2GetDirectionalDerivative, margins by python-control; evaluation/python/loop_specs.py). The same
 check with estimated derivatives runs in tests/tests/nnrfc_closed_loop.rs, which first flies
 the closed loop through cosim to get them.
 """
@@ -20,7 +20,7 @@ from fmpy.validation import validate_fmu
 REPO_ROOT = Path(__file__).resolve().parents[2]
 NNRFC = REPO_ROOT / "target" / "fmu" / "nnrfc.fmu"
 HELI = REPO_ROOT / "target" / "fmu" / "heli.fmu"
-sys.path.insert(0, str(REPO_ROOT / "tests" / "python" / "tools"))
+sys.path.insert(0, str(REPO_ROOT / "evaluation" / "python"))
 
 import adaptive_margin  # noqa: E402
 import loop_specs  # noqa: E402
@@ -80,7 +80,7 @@ def test_specifications_with_a_priori_derivatives(nnrfc_fmu):
 
 
 def test_the_learning_rate_keeps_a_margin_against_the_adaptive_loop_instability(nnrfc_fmu):
-    # tools/adaptive_margin.py: the weight update linearized through the closed loop with the
+    # evaluation/python/adaptive_margin.py: the weight update linearized through the closed loop with the
     # 30 ms delay. Flown, the prediction holds to about 10%: roll cycles from Gamma = 6
     # (predicted 6.5); with the earlier rate-error weight 1 on pitch, pitch cycled from 2.5
     # (predicted 2.1, the default was then 2). Measured margins now 1.63-2.27.

@@ -1,14 +1,9 @@
 //! Shared helpers of the cross-check tests: where the packaged FMUs are, unpacking an FMU,
 //! the Python environment and fmi-sim, and a reader of the facts of a model description.
-//! (The C test FMUs and the C build helpers are the `c-fmus` crate.)
+//! (The C test FMUs and the C build helpers are the `c-fmus` crate; the studies, their
+//! cases and metrics are the `evaluation` crate.)
 
-pub mod bench;
-pub mod closed_loop;
-pub mod closed_loop_cases;
 pub mod cosim;
-pub mod estimation;
-pub mod loop_metrics;
-pub mod loop_sweep;
 pub mod model_description;
 
 use std::collections::HashMap;

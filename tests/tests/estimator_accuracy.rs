@@ -3,18 +3,20 @@
 //! the rotor and flapping derivatives and Z_col, and against the thesis mode on the same
 //! flights; and the evaluation is reproducible bit for bit.
 
-use fmu_estimator::{Method, Mode};
-use testbed_tests::estimation::{
+use evaluation::estimation::{
     Case, FLIGHTS, Row, SPEEDS, Setting, evaluate_flight, replay, simulate,
 };
+use fmu_estimator::{Method, Mode};
 
 const GOALS: [&str; 7] = ["L_b1", "M_a1", "A_a1", "A_lon", "B_b1", "B_lat", "Z_col"];
 
 fn rows(speed: usize, case: Case, settings: &[Setting]) -> Vec<Row> {
     let mut all = Vec::new();
     for (f, flight) in FLIGHTS.iter().enumerate() {
-        let data = simulate(speed, case, f);
-        for (r, _) in evaluate_flight(&data, case, SPEEDS[speed], flight, settings) {
+        let data = simulate(speed, case, f).expect("the flight");
+        for (r, _) in
+            evaluate_flight(&data, case, SPEEDS[speed], flight, settings).expect("replays")
+        {
             all.extend(r);
         }
     }
@@ -71,9 +73,12 @@ fn the_adaptive_mode_meets_the_goals_at_hover_and_20_m_s() {
 
 #[test]
 fn a_replay_is_the_same_bit_for_bit() {
-    let data = simulate(1, Case::Noisy, 1);
+    let data = simulate(1, Case::Noisy, 1).expect("the flight");
     let config = ADAPTIVE.config();
-    let (a, b) = (replay(&data, &config), replay(&data, &config));
+    let (a, b) = (
+        replay(&data, &config).expect("replay"),
+        replay(&data, &config).expect("replay"),
+    );
     for (x, y) in a.iter().zip(&b) {
         for (p, q) in x.iter().zip(y) {
             assert_eq!(
@@ -82,7 +87,7 @@ fn a_replay_is_the_same_bit_for_bit() {
             );
         }
     }
-    let again = simulate(1, Case::Noisy, 1);
+    let again = simulate(1, Case::Noisy, 1).expect("the flight");
     assert!(data.samples.iter().zip(&again.samples).all(|(p, q)| {
         p.0.iter()
             .zip(&q.0)

@@ -8,6 +8,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmu_estimator::signals::{CHANNELS, DERIVATIVES, INPUTS, N_CHANNELS, N_INPUTS};
 use fmu_estimator::{Config, Estimator, Method, Mode};
+use testbed_tests::cosim::Recorded;
 use testbed_tests::cosim::run_master;
 use testbed_tests::{fmu_path, value_references, workspace_root};
 
@@ -60,7 +61,7 @@ fn cosim_with_estimator_fmu_equals_the_library_step_for_step() {
         ..Config::for_mode(Mode::Adaptive)
     };
     let mut est = Estimator::new(config).expect("settings");
-    let columns: Vec<Vec<f64>> = record.iter().map(|n| t.column(n)).collect();
+    let columns: Vec<Vec<f64>> = record.iter().map(|n| t.col(n)).collect();
     let mut estimated = 0;
     for k in 0..rows - 1 {
         // Row k: outputs at t_k; row k + 1: the inputs applied over the step from t_k.

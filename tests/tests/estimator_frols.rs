@@ -2,8 +2,8 @@
 //! reduction ratio, sysidentpy 0.9.0) on the same candidate matrix from a real window: both
 //! must choose the same regressors in the same order.
 
+use evaluation::estimation::{frols_problem, write_matrix, write_values};
 use fmu_estimator::ols::{OlsWorkspace, Stop};
-use testbed_tests::estimation::{frols_problem, write_matrix, write_values};
 use testbed_tests::venv_python;
 
 /// Regressors compared (the adaptive mode's networks have up to about this many).
@@ -11,7 +11,7 @@ const TERMS: usize = 20;
 
 #[test]
 fn ols_and_sysidentpy_frols_choose_the_same_regressors() {
-    let (matrix, rows, columns, target) = frols_problem();
+    let (matrix, rows, columns, target) = frols_problem().expect("the problem");
     let mut ws = OlsWorkspace::new(rows, columns);
     let stop = Stop {
         goal: 0.0,
@@ -25,9 +25,9 @@ fn ols_and_sysidentpy_frols_choose_the_same_regressors() {
 
     let dir = tempfile::tempdir().expect("temporary directory");
     let (m, t) = (dir.path().join("psi.bin"), dir.path().join("y.bin"));
-    write_matrix(&m, &matrix, rows, columns);
-    write_values(&t, &target);
-    let script = testbed_tests::workspace_root().join("tests/python/tools/frols_select.py");
+    write_matrix(&m, &matrix, rows, columns).expect("write");
+    write_values(&t, &target).expect("write");
+    let script = evaluation::paths::python_tool("frols_select.py");
     let out = std::process::Command::new(venv_python())
         .arg(script)
         .arg(&m)

@@ -25,6 +25,7 @@
 //!   10.019999999999875, which an FMU that knew the stop time 10 would refuse.
 
 use std::path::Path;
+use testbed_tests::cosim::Recorded;
 
 use serde_json::json;
 use testbed_tests::cosim::{
@@ -167,7 +168,7 @@ fn compare(ssp: &Path, signals: &[Sig], stop: f64, step: f64, dir: &Path) -> (Ta
     }
     let mut worst = (0.0, String::new());
     for name in fmpy.names.iter().filter(|n| cosim.names.contains(n)) {
-        let (a, b) = (&cosim.column(name)[..n], &fmpy.column(name)[..n]);
+        let (a, b) = (&cosim.col(name)[..n], &fmpy.col(name)[..n]);
         let (d, k) = max_relative_difference(a, b);
         if d > TOLERANCE {
             let first = (0..n)
@@ -219,7 +220,7 @@ fn heli_3211s() -> Vec<Sig> {
 /// The shape checks that make the comparison meaningful: the signals switched where they
 /// should (in FMPy's own output) and the helicopter moved.
 fn check_heli_open_loop(fmpy: &Table) {
-    let lon = fmpy.column("delta_lon");
+    let lon = fmpy.col("delta_lon");
     // Rows are stamped with FMPy's running time; the first +A row is the first with
     // t >= 0.5 - 1e-9 (t = 0.5000000000000001 after 25 additions of 0.02).
     let first = lon
@@ -228,7 +229,7 @@ fn check_heli_open_loop(fmpy: &Table) {
         .expect("the lon 3211 starts");
     assert_eq!(first, 25, "row of the first +A of the lon 3211");
     // heli.delta_lon receives the connector one step later (connections after the step).
-    let heli_lon = fmpy.column("heli.delta_lon");
+    let heli_lon = fmpy.col("heli.delta_lon");
     assert_eq!(
         heli_lon[first], 0.01,
         "the connection copies in the same row"
@@ -236,7 +237,7 @@ fn check_heli_open_loop(fmpy: &Table) {
     // The collective 3211 starts at 5.5 s, which FMPy's running time reaches as
     // 5.499999999999971 in row 275: inside the window only thanks to the edge tolerance
     // both sides use (with a plain t >= 5.5 the switch would come a row later).
-    let col = fmpy.column("delta_col");
+    let col = fmpy.col("delta_col");
     let first_col = col
         .iter()
         .position(|&v| v == 0.02)
@@ -247,7 +248,7 @@ fn check_heli_open_loop(fmpy: &Table) {
         "t = {:?}",
         fmpy.times[first_col]
     );
-    let phi = fmpy.column("phi");
+    let phi = fmpy.col("phi");
     let span =
         phi.iter().cloned().fold(f64::MIN, f64::max) - phi.iter().cloned().fold(f64::MAX, f64::min);
     assert!(span > 0.01, "roll moved only {span} rad");
@@ -294,7 +295,7 @@ fn heli_ssp_3211_equals_simulate_ssp_with_explicit_zero_and_stop_on_the_grid() {
         "FMPy's rows up to its own time after 500 steps"
     );
     // After its window (5.5 s + 7 x 0.3 s) the collective connector is back at 0.
-    let col = fmpy.column("delta_col");
+    let col = fmpy.col("delta_col");
     assert_eq!(*col.last().expect("rows"), 0.0, "delta_col after its 3211");
 }
 
@@ -319,11 +320,11 @@ fn heli_pd_doublets() -> Vec<Sig> {
 
 fn check_closed_loop(fmpy: &Table) {
     // The loop is closed: the controller's command reaches the plant.
-    let cmd = fmpy.column("pd.delta_lat");
-    let applied = fmpy.column("heli.delta_lat");
+    let cmd = fmpy.col("pd.delta_lat");
+    let applied = fmpy.col("heli.delta_lat");
     assert!(cmd.iter().any(|&v| v != 0.0), "pd commands something");
     assert_eq!(cmd, applied, "connections copy within the row");
-    let phi = fmpy.column("heli.phi");
+    let phi = fmpy.col("heli.phi");
     assert!(phi.iter().any(|&v| (v - phi[0]).abs() > 0.01), "roll moved");
 }
 

@@ -25,6 +25,7 @@
 //! 3.45e-13 relative (in units of 1 + |y|, on az), as rust-fmi vs FMPy in rust_fmi.rs.
 
 use std::path::Path;
+use testbed_tests::cosim::Recorded;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -131,14 +132,14 @@ fn run_fmi_sim(input: &Path, dir: &Path) -> Table {
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
-    Table::read_csv(&output)
+    testbed_tests::cosim::read_csv(&output)
 }
 
 fn run_fmpy(input: &Path, dir: &Path) -> Table {
     let output = dir.join("fmpy.csv");
     let outputs = OUTPUTS.join(",");
     run_python_tool(
-        "fmpy_reference_run.py",
+        &testbed_tests::cosim::cross_check_tool("fmpy_reference_run.py"),
         &[
             fmu_path("heli").as_os_str(),
             input.as_os_str(),
@@ -147,15 +148,15 @@ fn run_fmpy(input: &Path, dir: &Path) -> Table {
             outputs.as_ref(),
         ],
     );
-    Table::read_csv(&output)
+    testbed_tests::cosim::read_csv(&output)
 }
 
 /// cosim's column of an output: sensed signals through heli.ssp's system connectors, the
 /// rest as heli.<name> ([record] add).
 fn cosim_column(t: &Table, name: &str) -> Vec<f64> {
     match name {
-        "truth.u" => t.column("heli.truth.u"),
-        n => t.column(n),
+        "truth.u" => t.col("heli.truth.u"),
+        n => t.col(n),
     }
 }
 
@@ -205,7 +206,7 @@ fn cosim_fmpy_and_rust_fmi_fly_the_same_3211_table() {
     );
     // The inputs cosim applied: row n + 1 holds what was applied over the step from t_n.
     for (i, name) in INPUTS.iter().enumerate() {
-        let applied = cosim.column(&format!("heli.{name}"));
+        let applied = cosim.col(&format!("heli.{name}"));
         for (k, row) in table.iter().enumerate().take(STEPS) {
             assert_eq!(
                 applied[k + 1].to_bits(),
@@ -218,7 +219,7 @@ fn cosim_fmpy_and_rust_fmi_fly_the_same_3211_table() {
     let mut worst_fmpy: (f64, &str) = (0.0, "");
     for name in OUTPUTS {
         let ours = cosim_column(&cosim, name);
-        let rust_fmi = rust.column(name);
+        let rust_fmi = rust.col(name);
         // Same calls with the same arguments on the same binary: bit for bit.
         if let Some(k) = (0..ours.len()).find(|&k| ours[k].to_bits() != rust_fmi[k].to_bits()) {
             panic!(
@@ -231,7 +232,7 @@ fn cosim_fmpy_and_rust_fmi_fly_the_same_3211_table() {
         // same as rust-fmi vs FMPy in tests/tests/rust_fmi.rs, since cosim equals rust-fmi).
         // The bound 1e-12 leaves margin and still catches any real difference (a step of
         // delay or a missed input changes values by 1e-4 or more).
-        let theirs = fmpy.column(name);
+        let theirs = fmpy.col(name);
         for (k, (x, y)) in ours.iter().zip(&theirs).enumerate() {
             let err = (x - y).abs() / (1.0 + y.abs());
             assert!(
@@ -245,7 +246,7 @@ fn cosim_fmpy_and_rust_fmi_fly_the_same_3211_table() {
         }
     }
     // The comparison is not of flat lines: the 3211s moved the helicopter.
-    let phi = cosim.column("phi");
+    let phi = cosim.col("phi");
     let span =
         phi.iter().cloned().fold(f64::MIN, f64::max) - phi.iter().cloned().fold(f64::MAX, f64::min);
     assert!(span > 0.01, "roll moved only {span} rad");
@@ -278,7 +279,7 @@ fn system_input_3211_signals_equal_the_table() {
     let signalled = run_master(&heli_ssp(), &scenario, dir.path()).table;
     assert_eq!(signalled.names, tabled.names, "columns");
     for name in &tabled.names {
-        let (a, b) = (signalled.column(name), tabled.column(name));
+        let (a, b) = (signalled.col(name), tabled.col(name));
         if let Some(k) = (0..a.len()).find(|&k| a[k].to_bits() != b[k].to_bits()) {
             panic!(
                 "{name} at row {k} (t = {:?}): with 3211 signals {:?}, with the table {:?}",
@@ -304,7 +305,7 @@ fn cosim_and_fmi_sim_fly_the_same_3211_table() {
         "fmi-sim's times are n h"
     );
     for name in OUTPUTS {
-        let (ours, theirs) = (cosim_column(&cosim, name), sim.column(name));
+        let (ours, theirs) = (cosim_column(&cosim, name), sim.col(name));
         if let Some(k) = (0..ours.len()).find(|&k| ours[k].to_bits() != theirs[k].to_bits()) {
             panic!(
                 "{name} at row {k} (t = {:?}): cosim {:?}, fmi-sim {:?}",
@@ -312,7 +313,7 @@ fn cosim_and_fmi_sim_fly_the_same_3211_table() {
             );
         }
     }
-    let theta = cosim.column("theta");
+    let theta = cosim.col("theta");
     let span = theta.iter().cloned().fold(f64::MIN, f64::max)
         - theta.iter().cloned().fold(f64::MAX, f64::min);
     assert!(span > 0.01, "pitch moved only {span} rad");

@@ -4,6 +4,7 @@
 //! signals on unconnected component inputs in both modes.
 
 use std::path::{Path, PathBuf};
+use testbed_tests::cosim::Recorded;
 
 use master::engine::Ending;
 use master::record::CsvSink;
@@ -120,8 +121,8 @@ fn two_plant_instances_fly_exactly_as_they_do_alone() {
         }
         for var in &compared {
             let (a, b) = (
-                pair.column(&format!("{name}.{var}")),
-                solo.column(&format!("heli.{var}")),
+                pair.col(&format!("{name}.{var}")),
+                solo.col(&format!("heli.{var}")),
             );
             if let Some(k) = (0..a.len()).find(|&k| a[k].to_bits() != b[k].to_bits()) {
                 panic!(
@@ -132,7 +133,7 @@ fn two_plant_instances_fly_exactly_as_they_do_alone() {
         }
         // The bindings took effect: each instance flies at its own trim speed (body-axis u
         // at t0 is the trim speed times cos(theta), and theta is -4.2 deg at 10 m/s).
-        let u0 = pair.column(&format!("{name}.truth.u"))[0];
+        let u0 = pair.col(&format!("{name}.truth.u"))[0];
         assert!(
             (u0 - speed).abs() < 0.05 * speed.max(1.0),
             "{name}: u(0) = {u0}, trimmed at {speed} m/s"
@@ -140,7 +141,7 @@ fn two_plant_instances_fly_exactly_as_they_do_alone() {
     }
     // And the two instances are really different flights (different trims, seeds, inputs).
     assert!(
-        !bitwise_equal(&pair.column("heli_a.phi"), &pair.column("heli_b.phi")),
+        !bitwise_equal(&pair.col("heli_a.phi"), &pair.col("heli_b.phi")),
         "the instances fly the same"
     );
 }
@@ -210,8 +211,8 @@ const FIRST_DOUBLET: f64 = 2.0;
 /// time constant near 1.8 s. The bounds leave 30% or more margin on each measured number; a
 /// loop that is open, of the wrong sign or unstable falls far outside them.
 fn check_tracking(t: &Table, angle: &str, reference: &str, trim: f64, t0: f64) {
-    let y = t.column(angle);
-    let r = t.column(reference);
+    let y = t.col(angle);
+    let r = t.col(reference);
     let dev = |time: f64| y[at(t, time)] - trim;
     let before = (0..at(t, FIRST_DOUBLET))
         .map(|k| (y[k] - trim).abs())
@@ -258,15 +259,15 @@ fn check_tracking(t: &Table, angle: &str, reference: &str, trim: f64, t0: f64) {
 /// of the same row in Gauss-Seidel (heli steps first) and of the previous row in Jacobi.
 fn check_exchange(t: &Table, gauss_seidel: bool) {
     let (phi, p, pd_phi, pd_p) = (
-        t.column("heli.phi"),
-        t.column("heli.p"),
-        t.column("pd.phi"),
-        t.column("pd.p"),
+        t.col("heli.phi"),
+        t.col("heli.p"),
+        t.col("pd.phi"),
+        t.col("pd.p"),
     );
     let (cmd, applied, reference) = (
-        t.column("pd.delta_lat"),
-        t.column("heli.delta_lat"),
-        t.column("pd.phi_ref"),
+        t.col("pd.delta_lat"),
+        t.col("heli.delta_lat"),
+        t.col("pd.phi_ref"),
     );
     for k in 0..t.rows.len() {
         let law = pd_law(reference[k], pd_phi[k], pd_p[k]);
@@ -317,7 +318,7 @@ fn pd_attitude_loop_holds_attitude_in_jacobi_and_gauss_seidel() {
     }
     // The algorithms differ by one step of delay in the loop: measured at most 1.1e-3 rad
     // of roll apart (2% of A), so they must differ, but by less than 3e-3 rad.
-    let (j, g) = (runs[0].column("heli.phi"), runs[1].column("heli.phi"));
+    let (j, g) = (runs[0].col("heli.phi"), runs[1].col("heli.phi"));
     let apart = j
         .iter()
         .zip(&g)
@@ -359,7 +360,7 @@ fn pd_attitude_loop_rejects_a_cyclic_disturbance_the_open_plant_does_not() {
     let open = run_master(&ssp, &open_scenario, dir.path());
     completed(&closed);
     completed(&open);
-    let offset = |t: &Table, time: f64| t.column("heli.phi")[at(t, time)] - trim.0;
+    let offset = |t: &Table, time: f64| t.col("heli.phi")[at(t, time)] - trim.0;
     let expected = disturbance / KP;
     for time in [6.0, 7.0, 8.0, 16.0] {
         let d = offset(&closed.table, time);
@@ -379,8 +380,8 @@ fn pd_attitude_loop_rejects_a_cyclic_disturbance_the_open_plant_does_not() {
         "open loop: roll offset {drift} rad at 16 s, not far beyond the closed loop's"
     );
     // The disturbance reached the plant on top of pd's command (mode add on a connection).
-    let applied = closed.table.column("heli.delta_lat");
-    let cmd = closed.table.column("pd.delta_lat");
+    let applied = closed.table.col("heli.delta_lat");
+    let cmd = closed.table.col("pd.delta_lat");
     let k = at(&closed.table, 8.0);
     assert_eq!(
         applied[k],
@@ -450,15 +451,15 @@ fn noisy_runs_with_the_same_seed_write_identical_csv_files() {
         "seeds 2011 and 2012 wrote the same CSV file"
     );
 
-    let table = Table::read_csv(&dir.path().join("a.csv"));
+    let table = testbed_tests::cosim::read_csv(&dir.path().join("a.csv"));
     assert_eq!(table.rows.len(), 501, "rows");
-    let (sensed, truth) = (table.column("heli.phi"), table.column("heli.truth.phi"));
+    let (sensed, truth) = (table.col("heli.phi"), table.col("heli.truth.phi"));
     let noisy = sensed.iter().zip(&truth).filter(|(a, b)| a != b).count();
     assert!(
         noisy > 400,
         "only {noisy} of 501 rows have sensor noise on phi"
     );
-    let gust = table.column("heli.gust.w");
+    let gust = table.col("heli.gust.w");
     assert!(
         gust.iter().any(|&g| g.abs() > 0.05),
         "no turbulence in gust.w"
@@ -488,7 +489,7 @@ fn signals_on_unconnected_inputs_end_with_their_window_in_both_modes() {
         );
         let run = run_master(&ssp, &scenario, dir.path());
         let t = &run.table;
-        let applied = t.column("heli_a.delta_lon");
+        let applied = t.col("heli_a.delta_lon");
         let mode = if compat.is_empty() {
             "standard"
         } else {

@@ -4,13 +4,14 @@
 //! specifications with the derivatives the estimator found in flight, the broken-loop
 //! frequency sweep against the linearization, and determinism.
 
-use master::engine::Ending;
-use testbed_tests::closed_loop_cases::{
+use evaluation::closed_loop_cases::{
     VARIANTS, Variant, attitude_case, fault_cases, fault_error, metrics, scenario,
 };
+use evaluation::loop_metrics::Axis;
+use evaluation::loop_sweep as sweep;
+use master::engine::Ending;
+use testbed_tests::cosim::Recorded;
 use testbed_tests::cosim::{run_master, run_python_tool};
-use testbed_tests::loop_metrics::Axis;
-use testbed_tests::loop_sweep as sweep;
 use testbed_tests::{fmu_path, workspace_root};
 
 fn closed_loop_ssp() -> std::path::PathBuf {
@@ -37,7 +38,7 @@ fn after_each_fault_the_nn_rfc_halves_the_error_of_plain_inversion() {
     for case in &fault_cases() {
         let fly = |v: &str| {
             let run = run_master(&closed_loop_ssp(), &scenario(case, &variant(v)), dir.path());
-            metrics(case, &run.table, run.outcome.ending == Ending::Completed)
+            metrics(case, &run.table, run.outcome.ending == Ending::Completed).expect("metrics")
         };
         let (di, nn) = (fly("DI a priori"), fly("NN-RFC"));
         assert!(di.safe && nn.safe, "{}: {di:?}\n{nn:?}", case.name);
@@ -69,7 +70,7 @@ fn specifications_hold_with_the_derivatives_estimated_in_flight_and_the_sweep_ag
         let last = run.table.rows.len() - 1;
         let mut model = serde_json::Map::new();
         for name in fmu_nnrfc::derivatives::NAMES {
-            let v = run.table.column(&format!("nnrfc.model.{name}"))[last];
+            let v = run.table.col(&format!("nnrfc.model.{name}"))[last];
             model.insert(name.to_string(), v.into());
         }
         estimates.insert(format!("{speed}"), model.into());
@@ -78,7 +79,7 @@ fn specifications_hold_with_the_derivatives_estimated_in_flight_and_the_sweep_ag
     std::fs::write(&path, serde_json::Value::from(estimates).to_string()).expect("write");
     let out = dir.path().join("specs.json");
     run_python_tool(
-        "loop_specs.py",
+        &evaluation::paths::python_tool("loop_specs.py"),
         &[
             fmu_path("heli").as_os_str(),
             fmu_path("nnrfc").as_os_str(),
@@ -114,7 +115,10 @@ fn specifications_hold_with_the_derivatives_estimated_in_flight_and_the_sweep_ag
                     &sweep::scenario(0.0, axis, w),
                     dir.path(),
                 );
-                (w, sweep::loop_transfer(&run.table, axis, w))
+                (
+                    w,
+                    sweep::loop_transfer(&run.table, axis, w).expect("recorded"),
+                )
             })
             .collect();
         let m = sweep::margins(&points);

@@ -3,6 +3,7 @@
 //! also has to leave the estimator with its lateral flapping derivatives near the plant's.
 
 use master::engine::Ending;
+use testbed_tests::cosim::Recorded;
 use testbed_tests::cosim::run_master;
 use testbed_tests::workspace_root;
 
@@ -43,7 +44,7 @@ fn hover_estimation_flies_the_plant_with_the_estimator_and_finds_b_lat() {
     );
     assert_eq!(run.outcome.ending, Ending::Completed);
     let t = &run.table;
-    let (estimate, reference) = (t.column("B_lat"), t.column("heli.ref.B_lat"));
+    let (estimate, reference) = (t.col("B_lat"), t.col("heli.ref.B_lat"));
     let last = estimate.len() - 1;
     // Noisy case: the goal is 40%; after the lateral 3211 (30 s to 33.5 s) the estimate is
     // much closer than that.
@@ -61,7 +62,7 @@ fn hover_fault_flies_the_closed_loop_and_reconfigures() {
     let run = run_master(&ssp("closed_loop.ssp"), &scenario("hover_fault.toml"), &dir);
     assert_eq!(run.outcome.ending, Ending::Completed);
     let t = &run.table;
-    let (model, reference) = (t.column("nnrfc.model.B_lat"), t.column("heli.ref.B_lat"));
+    let (model, reference) = (t.col("nnrfc.model.B_lat"), t.col("heli.ref.B_lat"));
     let last = model.len() - 1;
     // The inversion flies on the estimate of the damaged B_lat: half the plant's undamaged
     // reference, within 10%.

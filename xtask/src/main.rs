@@ -1,11 +1,15 @@
 //! `cargo xtask <task>`: the project's documented commands.
 //!
-//! - `package`: release cdylibs of every FMU, zipped to `target/fmu/<name>.fmu`.
+//! - `package`: release cdylibs of every FMU, zipped to `target/fmu/<name>.fmu`, and the
+//!   systems to `target/ssp/<name>.ssp`.
 //! - `setup`: the Python virtual environment `.venv` with the pinned test requirements and
 //!   rust-fmi's `fmi-sim` in `target/tools/bin`.
-//! - `demo`: the main job (package, then the scenario the README names).
-//! - `test`: everything CI runs (system packages, format, lints, Rust tests, Python tests).
+//! - `demo`: the main job (package, then the closed-loop hover fault demonstration and the
+//!   fault scenarios' metrics).
+//! - `test`: everything CI runs (system packages, format, lints, the main job's dependency
+//!   closure, Rust tests, Python tests).
 
+mod closure;
 mod docs;
 mod package;
 mod python;
@@ -13,25 +17,47 @@ mod system;
 mod tasks;
 mod tools;
 
+use std::path::PathBuf;
 use std::process::ExitCode;
 
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "cargo xtask", about = "The project's tasks")]
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Build the FMUs into target/fmu/ and the systems into target/ssp/.
+    Package,
+    /// Create .venv (pinned Python requirements) and install fmi-sim.
+    Setup,
+    /// Package, then fly the closed-loop hover fault demonstration through cosim and the
+    /// fault scenarios of every controller variant (results in out/demo).
+    Demo {
+        /// Output directory.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Format check, clippy, the main job's dependency closure, Rust and Python tests (what
+    /// CI runs).
+    Test {
+        /// Skip the format and lint checks.
+        #[arg(long)]
+        quick: bool,
+    },
+}
+
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("package") => tasks::package(),
-        Some("setup") => tasks::setup(),
-        Some("demo") => tasks::demo(&args[1..]),
-        Some("test") => tasks::test(&args[1..]),
-        _ => {
-            eprintln!(
-                "usage: cargo xtask <package | setup | demo [--out DIR] | test [--quick]>\n\
-                 package  build the FMUs into target/fmu/\n\
-                 setup    create .venv (pinned Python requirements), install fmi-sim\n\
-                 demo     package and fly the hover estimation flight through cosim (results in out/demo)\n\
-                 test     format check, clippy, Rust and Python tests (what CI runs)"
-            );
-            return ExitCode::from(2);
-        }
+    let cli = Cli::parse();
+    let result = match cli.task {
+        Task::Package => tasks::package(),
+        Task::Setup => tasks::setup(),
+        Task::Demo { out } => tasks::demo(out),
+        Task::Test { quick } => tasks::test(quick),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -96,18 +96,10 @@ pub fn package() -> Result<(), TaskError> {
     Ok(())
 }
 
-fn out_dir(args: &[String]) -> PathBuf {
-    args.iter()
-        .position(|a| a == "--out")
-        .and_then(|i| args.get(i + 1))
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("out").join("demo"))
-}
-
 /// `cargo xtask demo [--out DIR]`: the README's main job, the closed-loop hover demonstration
 /// through `cosim` (plant, online estimator, NN-RFC: attitude doublets, a lateral cyclic
 /// fault at t = 20 s), then the fault scenarios' metrics for every controller variant.
-pub fn demo(args: &[String]) -> Result<(), TaskError> {
+pub fn demo(out: Option<PathBuf>) -> Result<(), TaskError> {
     crate::system::ensure_packages(crate::system::DEMO_PACKAGES)?;
     package()?;
     run(cargo().args([
@@ -117,8 +109,12 @@ pub fn demo(args: &[String]) -> Result<(), TaskError> {
         "master",
         "--bin",
         "cosim",
+        "--package",
+        "evaluation",
+        "--bin",
+        "closed-loop-eval",
     ]))?;
-    let out = out_dir(args);
+    let out = out.unwrap_or_else(|| root().join("out").join("demo"));
     run(Command::new(root().join("target/release/cosim"))
         .arg("run")
         .arg(root().join("target/ssp/closed_loop.ssp"))
@@ -126,18 +122,9 @@ pub fn demo(args: &[String]) -> Result<(), TaskError> {
         .arg(root().join("scenarios/hover_fault.toml"))
         .arg("--out")
         .arg(&out))?;
-    run(cargo()
-        .args([
-            "run",
-            "--release",
-            "--package",
-            "testbed-tests",
-            "--bin",
-            "closed-loop-eval",
-            "--",
-            "--faults-only",
-            "--out",
-        ])
+    run(Command::new(root().join("target/release/closed-loop-eval"))
+        .arg("--faults-only")
+        .arg("--out")
         .arg(out.join("metrics")))?;
     eprintln!("xtask: results in {}", out.display());
     Ok(())
@@ -150,9 +137,9 @@ pub fn setup() -> Result<(), TaskError> {
     Ok(())
 }
 
-/// `cargo xtask test`: what CI runs. `--quick` skips format and lint checks.
-pub fn test(args: &[String]) -> Result<(), TaskError> {
-    let quick = args.iter().any(|a| a == "--quick");
+/// `cargo xtask test`: what CI runs. `quick` skips format and lint checks.
+pub fn test(quick: bool) -> Result<(), TaskError> {
+    crate::closure::check()?;
     crate::system::ensure_packages(crate::system::TEST_PACKAGES)?;
     if !quick {
         run(cargo().args(["fmt", "--all", "--", "--check"]))?;
@@ -160,6 +147,8 @@ pub fn test(args: &[String]) -> Result<(), TaskError> {
             "clippy",
             "--workspace",
             "--all-targets",
+            "--features",
+            "evaluation/c-fixtures",
             "--",
             "-D",
             "warnings",

@@ -1,18 +1,20 @@
-//! `cargo run --release -p testbed-tests --bin bench-heli`: the plant's real-time factor at a
-//! 50 Hz communication step through the FMI interface (heli.fmu imported by rust-fmi), and
-//! the cost of a step through `fmi2DoStep` against a direct Rust call of the same model.
+//! `cargo run --release -p evaluation --bin bench-heli`: the plant's real-time factor at a
+//! 50 Hz communication step through the FMI interface (heli.fmu loaded by cosim's importer),
+//! and the cost of a step through `fmi2DoStep` against a direct Rust call of the same model.
 //!
 //! Blocks of the two variants alternate, so a change in machine load hits both; the median
 //! block is reported. Needs `cargo xtask package` first.
 
 use std::time::Instant;
 
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common};
+use std::collections::HashMap;
+
+use evaluation::EvalError;
+use evaluation::bench::{median, write_report};
+use evaluation::paths::packaged;
 use fmu_heli::plant::{Plant, PlantConfig};
 use fmu_heli::{Faults, Params, yaw_gyro::YawGyro};
-use testbed_tests::bench::median;
-use testbed_tests::{fmu_path, value_references, workspace_root};
+use master::fmu::Fmu;
 
 const H: f64 = 0.02;
 const STEPS_PER_BLOCK: usize = 3000; // 60 s of flight
@@ -28,11 +30,29 @@ struct Case {
     start: Vec<(&'static str, f64)>,
 }
 
-fn main() {
-    let import: Fmi2Import = fmi::import::from_path(fmu_path("heli")).expect("import heli.fmu");
-    let vr = value_references(&import);
-    let sensed: Vec<u32> = fmu_heli::sensors::SENSED.iter().map(|n| vr[*n]).collect();
-    let inputs: Vec<u32> = [
+fn main() -> std::process::ExitCode {
+    evaluation::run_main("bench-heli", bench)
+}
+
+fn bench() -> Result<(), EvalError> {
+    let fmu =
+        Fmu::open(&packaged("target/fmu/heli.fmu")?).map_err(|e| EvalError::Cosim(e.into()))?;
+    let vr: HashMap<&str, u32> = fmu
+        .description()
+        .variables
+        .iter()
+        .map(|v| (v.name.as_str(), v.vr))
+        .collect();
+    let by_name = |n: &str| {
+        vr.get(n)
+            .copied()
+            .ok_or_else(|| EvalError::Model(format!("heli.fmu has no variable {n}")))
+    };
+    let sensed = fmu_heli::sensors::SENSED
+        .iter()
+        .map(|n| by_name(n))
+        .collect::<Result<Vec<u32>, _>>()?;
+    let inputs = [
         "delta_lon",
         "delta_lat",
         "delta_col",
@@ -40,8 +60,9 @@ fn main() {
         "delta_thr",
     ]
     .iter()
-    .map(|n| vr[*n])
-    .collect();
+    .map(|n| by_name(n))
+    .collect::<Result<Vec<u32>, _>>()?;
+    let fmi = |e: master::fmu::import::CallError| EvalError::Model(e.to_string());
     let cases = [
         Case {
             name: "hover, calm",
@@ -84,39 +105,39 @@ fn main() {
                 case.config.clone(),
                 Faults::default(),
             )
-            .expect("trim");
+            .map_err(|e| EvalError::Model(e.to_string()))?;
             let t0 = Instant::now();
             for k in 0..STEPS_PER_BLOCK {
                 plant.controls.lat = lat_input(k);
-                plant.step(H).expect("step");
+                plant.step(H).map_err(|e| EvalError::Model(e.to_string()))?;
                 out.copy_from_slice(&plant.outputs().sensed);
             }
             direct.push(t0.elapsed().as_secs_f64() / STEPS_PER_BLOCK as f64);
             std::hint::black_box(&out);
 
             for with_io in [false, true] {
-                let mut inst = import
-                    .instantiate_cs("bench", false, false)
-                    .expect("instantiate");
-                Common::setup_experiment(&mut inst, None, 0.0, None).expect("setup");
+                let mut inst = fmu
+                    .instantiate("bench", false)
+                    .map_err(|e| EvalError::Cosim(e.into()))?;
+                inst.setup_experiment(None, 0.0, None).map_err(fmi)?;
                 for (n, v) in &case.start {
-                    inst.set_real(&[vr[*n]], &[*v]).expect("start value");
+                    inst.set_real(&[by_name(n)?], &[*v]).map_err(fmi)?;
                 }
-                Common::enter_initialization_mode(&mut inst).expect("init");
-                Common::exit_initialization_mode(&mut inst).expect("init");
-                let lat = [vr["delta_lat"]];
+                inst.enter_initialization_mode().map_err(fmi)?;
+                inst.exit_initialization_mode().map_err(fmi)?;
+                let lat = [by_name("delta_lat")?];
                 let mut values = [0.0; 5];
                 let t0 = Instant::now();
                 for k in 0..STEPS_PER_BLOCK {
                     if with_io {
                         values[1] = lat_input(k);
-                        inst.set_real(&inputs, &values).expect("set");
+                        inst.set_real(&inputs, &values).map_err(fmi)?;
                     } else {
-                        inst.set_real(&lat, &[lat_input(k)]).expect("set");
+                        inst.set_real(&lat, &[lat_input(k)]).map_err(fmi)?;
                     }
-                    CoSimulation::do_step(&inst, k as f64 * H, H, true).expect("step");
+                    inst.do_step(k as f64 * H, H).map_err(fmi)?;
                     if with_io {
-                        inst.get_real(&sensed, &mut out).expect("get");
+                        inst.get_real(&sensed, &mut out).map_err(fmi)?;
                     }
                 }
                 let per_step = t0.elapsed().as_secs_f64() / STEPS_PER_BLOCK as f64;
@@ -151,14 +172,5 @@ fn main() {
     println!(
         "RTF = 0.02 s / wall time per step with 5 inputs set and 19 outputs read through FMI."
     );
-    let dir = workspace_root().join("target/bench");
-    let _ = std::fs::create_dir_all(&dir);
-    let path = dir.join("heli.json");
-    match std::fs::write(
-        &path,
-        serde_json::to_string_pretty(&report).unwrap_or_default(),
-    ) {
-        Ok(()) => println!("wrote {}", path.display()),
-        Err(e) => eprintln!("could not write {}: {e}", path.display()),
-    }
+    write_report("heli", &serde_json::Value::Array(report))
 }

@@ -12,7 +12,7 @@ terms fixed (reference at trim, network slopes zero), the loop is
     nu_ad = (1/s) g . e,   e = -[y, y', y''](s),   delta = -nu_ad / (spring control)
 
 through the closed loop of heli.fmu (linearized through Model Exchange) and nnrfc.fmu's
-static law (directional derivatives), with the 30 ms sampled-data delay (tools/loop_specs.py).
+static law (directional derivatives), with the 30 ms sampled-data delay (loop_specs.py).
 Its gain margin is the factor by which the learning rate can grow before the loop loses
 stability, at the frequency where it would oscillate.
 

@@ -2,6 +2,7 @@
 //! rise time, overshoot and settling time of its first half; per interval the RMS tracking
 //! error and the control activity; and whether the attitude stayed within safe bounds.
 
+use crate::EvalError;
 use crate::cosim::Table;
 
 /// Largest attitude excursion from trim still counted as safe (rad): 30 degrees.
@@ -78,9 +79,9 @@ fn rows_between(t: &Table, from: f64, to: f64) -> impl Iterator<Item = usize> + 
 }
 
 /// Step response of the true attitude to manoeuvre `m`.
-pub fn step_response(t: &Table, m: &Manoeuvre) -> StepResponse {
+pub fn step_response(t: &Table, m: &Manoeuvre) -> Result<StepResponse, EvalError> {
     let (att, _, trim, _) = m.axis.columns();
-    let (att, trim) = (t.column(att), t.column(trim));
+    let (att, trim) = (t.column(att)?, t.column(trim)?);
     let rows: Vec<usize> = rows_between(t, m.start, m.start + m.hold).collect();
     let level = |i: usize| (att[i] - trim[i]) / m.amplitude;
     let first = |x: f64| rows.iter().find(|&&i| level(i) >= x).map(|&i| t.times[i]);
@@ -98,43 +99,43 @@ pub fn step_response(t: &Table, m: &Manoeuvre) -> StepResponse {
         Some(&i) if i == *rows.last().unwrap_or(&i) => None,
         Some(&i) => Some(t.times[i + 1] - m.start),
     };
-    StepResponse {
+    Ok(StepResponse {
         rise_time,
         overshoot_percent: ((peak - 1.0) * 100.0).max(0.0),
         settling_time,
-    }
+    })
 }
 
 /// RMS of (reference model − true attitude) over [from, to) (rad): the model-following
 /// error, what the controller is responsible for.
-pub fn rms_following_error(t: &Table, axis: Axis, from: f64, to: f64) -> f64 {
+pub fn rms_following_error(t: &Table, axis: Axis, from: f64, to: f64) -> Result<f64, EvalError> {
     let (att, rm, _, _) = axis.columns();
-    let (att, rm) = (t.column(att), t.column(rm));
-    rms(rows_between(t, from, to).map(|i| rm[i] - att[i]))
+    let (att, rm) = (t.column(att)?, t.column(rm)?);
+    Ok(rms(rows_between(t, from, to).map(|i| rm[i] - att[i])))
 }
 
 /// RMS of the cyclic rate over [from, to) (rad/s): the control activity.
-pub fn control_activity(t: &Table, axis: Axis, from: f64, to: f64) -> f64 {
+pub fn control_activity(t: &Table, axis: Axis, from: f64, to: f64) -> Result<f64, EvalError> {
     let (_, _, _, cyclic) = axis.columns();
-    let c = t.column(cyclic);
-    rms(rows_between(t, from, to)
-        .filter(|&i| i > 0)
-        .map(|i| (c[i] - c[i - 1]) / (t.times[i] - t.times[i - 1])))
+    let c = t.column(cyclic)?;
+    Ok(rms(rows_between(t, from, to).filter(|&i| i > 0).map(|i| {
+        (c[i] - c[i - 1]) / (t.times[i] - t.times[i - 1])
+    })))
 }
 
 /// Largest |attitude − trim| of either axis over the run (rad).
-pub fn largest_excursion(t: &Table) -> f64 {
-    [Axis::Roll, Axis::Pitch]
-        .iter()
-        .map(|a| {
-            let (att, _, trim, _) = a.columns();
-            let (att, trim) = (t.column(att), t.column(trim));
-            att.iter()
-                .zip(&trim)
-                .map(|(x, y)| (x - y).abs())
-                .fold(0.0, f64::max)
-        })
-        .fold(0.0, f64::max)
+pub fn largest_excursion(t: &Table) -> Result<f64, EvalError> {
+    let mut largest: f64 = 0.0;
+    for a in [Axis::Roll, Axis::Pitch] {
+        let (att, _, trim, _) = a.columns();
+        let (att, trim) = (t.column(att)?, t.column(trim)?);
+        largest = att
+            .iter()
+            .zip(&trim)
+            .map(|(x, y)| (x - y).abs())
+            .fold(largest, f64::max);
+    }
+    Ok(largest)
 }
 
 fn rms(values: impl Iterator<Item = f64>) -> f64 {

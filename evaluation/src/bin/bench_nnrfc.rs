@@ -1,25 +1,26 @@
-//! `cargo run --release -p testbed-tests --bin bench-nnrfc`: the controller's cost per step
+//! `cargo run --release -p evaluation --bin bench-nnrfc`: the controller's cost per step
 //! against the 20 ms budget, and the closed loop's real-time factor through cosim against
 //! the same loop as direct Rust calls.
 //!
 //! The flight is the CI fault scenario (hover, 5 degree roll and pitch doublets, cyclic
 //! excitation, lateral cyclic effectiveness 50% at 20 s, NN-RFC with the estimator at
 //! window 150, adaptive MDM; 2000 steps of 20 ms). Direct: plant, estimator and controller
-//! libraries called in a loop (`testbed_tests::closed_loop::fly`), each controller and
+//! libraries called in a loop (`evaluation::closed_loop::fly`), each controller and
 //! estimator step timed. cosim: `closed_loop.ssp` with the scenario of
 //! `closed_loop_cases::scenario`, run in memory. Runs alternate, medians of 5 each.
 //! Writes target/bench/nnrfc.json.
 
 use std::time::Instant;
 
+use evaluation::EvalError;
+use evaluation::bench::{median, percentile, write_report};
+use evaluation::closed_loop::{FaultEvent, Run, fly};
+use evaluation::closed_loop_cases::{VARIANTS, excitation, fault_cases, scenario};
+use evaluation::cosim::run_master;
+use evaluation::paths::{packaged, workspace_root};
 use fmu_heli::Faults;
 use fmu_heli::plant::PlantConfig;
 use fmu_nnrfc::Config;
-use testbed_tests::bench::{median, percentile};
-use testbed_tests::closed_loop::{FaultEvent, Run, fly};
-use testbed_tests::closed_loop_cases::{VARIANTS, excitation, fault_cases, scenario};
-use testbed_tests::cosim::run_master;
-use testbed_tests::workspace_root;
 
 const REPEATS: usize = 5;
 const DURATION: f64 = 40.0;
@@ -45,15 +46,12 @@ fn sorted_us(ns: &[u64]) -> Vec<f64> {
     us
 }
 
-fn main() {
-    let ssp = workspace_root().join("target/ssp/closed_loop.ssp");
-    if !ssp.exists() {
-        eprintln!(
-            "bench-nnrfc: {} is missing: run `cargo xtask package`",
-            ssp.display()
-        );
-        std::process::exit(2);
-    }
+fn main() -> std::process::ExitCode {
+    evaluation::run_main("bench-nnrfc", bench)
+}
+
+fn bench() -> Result<(), EvalError> {
+    let ssp = packaged("target/ssp/closed_loop.ssp")?;
     let nn_rfc = VARIANTS[3];
     let text = scenario(&fault_cases()[0], &nn_rfc);
     let dir = workspace_root().join("scenarios");
@@ -82,14 +80,19 @@ fn main() {
     let (mut controller_ns, mut estimator_ns) = (Vec::new(), Vec::new());
     for _ in 0..REPEATS {
         let clock = Instant::now();
-        let trace = fly(&run);
+        let trace = fly(&run)?;
         direct.push(clock.elapsed().as_secs_f64());
         controller_ns.extend(trace.controller_ns);
         estimator_ns.extend(trace.estimator_ns);
         let clock = Instant::now();
-        let m = run_master(&ssp, &text, &dir);
+        let m = run_master(&ssp, &text, &dir)?;
         cosim.push(clock.elapsed().as_secs_f64());
-        assert_eq!(m.table.rows.len(), 2001, "the cosim run completes");
+        if m.table.rows.len() != 2001 {
+            return Err(EvalError::Model(format!(
+                "the cosim run stopped early: {:?}",
+                m.outcome.ending
+            )));
+        }
     }
     let (d, c) = (median(direct), median(cosim));
     let (controller_us, estimator_us) = (sorted_us(&controller_ns), sorted_us(&estimator_ns));
@@ -128,11 +131,5 @@ fn main() {
         "direct_s": d, "cosim_s": c,
         "direct_rtf": DURATION / d, "cosim_rtf": DURATION / c,
     });
-    let out = workspace_root().join("target/bench");
-    let written = std::fs::create_dir_all(&out)
-        .and_then(|()| std::fs::write(out.join("nnrfc.json"), json.to_string()));
-    match written {
-        Ok(()) => println!("wrote {}", out.join("nnrfc.json").display()),
-        Err(e) => eprintln!("bench-nnrfc: target/bench/nnrfc.json: {e}"),
-    }
+    write_report("nnrfc", &json)
 }

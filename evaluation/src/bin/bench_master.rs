@@ -1,4 +1,4 @@
-//! `cargo run --release -p testbed-tests --bin bench-master`: the master's own cost.
+//! `cargo run --release -p evaluation --features c-fixtures --bin bench-master`: the master's own cost.
 //!
 //! 1. The hover identification flight (heli.fmu, 50 Hz, 40 s, 66 recorded columns) through
 //!    cosim against a direct Rust loop over the same plant that evaluates the same signals
@@ -14,34 +14,36 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
+use evaluation::EvalError;
+use evaluation::bench::{median, write_report};
+use evaluation::cosim::package_ssp;
+use evaluation::paths::{packaged, python_tool, venv_python, workspace_root};
 use fmu_heli::plant::{Plant, PlantConfig};
 use fmu_heli::{Faults, Params, yaw_gyro::YawGyro};
 use master::engine::{RowSink, RunOptions, Simulation};
+use master::error::CosimError;
 use master::record::CsvSink;
 use master::scenario::Scenario;
 use master::system::ResolvedSystem;
-use testbed_tests::bench::median;
-use testbed_tests::cosim::{heli_ssp, package_ssp, test_system};
-use testbed_tests::{fmu_path, venv_python, workspace_root};
 
 const BLOCKS: usize = 7;
 
 /// One cosim run: (wall seconds per step, master seconds per step outside the FMUs).
-fn cosim(system: &Path, scenario: &Scenario, csv: &Path) -> (f64, f64) {
-    let sys = ResolvedSystem::load(system, &[]).expect("load the system");
-    let sim = Simulation::prepare(sys, scenario.clone(), RunOptions::default()).expect("prepare");
-    let mut sink = CsvSink::create(csv, &[]).expect("csv");
+fn cosim(system: &Path, scenario: &Scenario, csv: &Path) -> Result<(f64, f64), EvalError> {
+    let sys = ResolvedSystem::load(system, &[])?;
+    let sim = Simulation::prepare(sys, scenario.clone(), RunOptions::default())?;
+    let mut sink = CsvSink::create(csv, &[])?;
     let t0 = Instant::now();
-    let outcome = sim.run(&mut sink, &mut |_, _| {}).expect("run");
-    sink.finish().expect("flush");
+    let outcome = sim.run(&mut sink, &mut |_, _| {})?;
+    sink.finish()?;
     let wall = t0.elapsed().as_secs_f64();
     let steps = outcome.steps as f64;
     let in_fmus: f64 = outcome.fmu_time.iter().map(|(_, t)| t).sum();
-    (wall / steps, (outcome.wall_time - in_fmus) / steps)
+    Ok((wall / steps, (outcome.wall_time - in_fmus) / steps))
 }
 
 /// The direct loop: the plant, the scenario's signals, `columns` values per row.
-fn direct(scenario: &Scenario, columns: usize, csv: &Path) -> f64 {
+fn direct(scenario: &Scenario, columns: usize, csv: &Path) -> Result<f64, EvalError> {
     let config = PlantConfig {
         trim_speed: 0.0,
         turbulence_w20: 7.6,
@@ -55,10 +57,10 @@ fn direct(scenario: &Scenario, columns: usize, csv: &Path) -> f64 {
         config,
         Faults::default(),
     )
-    .expect("trim");
+    .map_err(|e| EvalError::Model(e.to_string()))?;
     let names: Vec<String> = (0..columns).map(|i| format!("c{i}")).collect();
-    let mut sink = CsvSink::create(csv, &[]).expect("csv");
-    sink.header(&names).expect("header");
+    let mut sink = CsvSink::create(csv, &[])?;
+    sink.header(&names)?;
     let (h, stop) = (0.02, 40.0);
     let n = (stop / h) as usize;
     let names_in = [
@@ -82,7 +84,7 @@ fn direct(scenario: &Scenario, columns: usize, csv: &Path) -> f64 {
             c[*i] = s.apply(t, c[*i]);
         }
         plant.controls = fmu_heli::Controls::from_array(c);
-        plant.step(h).expect("step");
+        plant.step(h).map_err(|e| EvalError::Model(e.to_string()))?;
         let o = plant.outputs();
         for (j, r) in row.iter_mut().enumerate() {
             *r = match j % 40 {
@@ -92,33 +94,43 @@ fn direct(scenario: &Scenario, columns: usize, csv: &Path) -> f64 {
                 _ => o.actuators.throttle,
             };
         }
-        sink.row((k + 1) as f64 * h, &row).expect("row");
+        sink.row((k + 1) as f64 * h, &row)?;
     }
-    sink.finish().expect("flush");
-    t0.elapsed().as_secs_f64() / n as f64
+    sink.finish()?;
+    Ok(t0.elapsed().as_secs_f64() / n as f64)
 }
 
-fn scenario_text(path: &Path) -> Scenario {
-    Scenario::load(path).expect("scenario")
+fn main() -> std::process::ExitCode {
+    evaluation::run_main("bench-master", bench)
 }
 
-fn main() {
-    let dir = tempfile::tempdir().expect("temporary directory");
+fn bench() -> Result<(), EvalError> {
+    // FMPy is the peer: say at once when its environment is missing.
+    let python = venv_python()?;
+    let heli_ssp = packaged("target/ssp/heli.ssp")?;
+    let heli_fmu = packaged("target/fmu/heli.fmu")?;
+    let test_system = |name: &str| {
+        workspace_root()
+            .join("tests/systems")
+            .join(name)
+            .join("SystemStructure.ssd")
+    };
+    let dir = tempfile::tempdir().map_err(|e| EvalError::file(std::env::temp_dir(), e))?;
     let csv = dir.path().join("bench.csv");
 
     // 1. cosim against the direct loop on the hover identification flight.
-    let hover = scenario_text(&workspace_root().join("scenarios/hover_identification.toml"));
+    let hover = Scenario::load(&workspace_root().join("scenarios/hover_identification.toml"))
+        .map_err(CosimError::from)?;
     let columns = {
-        let sys = ResolvedSystem::load(&heli_ssp(), &[]).expect("load");
-        Simulation::prepare(sys, hover.clone(), RunOptions::default())
-            .expect("prepare")
+        let sys = ResolvedSystem::load(&heli_ssp, &[])?;
+        Simulation::prepare(sys, hover.clone(), RunOptions::default())?
             .recorded_names()
             .len()
     };
     let (mut d, mut c, mut m) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..BLOCKS {
-        d.push(direct(&hover, columns, &csv));
-        let (wall, own) = cosim(&heli_ssp(), &hover, &csv);
+        d.push(direct(&hover, columns, &csv)?);
+        let (wall, own) = cosim(&heli_ssp, &hover, &csv)?;
         c.push(wall);
         m.push(own);
     }
@@ -144,13 +156,13 @@ fn main() {
         &test_system("pd_alone"),
         &[("pd_attitude.fmu", &pd)],
         &pd_ssp,
-    );
+    )?;
     let loop_ssp = dir.path().join("heli_pd.ssp");
     package_ssp(
         &test_system("heli_pd"),
-        &[("heli.fmu", &fmu_path("heli")), ("pd_attitude.fmu", &pd)],
+        &[("heli.fmu", &heli_fmu), ("pd_attitude.fmu", &pd)],
         &loop_ssp,
-    );
+    )?;
     let steps = 5000;
     let plain = Scenario::parse(
         &format!(
@@ -159,17 +171,21 @@ fn main() {
         ),
         dir.path(),
     )
-    .expect("scenario");
+    .map_err(CosimError::from)?;
     let (mut pd_wall, mut pd_own, mut loop_own) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..BLOCKS {
-        let (w, o) = cosim(&pd_ssp, &plain, &csv);
+        let (w, o) = cosim(&pd_ssp, &plain, &csv)?;
         pd_wall.push(w);
         pd_own.push(o);
-        loop_own.push(cosim(&loop_ssp, &plain, &csv).1);
+        loop_own.push(cosim(&loop_ssp, &plain, &csv)?.1);
     }
     let (pd_wall, pd_own, loop_own) = (median(pd_wall), median(pd_own), median(loop_own));
-    let out = Command::new(venv_python())
-        .arg(workspace_root().join("tests/python/tools/bench_fmpy.py"))
+    let tool = |why: String| EvalError::Tool {
+        tool: "bench_fmpy.py".into(),
+        why,
+    };
+    let out = Command::new(python)
+        .arg(python_tool("bench_fmpy.py"))
         .arg("--fmu")
         .arg(&pd)
         .arg("--inputs")
@@ -183,13 +199,12 @@ fn main() {
         .arg("--repeat")
         .arg("3")
         .output()
-        .expect("run FMPy");
-    assert!(
-        out.status.success(),
-        "FMPy bench failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let fmpy: serde_json::Value = serde_json::from_slice(&out.stdout).expect("FMPy's JSON");
+        .map_err(|e| tool(e.to_string()))?;
+    if !out.status.success() {
+        return Err(tool(String::from_utf8_lossy(&out.stderr).into_owned()));
+    }
+    let fmpy: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| tool(e.to_string()))?;
     let f = |v: &serde_json::Value| v.as_f64().unwrap_or(f64::NAN);
     let fmu_s = f(&fmpy["simulate_fmu_s_per_step"]);
     let ssp = |p: &Path, k: &str| f(&fmpy["ssp"][p.display().to_string()][k]);
@@ -233,13 +248,5 @@ fn main() {
             "fmpy_simulate_fmu_us_per_step": fmu_s * 1e6, "fmpy_simulate_ssp_us_per_step": pd_ssp_wall * 1e6},
         "heli_pd_loop": {"cosim_master_us_per_step": loop_own * 1e6, "fmpy_simulate_ssp_master_us_per_step": loop_ssp_own * 1e6},
     });
-    let path = workspace_root().join("target/bench/master.json");
-    let _ = std::fs::create_dir_all(workspace_root().join("target/bench"));
-    match std::fs::write(
-        &path,
-        serde_json::to_string_pretty(&report).unwrap_or_default(),
-    ) {
-        Ok(()) => println!("\nwrote {}", path.display()),
-        Err(e) => eprintln!("could not write {}: {e}", path.display()),
-    }
+    write_report("master", &report)
 }

@@ -1,4 +1,4 @@
-//! `cargo run --release -p testbed-tests --bin bench-estimator`: the estimator's cost per
+//! `cargo run --release -p evaluation --bin bench-estimator`: the estimator's cost per
 //! step against the 20 ms real-time budget, and its OLS centre selection against
 //! sysidentpy's FROLS on the same candidate matrix.
 //!
@@ -8,7 +8,7 @@
 //!    MDM; the wall time of each `step` (median, 99th percentile, worst, mean) and the
 //!    real-time factor 20 ms / mean on one core.
 //! 2. The selection of 20 regressors from the 150 x 166 candidate matrix of
-//!    `testbed_tests::estimation::frols_problem`: this crate's OLS against
+//!    `evaluation::estimation::frols_problem`: this crate's OLS against
 //!    `FROLS.error_reduction_ratio` (sysidentpy 0.9.0, numpy), medians of repeated runs.
 //!
 //! Writes target/bench/estimator.json. Needs the Python environment (`cargo xtask setup`).
@@ -16,15 +16,16 @@
 use std::process::Command;
 use std::time::Instant;
 
+use evaluation::EvalError;
+use evaluation::bench::{percentile, write_report};
+use evaluation::estimation::{STEP, frols_problem, multistep_3211, write_matrix, write_values};
+use evaluation::paths::{python_tool, venv_python};
 use fmu_estimator::ols::{OlsWorkspace, Stop};
 use fmu_estimator::signals::{N_CHANNELS, N_INPUTS};
 use fmu_estimator::{Config, Estimator, MODES, Method};
 use fmu_heli::plant::{Plant, PlantConfig};
 use fmu_heli::yaw_gyro::YawGyro;
 use fmu_heli::{Controls, Faults, Params};
-use testbed_tests::bench::percentile;
-use testbed_tests::estimation::{STEP, frols_problem, multistep_3211, write_matrix, write_values};
-use testbed_tests::{venv_python, workspace_root};
 
 /// (control, start s, amplitude) of the hover estimation flight.
 const FLIGHT: [(usize, f64, f64); 4] = [
@@ -38,7 +39,7 @@ const TERMS: usize = 20;
 
 type Samples = Vec<([f64; N_INPUTS], [f64; N_CHANNELS])>;
 
-fn fly(noisy: bool) -> Samples {
+fn fly(noisy: bool) -> Result<Samples, EvalError> {
     let config = PlantConfig {
         turbulence_w20: if noisy { 7.6 } else { 0.0 },
         sensor_noise: if noisy { 0.05 } else { 0.0 },
@@ -51,7 +52,7 @@ fn fly(noisy: bool) -> Samples {
         config,
         Faults::default(),
     )
-    .expect("trim");
+    .map_err(|e| EvalError::Model(e.to_string()))?;
     (0..STEPS)
         .map(|k| {
             let t = k as f64 * STEP;
@@ -68,26 +69,34 @@ fn fly(noisy: bool) -> Samples {
                 [s[11], s[12], s[13], s[14], s[15], s[16], s[17], s[18]],
             );
             plant.controls = Controls::from_array(c);
-            plant.step(STEP).expect("step");
-            sample
+            plant
+                .step(STEP)
+                .map_err(|e| EvalError::Model(e.to_string()))?;
+            Ok(sample)
         })
         .collect()
 }
 
 /// Step times (s) of one replay.
-fn replay(samples: &Samples, config: &Config) -> Vec<f64> {
-    let mut est = Estimator::new(config.clone()).expect("settings");
-    samples
+fn replay(samples: &Samples, config: &Config) -> Result<Vec<f64>, EvalError> {
+    let mut est = Estimator::new(config.clone()).map_err(|e| EvalError::Model(e.to_string()))?;
+    Ok(samples
         .iter()
         .map(|(x, y)| {
             let t0 = Instant::now();
             est.step(x, y, STEP);
             t0.elapsed().as_secs_f64()
         })
-        .collect()
+        .collect())
 }
 
-fn main() {
+fn main() -> std::process::ExitCode {
+    evaluation::run_main("bench-estimator", bench)
+}
+
+fn bench() -> Result<(), EvalError> {
+    // The FROLS peer runs in the project's Python: say so before the replays.
+    let python = venv_python()?;
     let mut report = serde_json::Map::new();
     println!(
         "1. estimator step, hover estimation flight ({STEPS} steps of 20 ms), 8 channels, window 150"
@@ -97,7 +106,7 @@ fn main() {
     );
     let mut steps = Vec::new();
     for noisy in [false, true] {
-        let samples = fly(noisy);
+        let samples = fly(noisy)?;
         for mode in MODES {
             for (method, name) in [(Method::Delta, "DM"), (Method::ModifiedDelta, "MDM")] {
                 let config = Config {
@@ -106,7 +115,7 @@ fn main() {
                     max_neurons: 150,
                     ..Config::for_mode(mode)
                 };
-                let mut t = replay(&samples, &config);
+                let mut t = replay(&samples, &config)?;
                 let mean = t.iter().sum::<f64>() / t.len() as f64;
                 t.sort_by(f64::total_cmp);
                 let case = if noisy { "noisy" } else { "ideal" };
@@ -131,42 +140,44 @@ fn main() {
     }
     report.insert("step".into(), serde_json::Value::Array(steps));
 
-    let (matrix, rows, columns, target) = frols_problem();
+    let (matrix, rows, columns, target) = frols_problem()?;
     let mut ws = OlsWorkspace::new(rows, columns);
     let stop = Stop {
         goal: 0.0,
         max_regressors: TERMS,
         collinearity: 1e-10,
     };
-    let mut times: Vec<f64> = (0..200)
-        .map(|_| {
-            let t0 = Instant::now();
-            ws.select(&matrix, rows, columns, 0, &target, stop, None)
-                .expect("selection");
-            t0.elapsed().as_secs_f64()
-        })
-        .collect();
+    let mut times = Vec::with_capacity(200);
+    for _ in 0..200 {
+        let t0 = Instant::now();
+        ws.select(&matrix, rows, columns, 0, &target, stop, None)
+            .ok_or_else(|| EvalError::Model("the OLS selection found no regressor".into()))?;
+        times.push(t0.elapsed().as_secs_f64());
+    }
     times.sort_by(f64::total_cmp);
     let ours = percentile(&times, 0.5);
     let chosen = ws.chosen().to_vec();
-    let dir = tempfile::tempdir().expect("temporary directory");
+    let dir = tempfile::tempdir().map_err(|e| EvalError::file(std::env::temp_dir(), e))?;
     let (m, t) = (dir.path().join("psi.bin"), dir.path().join("y.bin"));
-    write_matrix(&m, &matrix, rows, columns);
-    write_values(&t, &target);
-    let out = Command::new(venv_python())
-        .arg(workspace_root().join("tests/python/tools/frols_select.py"))
+    write_matrix(&m, &matrix, rows, columns)?;
+    write_values(&t, &target)?;
+    let tool = |why: String| EvalError::Tool {
+        tool: "frols_select.py".into(),
+        why,
+    };
+    let out = Command::new(python)
+        .arg(python_tool("frols_select.py"))
         .arg(&m)
         .arg(&t)
         .arg(TERMS.to_string())
         .arg("20")
         .output()
-        .expect("run sysidentpy");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        .map_err(|e| tool(e.to_string()))?;
+    if !out.status.success() {
+        return Err(tool(String::from_utf8_lossy(&out.stderr).into_owned()));
+    }
+    let json: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| tool(e.to_string()))?;
     let theirs = json["seconds"].as_f64().unwrap_or(f64::NAN);
     let same = json["chosen"].as_array().map(|a| {
         a.iter()
@@ -185,13 +196,5 @@ fn main() {
         serde_json::json!({"rows": rows, "columns": columns, "terms": TERMS, "ours_us": ours * 1e6,
             "sysidentpy_us": theirs * 1e6, "ratio": theirs / ours, "same_regressors": same}),
     );
-    let path = workspace_root().join("target/bench/estimator.json");
-    let _ = std::fs::create_dir_all(workspace_root().join("target/bench"));
-    match std::fs::write(
-        &path,
-        serde_json::to_string_pretty(&report).unwrap_or_default(),
-    ) {
-        Ok(()) => println!("\nwrote {}", path.display()),
-        Err(e) => eprintln!("could not write {}: {e}", path.display()),
-    }
+    write_report("estimator", &serde_json::Value::Object(report))
 }

@@ -13,6 +13,8 @@ use fmu_heli::plant::{Plant, PlantConfig};
 use fmu_heli::yaw_gyro::YawGyro;
 use fmu_heli::{Controls, Faults, Params};
 
+use crate::EvalError;
+
 /// Communication step (s): 50 Hz, as the thesis records.
 pub const STEP: f64 = 0.02;
 /// Flight length (steps).
@@ -145,7 +147,11 @@ pub struct FlightData {
 }
 
 /// Flies `flight` at `speed` in `case` with the plant library.
-pub fn simulate(speed_index: usize, case: Case, flight_index: usize) -> FlightData {
+pub fn simulate(
+    speed_index: usize,
+    case: Case,
+    flight_index: usize,
+) -> Result<FlightData, EvalError> {
     let flight = FLIGHTS[flight_index];
     let seed = BASE_SEED + 10 * speed_index as u64 + flight_index as u64;
     let config = PlantConfig {
@@ -159,16 +165,19 @@ pub fn simulate(speed_index: usize, case: Case, flight_index: usize) -> FlightDa
         on: flight.gyro,
         ..YawGyro::default()
     };
-    let mut plant =
-        Plant::new(Params::default(), gyro, config, Faults::default()).expect("the plant trims");
+    let mut plant = Plant::new(Params::default(), gyro, config, Faults::default())
+        .map_err(|e| EvalError::Model(e.to_string()))?;
     let refs = plant.reference_derivatives().to_vec();
     let find = |name: &str| {
         refs.iter()
             .find(|d| d.name == name)
             .map(|d| d.value)
-            .expect("a reference derivative")
+            .ok_or_else(|| EvalError::Model(format!("the plant has no reference {name}")))
     };
-    let references = std::array::from_fn(|k| find(DERIVATIVES[k].name));
+    let mut references = [0.0; N_DERIVATIVES];
+    for (r, d) in references.iter_mut().zip(DERIVATIVES.iter()) {
+        *r = find(d.name)?;
+    }
     let mut samples = Vec::with_capacity(STEPS);
     for k in 0..STEPS {
         let t = k as f64 * STEP;
@@ -185,26 +194,30 @@ pub fn simulate(speed_index: usize, case: Case, flight_index: usize) -> FlightDa
         plant.controls = Controls::from_array(c);
         plant
             .step(STEP)
-            .expect("the flight stays in the model's range");
+            .map_err(|e| EvalError::Model(format!("t = {t} s: {e}")))?;
     }
-    FlightData {
+    Ok(FlightData {
         samples,
         references,
-        n_r_gyro: find("N_r_gyro"),
+        n_r_gyro: find("N_r_gyro")?,
         seed,
-    }
+    })
 }
 
 /// Every published derivative after each step of a replay.
-pub fn replay(data: &FlightData, config: &Config) -> Vec<[DerivativeOutput; N_DERIVATIVES]> {
-    let mut est = Estimator::new(config.clone()).expect("valid settings");
-    data.samples
+pub fn replay(
+    data: &FlightData,
+    config: &Config,
+) -> Result<Vec<[DerivativeOutput; N_DERIVATIVES]>, EvalError> {
+    let mut est = Estimator::new(config.clone()).map_err(|e| EvalError::Model(e.to_string()))?;
+    Ok(data
+        .samples
         .iter()
         .map(|(x, y)| {
             est.step(x, y, STEP);
             *est.outputs()
         })
-        .collect()
+        .collect())
 }
 
 /// How one derivative fared over a flight.
@@ -296,6 +309,9 @@ pub struct Row {
     pub score: Score,
 }
 
+/// Every published derivative after each step of a replay.
+pub type Series = Vec<[DerivativeOutput; N_DERIVATIVES]>;
+
 /// Scores every setting on one flight (the rows of its derivatives with a reference worth
 /// scoring) and returns the rows and the replays (for plots).
 pub fn evaluate_flight(
@@ -304,11 +320,11 @@ pub fn evaluate_flight(
     speed: f64,
     flight: &Flight,
     settings: &[Setting],
-) -> Vec<(Vec<Row>, Vec<[DerivativeOutput; N_DERIVATIVES]>)> {
+) -> Result<Vec<(Vec<Row>, Series)>, EvalError> {
     settings
         .iter()
         .map(|setting| {
-            let series = replay(data, &setting.config());
+            let series = replay(data, &setting.config())?;
             let rows = flight
                 .derivatives
                 .iter()
@@ -327,7 +343,7 @@ pub fn evaluate_flight(
                     })
                 })
                 .collect();
-            (rows, series)
+            Ok((rows, series))
         })
         .collect()
 }
@@ -337,10 +353,10 @@ pub fn evaluate_flight(
 /// the ten states and five deltas standardized, bias, linear tail and one Gaussian per
 /// sample at newrb's default spread; the target is b1_dot. Returns (matrix column-major,
 /// rows, columns, target).
-pub fn frols_problem() -> (Vec<f64>, usize, usize, Vec<f64>) {
+pub fn frols_problem() -> Result<(Vec<f64>, usize, usize, Vec<f64>), EvalError> {
     use fmu_estimator::rbf::{SQRT_LN2, Scaling, Trainer};
     use fmu_estimator::statistics::mean_std;
-    let data = simulate(0, Case::Ideal, 1);
+    let data = simulate(0, Case::Ideal, 1)?;
     let window = &data.samples[50..200];
     let rows = window.len();
     let flat: Vec<f64> = window.iter().flat_map(|(x, _)| x.iter().copied()).collect();
@@ -359,31 +375,40 @@ pub fn frols_problem() -> (Vec<f64>, usize, usize, Vec<f64>) {
         }
     }
     let mut trainer = Trainer::new(rows, N_INPUTS);
-    assert!(trainer.load(&flat, N_INPUTS, rows, &inputs, &scaling, true));
+    if !trainer.load(&flat, N_INPUTS, rows, &inputs, &scaling, true) {
+        return Err(EvalError::Model(
+            "the window does not load into the trainer".into(),
+        ));
+    }
     trainer.build(SQRT_LN2 / 0.8326);
     let (matrix, r, c) = trainer.candidates();
     let b1_dot = fmu_estimator::signals::CHANNELS
         .iter()
         .position(|c| *c == "b1_dot")
-        .expect("b1_dot");
+        .ok_or_else(|| EvalError::Model("the estimator has no channel b1_dot".into()))?;
     let target = window.iter().map(|(_, y)| y[b1_dot]).collect();
-    (matrix.to_vec(), r, c, target)
+    Ok((matrix.to_vec(), r, c, target))
 }
 
-/// Writes a matrix (column-major) for `tests/python/tools/frols_select.py`: two
+/// Writes a matrix (column-major) for `evaluation/python/frols_select.py`: two
 /// little-endian u64 (rows, columns), then the values as little-endian f64.
-pub fn write_matrix(path: &std::path::Path, values: &[f64], rows: usize, columns: usize) {
+pub fn write_matrix(
+    path: &std::path::Path,
+    values: &[f64],
+    rows: usize,
+    columns: usize,
+) -> Result<(), EvalError> {
     let mut bytes = Vec::with_capacity(16 + 8 * values.len());
     bytes.extend_from_slice(&(rows as u64).to_le_bytes());
     bytes.extend_from_slice(&(columns as u64).to_le_bytes());
     for v in values {
         bytes.extend_from_slice(&v.to_le_bytes());
     }
-    std::fs::write(path, bytes).expect("write the matrix");
+    std::fs::write(path, bytes).map_err(|e| EvalError::file(path, e))
 }
 
 /// Writes values as little-endian f64.
-pub fn write_values(path: &std::path::Path, values: &[f64]) {
+pub fn write_values(path: &std::path::Path, values: &[f64]) -> Result<(), EvalError> {
     let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_le_bytes()).collect();
-    std::fs::write(path, bytes).expect("write the values");
+    std::fs::write(path, bytes).map_err(|e| EvalError::file(path, e))
 }

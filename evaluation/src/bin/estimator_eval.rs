@@ -1,5 +1,5 @@
-//! `cargo run --release -p testbed-tests --bin estimator-eval -- [--quick] [--out DIR]
-//! [--threads N] [--no-plots]`: the estimator's accuracy table (issue 4).
+//! `cargo run --release -p evaluation --bin estimator-eval -- [--quick] [--out DIR]
+//! [--threads N] [--no-plots]`: the estimator's accuracy table.
 //!
 //! For hover, 10 m/s and 20 m/s, ideal and noisy, every mode, DM and MDM, windows 50, 100 and
 //! 150: one identification flight per control (a 3211 multistep, thesis 4.6), each derivative
@@ -16,47 +16,42 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use fmu_estimator::signals::{DERIVATIVES, N_DERIVATIVES};
-use fmu_estimator::{DerivativeOutput, MODES, Method, Mode};
-use testbed_tests::estimation::{
+use clap::Parser;
+use evaluation::estimation::{
     Case, FLIGHTS, METHODS, Row, SPEEDS, STEP, Setting, WINDOWS, evaluate_flight, simulate,
 };
-use testbed_tests::workspace_root;
+use evaluation::paths::workspace_root;
+use fmu_estimator::signals::{DERIVATIVES, N_DERIVATIVES};
+use fmu_estimator::{DerivativeOutput, MODES, Method, Mode};
 
 /// The derivatives of the issue's goals.
 const GOAL_DERIVATIVES: [&str; 7] = ["L_b1", "M_a1", "A_a1", "A_lon", "B_b1", "B_lat", "Z_col"];
 
+/// The estimator's accuracy table: every mode, method and window on the identification
+/// flights at 0, 10 and 20 m/s, ideal and noisy.
+#[derive(Parser)]
+#[command(name = "estimator-eval")]
 struct Options {
+    /// Hover and 20 m/s, modes thesis and adaptive, MDM, window 100 only.
+    #[arg(long)]
     quick: bool,
-    out: PathBuf,
-    threads: usize,
-    plots: bool,
+    /// Output directory (default out/estimation).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Worker threads.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..))]
+    threads: u16,
+    /// No plots.
+    #[arg(long)]
+    no_plots: bool,
 }
 
-fn options() -> Result<Options, String> {
-    let mut o = Options {
-        quick: false,
-        out: workspace_root().join("out/estimation"),
-        threads: 2,
-        plots: true,
-    };
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        match a.as_str() {
-            "--quick" => o.quick = true,
-            "--no-plots" => o.plots = false,
-            "--out" => o.out = PathBuf::from(args.next().ok_or("--out needs a directory")?),
-            "--threads" => {
-                o.threads = args
-                    .next()
-                    .and_then(|n| n.parse().ok())
-                    .filter(|&n| n > 0)
-                    .ok_or("--threads needs a positive number")?
-            }
-            other => return Err(format!("unknown argument {other}")),
-        }
+impl Options {
+    fn out(&self) -> PathBuf {
+        self.out
+            .clone()
+            .unwrap_or_else(|| workspace_root().join("out/estimation"))
     }
-    Ok(o)
 }
 
 /// A unit of work: one flight at one condition and case.
@@ -78,13 +73,7 @@ fn plotted(setting: &Setting) -> bool {
 }
 
 fn main() {
-    let o = match options() {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("estimator-eval: {e}");
-            std::process::exit(2);
-        }
-    };
+    let o = Options::parse();
     let speeds: Vec<usize> = if o.quick {
         vec![0, 2]
     } else {
@@ -128,6 +117,7 @@ fn main() {
     }
     let next = AtomicUsize::new(0);
     let results: Mutex<Vec<(usize, Vec<Row>)>> = Mutex::new(Vec::new());
+    let failures: Mutex<Vec<String>> = Mutex::new(Vec::new());
     let replays: Mutex<Replays> = Mutex::new(BTreeMap::new());
     let started = std::time::Instant::now();
     std::thread::scope(|scope| {
@@ -136,15 +126,31 @@ fn main() {
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(job) = jobs.get(i) else { break };
-                    let data = simulate(job.speed, job.case, job.flight);
                     let flight = &FLIGHTS[job.flight];
-                    let evaluated =
-                        evaluate_flight(&data, job.case, SPEEDS[job.speed], flight, &settings);
+                    let evaluated = simulate(job.speed, job.case, job.flight).and_then(|data| {
+                        evaluate_flight(&data, job.case, SPEEDS[job.speed], flight, &settings)
+                    });
+                    let evaluated = match evaluated {
+                        Ok(e) => e,
+                        Err(e) => {
+                            let why = format!(
+                                "{} {} m/s {}: {e}",
+                                job.case.name(),
+                                SPEEDS[job.speed],
+                                flight.name
+                            );
+                            eprintln!("estimator-eval: {why}");
+                            if let Ok(mut f) = failures.lock() {
+                                f.push(why);
+                            }
+                            continue;
+                        }
+                    };
                     let mut rows = Vec::new();
                     let mut keep = Vec::new();
                     for (setting, (r, series)) in settings.iter().zip(evaluated) {
                         rows.extend(r);
-                        if o.plots && (plotted(setting) || o.quick) {
+                        if !o.no_plots && (plotted(setting) || o.quick) {
                             keep.push((setting.mode.name(), series));
                         }
                     }
@@ -165,6 +171,14 @@ fn main() {
             });
         }
     });
+    let failures = failures.into_inner().unwrap_or_default();
+    if !failures.is_empty() {
+        eprintln!(
+            "estimator-eval: {} flights failed; nothing written",
+            failures.len()
+        );
+        std::process::exit(4);
+    }
     let mut results = results.into_inner().unwrap_or_default();
     results.sort_by_key(|(i, _)| *i);
     let rows: Vec<Row> = results.into_iter().flat_map(|(_, r)| r).collect();
@@ -182,7 +196,7 @@ fn main() {
         "estimator-eval: {} rows in {:.0} s; wrote {}",
         rows.len(),
         started.elapsed().as_secs_f64(),
-        o.out.display()
+        o.out().display()
     );
 }
 
@@ -197,13 +211,14 @@ fn write_outputs(
     replays: &Replays,
     jobs: &[Job],
 ) -> Result<(), String> {
-    std::fs::create_dir_all(&o.out).map_err(io(&o.out))?;
-    let csv = o.out.join("table.csv");
+    let out = o.out();
+    std::fs::create_dir_all(&out).map_err(io(&out))?;
+    let csv = out.join("table.csv");
     std::fs::write(&csv, table_csv(rows)).map_err(io(&csv))?;
-    let md = o.out.join("table.md");
+    let md = out.join("table.md");
     std::fs::write(&md, table_markdown(rows, settings, o.quick)).map_err(io(&md))?;
-    if o.plots {
-        let dir = o.out.join("plots");
+    if !o.no_plots {
+        let dir = out.join("plots");
         std::fs::create_dir_all(&dir).map_err(io(&dir))?;
         for job in jobs {
             let Some(kept) = replays.get(&(job.case as usize, job.speed, job.flight)) else {
@@ -259,11 +274,11 @@ fn table_markdown(rows: &[Row], settings: &[Setting], quick: bool) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# Estimator accuracy{}\n\nShare of steps after the first full window at which the estimate is within 5% / 40% of the plant's reference (`ref.*`), per derivative, each on the 3211 flight of its control (thesis 4.6, appendix C). Flights of {} s at {} Hz; seeds {} + 10 × condition + flight. Command: `cargo run --release -p testbed-tests --bin estimator-eval{}`.\n",
+        "# Estimator accuracy{}\n\nShare of steps after the first full window at which the estimate is within 5% / 40% of the plant's reference (`ref.*`), per derivative, each on the 3211 flight of its control (thesis 4.6, appendix C). Flights of {} s at {} Hz; seeds {} + 10 × condition + flight. Command: `cargo run --release -p evaluation --bin estimator-eval{}`.\n",
         if quick { " (quick run)" } else { "" },
-        testbed_tests::estimation::STEPS as f64 * STEP,
+        evaluation::estimation::STEPS as f64 * STEP,
         1.0 / STEP,
-        testbed_tests::estimation::BASE_SEED,
+        evaluation::estimation::BASE_SEED,
         if quick { " -- --quick" } else { "" }
     );
     let speeds: Vec<f64> = {
@@ -455,7 +470,7 @@ fn plot_flight(
     kept: &[(&'static str, Vec<[DerivativeOutput; N_DERIVATIVES]>)],
 ) -> Result<(), String> {
     let flight = &FLIGHTS[job.flight];
-    let times: Vec<f64> = (1..=testbed_tests::estimation::STEPS)
+    let times: Vec<f64> = (1..=evaluation::estimation::STEPS)
         .map(|k| k as f64 * STEP)
         .collect();
     for name in flight.derivatives {

@@ -1,5 +1,4 @@
-//! The closed-loop evaluation (issue 5): every scenario of
-//! `testbed_tests::closed_loop_cases` flown by cosim on `target/ssp/closed_loop.ssp` with each
+//! The closed-loop evaluation: every scenario of `evaluation::closed_loop_cases` flown by cosim on `target/ssp/closed_loop.ssp` with each
 //! controller variant; writes `table.csv` and `table.md` (metrics per run, and the fault
 //! goal: the NN-RFC's RMS error after the fault at most half that of plain DI on a priori
 //! derivatives) into `--out` (default `out/closed_loop`).
@@ -7,50 +6,61 @@
 //! Then the specification table through the FMUs (`specs.md`) and the broken-loop frequency
 //! sweep through cosim beside it (`sweep.md`).
 //!
-//! `cargo run --release -p testbed-tests --bin closed-loop-eval [-- --faults-only | --sweep-only] [--out DIR]`
+//! `cargo run --release -p evaluation --bin closed-loop-eval [-- --faults-only | --sweep-only] [--out DIR]`
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use master::engine::Ending;
-use testbed_tests::closed_loop_cases::{
+use clap::Parser;
+use evaluation::EvalError;
+use evaluation::closed_loop_cases::{
     Case, EXCITATION_AMPLITUDE, EXCITATION_HALF_PERIOD, Metrics, SEED, VARIANTS, all_cases,
     fault_cases, fault_error, metrics, scenario,
 };
-use testbed_tests::cosim::run_master;
-use testbed_tests::workspace_root;
+use evaluation::cosim::run_master;
+use evaluation::paths::{packaged, python_tool, venv_python, workspace_root};
+use master::engine::Ending;
 
 fn opt(x: Option<f64>, digits: usize) -> String {
     x.map_or("-".into(), |v| format!("{v:.digits$}"))
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let faults_only = args.iter().any(|a| a == "--faults-only");
-    let sweep_only = args.iter().any(|a| a == "--sweep-only");
-    // `--sweep-only` runs the frequency sweep alone (needs specs.json from a full run to
-    // show the linearization beside it).
-    let out = args
-        .iter()
-        .position(|a| a == "--out")
-        .and_then(|i| args.get(i + 1))
-        .map(PathBuf::from)
+/// The closed-loop evaluation through cosim on closed_loop.ssp: attitude and fault cases
+/// for every controller variant, the specification table and the broken-loop sweep.
+#[derive(Parser)]
+#[command(name = "closed-loop-eval")]
+struct Options {
+    /// Only the four fault scenarios (no Python needed).
+    #[arg(long, conflicts_with = "sweep_only")]
+    faults_only: bool,
+    /// Only the broken-loop frequency sweep (shows the linearization beside it when a full
+    /// run left specs.json).
+    #[arg(long)]
+    sweep_only: bool,
+    /// Output directory (default out/closed_loop).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+fn main() -> std::process::ExitCode {
+    let o = Options::parse();
+    evaluation::run_main("closed-loop-eval", || evaluate(&o))
+}
+
+fn evaluate(o: &Options) -> Result<(), EvalError> {
+    let (faults_only, sweep_only) = (o.faults_only, o.sweep_only);
+    let out = o
+        .out
+        .clone()
         .unwrap_or_else(|| workspace_root().join("out/closed_loop"));
-    let ssp = workspace_root().join("target/ssp/closed_loop.ssp");
-    if !ssp.exists() {
-        eprintln!(
-            "closed-loop-eval: {} is missing: run `cargo xtask package`",
-            ssp.display()
-        );
-        std::process::exit(2);
+    let ssp = packaged("target/ssp/closed_loop.ssp")?;
+    if !faults_only && !sweep_only {
+        // The specification table runs python-control: say so before an hour of flights.
+        venv_python()?;
     }
-    if let Err(e) = std::fs::create_dir_all(&out) {
-        eprintln!("closed-loop-eval: {}: {e}", out.display());
-        std::process::exit(5);
-    }
+    std::fs::create_dir_all(&out).map_err(|e| EvalError::file(&out, e))?;
     if sweep_only {
-        sweeps(&ssp, &out);
-        return;
+        return sweeps(&ssp, &out);
     }
     let cases = if faults_only {
         fault_cases()
@@ -63,26 +73,21 @@ fn main() {
     let mut estimates = serde_json::Map::new();
     for case in &cases {
         for v in &VARIANTS {
-            let run = run_master(&ssp, &scenario(case, v), &dir);
+            let run = run_master(&ssp, &scenario(case, v), &dir)?;
             if v.name == "NN-RFC"
                 && case.fault.is_none()
                 && !case.noisy
                 && case.name.starts_with("5 ")
             {
                 let last = run.table.rows.len().saturating_sub(1);
-                let model: serde_json::Map<String, serde_json::Value> =
-                    fmu_nnrfc::derivatives::NAMES
-                        .iter()
-                        .map(|n| {
-                            (
-                                n.to_string(),
-                                run.table.column(&format!("nnrfc.model.{n}"))[last].into(),
-                            )
-                        })
-                        .collect();
+                let mut model = serde_json::Map::new();
+                for n in fmu_nnrfc::derivatives::NAMES {
+                    let column = run.table.column(&format!("nnrfc.model.{n}"))?;
+                    model.insert(n.to_string(), column[last].into());
+                }
                 estimates.insert(format!("{}", case.speed), model.into());
             }
-            let m = metrics(case, &run.table, run.outcome.ending == Ending::Completed);
+            let m = metrics(case, &run.table, run.outcome.ending == Ending::Completed)?;
             eprintln!(
                 "closed-loop-eval: {} m/s {} / {}: rms after {:.3} {:.3} deg{}",
                 case.speed,
@@ -99,7 +104,7 @@ fn main() {
         "speed,case,variant,completed,safe,largest_excursion_deg,rise_time_s,overshoot_percent,settling_time_s,rms_before_roll_deg,rms_before_pitch_deg,rms_after_roll_deg,rms_after_pitch_deg,activity_lon_rad_s,activity_lat_rad_s\n",
     );
     let mut md = format!(
-        "# Closed-loop evaluation\n\nEvery run: 40 s at 50 Hz through cosim on closed_loop.ssp (plant, estimator adaptive MDM window 150, NN-RFC), cyclic excitation: square waves of {EXCITATION_AMPLITUDE} rad, half periods {:?} s (lon, lat); noisy = W20 7.6 m/s and 5% sensor noise; seed {SEED}. RMS: model-following error (reference model − true attitude), before and after t = 20 s. Rise (10–90%), overshoot and settling (10% band) of the true attitude on each step or first doublet half. Command: `cargo run --release -p testbed-tests --bin closed-loop-eval`.\n\n| speed | case | variant | safe | max att. ° | rise s | overshoot % | settling s | RMS roll/pitch before ° | RMS roll/pitch after ° | activity lon/lat rad/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "# Closed-loop evaluation\n\nEvery run: 40 s at 50 Hz through cosim on closed_loop.ssp (plant, estimator adaptive MDM window 150, NN-RFC), cyclic excitation: square waves of {EXCITATION_AMPLITUDE} rad, half periods {:?} s (lon, lat); noisy = W20 7.6 m/s and 5% sensor noise; seed {SEED}. RMS: model-following error (reference model − true attitude), before and after t = 20 s. Rise (10–90%), overshoot and settling (10% band) of the true attitude on each step or first doublet half. Command: `cargo run --release -p evaluation --bin closed-loop-eval`.\n\n| speed | case | variant | safe | max att. ° | rise s | overshoot % | settling s | RMS roll/pitch before ° | RMS roll/pitch after ° | activity lon/lat rad/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
         EXCITATION_HALF_PERIOD
     );
     for (c, v, m) in &results {
@@ -171,60 +176,58 @@ fn main() {
     }
     for (name, text) in [("table.csv", &csv), ("table.md", &md)] {
         let path = out.join(name);
-        if let Err(e) = std::fs::write(&path, text) {
-            eprintln!("closed-loop-eval: {}: {e}", path.display());
-            std::process::exit(5);
-        }
+        std::fs::write(&path, text).map_err(|e| EvalError::file(&path, e))?;
     }
     if !estimates.is_empty() {
-        specifications(&out, estimates);
+        specifications(&out, estimates)?;
     }
     if !faults_only {
-        sweeps(&ssp, &out);
+        sweeps(&ssp, &out)?;
     }
     eprintln!(
         "closed-loop-eval: {} runs; wrote {}",
         results.len(),
         out.display()
     );
+    Ok(())
 }
 
 /// The specification table (thesis 5.3) with a priori and in-flight derivatives, by
-/// `tests/python/tools/loop_specs.py` through the FMUs: `specs.md` and `specs.json`.
-fn specifications(out: &std::path::Path, estimates: serde_json::Map<String, serde_json::Value>) {
+/// `evaluation/python/loop_specs.py` through the FMUs: `specs.md` and `specs.json`.
+fn specifications(
+    out: &std::path::Path,
+    estimates: serde_json::Map<String, serde_json::Value>,
+) -> Result<(), EvalError> {
     let est = out.join("estimates.json");
     let json = out.join("specs.json");
-    if let Err(e) = std::fs::write(&est, serde_json::Value::from(estimates).to_string()) {
-        eprintln!("closed-loop-eval: {}: {e}", est.display());
-        return;
-    }
-    let root = workspace_root();
-    let result = std::process::Command::new(root.join(".venv/bin/python"))
-        .arg(root.join("tests/python/tools/loop_specs.py"))
-        .arg(root.join("target/fmu/heli.fmu"))
-        .arg(root.join("target/fmu/nnrfc.fmu"))
+    std::fs::write(&est, serde_json::Value::from(estimates).to_string())
+        .map_err(|e| EvalError::file(&est, e))?;
+    let o = std::process::Command::new(venv_python()?)
+        .arg(python_tool("loop_specs.py"))
+        .arg(packaged("target/fmu/heli.fmu")?)
+        .arg(packaged("target/fmu/nnrfc.fmu")?)
         .arg("--estimates")
         .arg(&est)
         .arg("--json")
         .arg(&json)
-        .output();
-    match result {
-        Ok(o) => {
-            let table = String::from_utf8_lossy(&o.stdout);
-            let md = format!(
-                "# Attitude-control specifications (thesis 5.3)\n\nheli.fmu linearized through Model Exchange, nnrfc.fmu through its directional derivatives, loop by python-control (`tests/python/tools/loop_specs.py`); one loop broken at a time at the actuator, the other closed. Estimated: the derivatives the NN-RFC flew on at the end of the calm 5 degree run at that speed. Specs: max Re(λ) ≤ 0, GM ≥ 6 dB, PM ≥ 45°, ωc ≤ 10 rad/s.\n\n{table}"
-            );
-            if let Err(e) = std::fs::write(out.join("specs.md"), md) {
-                eprintln!("closed-loop-eval: specs.md: {e}");
-            }
-            if !o.status.success() {
-                eprintln!("closed-loop-eval: a specification is not met:\n{table}");
-            }
-        }
-        Err(e) => {
-            eprintln!("closed-loop-eval: cannot run loop_specs.py ({e}): run `cargo xtask setup`")
-        }
+        .output()
+        .map_err(|e| EvalError::Tool {
+            tool: "loop_specs.py".into(),
+            why: e.to_string(),
+        })?;
+    let table = String::from_utf8_lossy(&o.stdout);
+    let md = format!(
+        "# Attitude-control specifications (thesis 5.3)\n\nheli.fmu linearized through Model Exchange, nnrfc.fmu through its directional derivatives, loop by python-control (`evaluation/python/loop_specs.py`); one loop broken at a time at the actuator, the other closed. Estimated: the derivatives the NN-RFC flew on at the end of the calm 5 degree run at that speed. Specs: max Re(λ) ≤ 0, GM ≥ 6 dB, PM ≥ 45°, ωc ≤ 10 rad/s.\n\n{table}"
+    );
+    let path = out.join("specs.md");
+    std::fs::write(&path, md).map_err(|e| EvalError::file(&path, e))?;
+    if !o.status.success() {
+        eprintln!(
+            "closed-loop-eval: a specification is not met:\n{table}{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
     }
+    Ok(())
 }
 
 /// Frequencies of the broken-loop sweep (rad/s): log-spaced over the crossovers and the
@@ -235,9 +238,9 @@ const SWEEP_FREQUENCIES: [f64; 17] = [
 
 /// The broken-loop sweep through cosim at every speed and axis, beside the linearization's
 /// margins (`specs.json` if present): `sweep.md`.
-fn sweeps(ssp: &std::path::Path, out: &std::path::Path) {
-    use testbed_tests::loop_metrics::Axis;
-    use testbed_tests::loop_sweep::{loop_transfer, margins, scenario as sweep_scenario};
+fn sweeps(ssp: &std::path::Path, out: &std::path::Path) -> Result<(), EvalError> {
+    use evaluation::loop_metrics::Axis;
+    use evaluation::loop_sweep::{loop_transfer, margins, scenario as sweep_scenario};
     let linear: Vec<serde_json::Value> = std::fs::read_to_string(out.join("specs.json"))
         .ok()
         .and_then(|t| serde_json::from_str(&t).ok())
@@ -254,7 +257,7 @@ fn sweeps(ssp: &std::path::Path, out: &std::path::Path) {
     };
     let dir = workspace_root().join("scenarios");
     let mut md = String::from(
-        "# Broken-loop frequency sweep through the co-simulation\n\nA sine of 0.002 rad injected at the loop break (`excitation_lat` or `excitation_lon`, added to the controller's cyclic), 10 periods (at least 12 s) per frequency, the last 60% fitted at the injected frequency; L(jω) = −C/U with C the controller's part and U the total cyclic. Controller on a priori derivatives, no adaptation (the linear controller the linearization describes). Beside it, the linearization through ME and directional derivatives with the 30 ms sample delay (`specs.md`). Command: `cargo run --release -p testbed-tests --bin closed-loop-eval`.\n\n| speed | axis | ωc sweep | ωc linear | PM sweep ° | PM linear ° | GM sweep dB | GM linear dB |\n|---|---|---|---|---|---|---|---|\n",
+        "# Broken-loop frequency sweep through the co-simulation\n\nA sine of 0.002 rad injected at the loop break (`excitation_lat` or `excitation_lon`, added to the controller's cyclic), 10 periods (at least 12 s) per frequency, the last 60% fitted at the injected frequency; L(jω) = −C/U with C the controller's part and U the total cyclic. Controller on a priori derivatives, no adaptation (the linear controller the linearization describes). Beside it, the linearization through ME and directional derivatives with the 30 ms sample delay (`specs.md`). Command: `cargo run --release -p evaluation --bin closed-loop-eval`.\n\n| speed | axis | ωc sweep | ωc linear | PM sweep ° | PM linear ° | GM sweep dB | GM linear dB |\n|---|---|---|---|---|---|---|---|\n",
     );
     let mut points_md = String::from("\n## Measured points |L|, ∠L\n\n| speed | axis | ");
     for w in SWEEP_FREQUENCIES {
@@ -265,13 +268,11 @@ fn sweeps(ssp: &std::path::Path, out: &std::path::Path) {
     points_md.push('\n');
     for speed in [0.0, 10.0, 20.0] {
         for axis in [Axis::Roll, Axis::Pitch] {
-            let points: Vec<_> = SWEEP_FREQUENCIES
-                .iter()
-                .map(|&w| {
-                    let run = run_master(ssp, &sweep_scenario(speed, axis, w), &dir);
-                    (w, loop_transfer(&run.table, axis, w))
-                })
-                .collect();
+            let mut points = Vec::with_capacity(SWEEP_FREQUENCIES.len());
+            for w in SWEEP_FREQUENCIES {
+                let run = run_master(ssp, &sweep_scenario(speed, axis, w), &dir)?;
+                points.push((w, loop_transfer(&run.table, axis, w)?));
+            }
             let m = margins(&points);
             let name = axis.name();
             let _ = writeln!(
@@ -293,7 +294,6 @@ fn sweeps(ssp: &std::path::Path, out: &std::path::Path) {
         }
     }
     md.push_str(&points_md);
-    if let Err(e) = std::fs::write(out.join("sweep.md"), md) {
-        eprintln!("closed-loop-eval: sweep.md: {e}");
-    }
+    let path = out.join("sweep.md");
+    std::fs::write(&path, md).map_err(|e| EvalError::file(&path, e))
 }

@@ -4,6 +4,7 @@
 
 use std::fmt::Write;
 
+use crate::EvalError;
 use crate::cosim::Table;
 use crate::loop_metrics::{
     Axis, Manoeuvre, SAFE_ATTITUDE, control_activity, largest_excursion, rms_following_error,
@@ -323,20 +324,23 @@ pub struct Metrics {
 }
 
 /// Metrics of a recorded run of `case`.
-pub fn metrics(case: &Case, table: &Table, completed: bool) -> Metrics {
+pub fn metrics(case: &Case, table: &Table, completed: bool) -> Result<Metrics, EvalError> {
     let steps: Vec<_> = case
         .manoeuvres
         .iter()
         .map(|m| step_response(table, m))
-        .collect();
+        .collect::<Result<_, _>>()?;
     let rises: Vec<f64> = steps.iter().filter_map(|s| s.rise_time).collect();
     let settling: Option<Vec<f64>> = steps.iter().map(|s| s.settling_time).collect();
     let end = table.times.last().copied().unwrap_or(0.0) + 1e-9;
-    let excursion = largest_excursion(table);
-    let rms = |from, to| {
-        [Axis::Roll, Axis::Pitch].map(|a| rms_following_error(table, a, from, to).to_degrees())
+    let excursion = largest_excursion(table)?;
+    let rms = |from, to| -> Result<[f64; 2], EvalError> {
+        Ok([
+            rms_following_error(table, Axis::Roll, from, to)?.to_degrees(),
+            rms_following_error(table, Axis::Pitch, from, to)?.to_degrees(),
+        ])
     };
-    Metrics {
+    Ok(Metrics {
         completed,
         largest_excursion_deg: excursion.to_degrees(),
         safe: completed && excursion < SAFE_ATTITUDE,
@@ -346,10 +350,13 @@ pub fn metrics(case: &Case, table: &Table, completed: bool) -> Metrics {
             .map(|s| s.overshoot_percent)
             .fold(0.0, f64::max),
         settling_time: settling.map(|v| v.into_iter().fold(0.0, f64::max)),
-        rms_before_deg: rms(0.0, FAULT_TIME),
-        rms_after_deg: rms(FAULT_TIME, end),
-        activity: [Axis::Pitch, Axis::Roll].map(|a| control_activity(table, a, 0.0, end)),
-    }
+        rms_before_deg: rms(0.0, FAULT_TIME)?,
+        rms_after_deg: rms(FAULT_TIME, end)?,
+        activity: [
+            control_activity(table, Axis::Pitch, 0.0, end)?,
+            control_activity(table, Axis::Roll, 0.0, end)?,
+        ],
+    })
 }
 
 /// The after-fault RMS error the fault goal compares: the affected axis, else the larger (deg).

@@ -12,6 +12,8 @@ use fmu_nnrfc::derivatives::NAMES;
 use fmu_nnrfc::gate::Estimate;
 use fmu_nnrfc::{Config, Controller, Measurements};
 
+use crate::EvalError;
+
 /// Communication step (s).
 pub const STEP: f64 = 0.02;
 
@@ -72,20 +74,21 @@ fn elapsed_ns(since: Instant) -> u64 {
     u64::try_from(since.elapsed().as_nanos()).unwrap_or(u64::MAX)
 }
 
-/// Flies `run`.
-pub fn fly(run: &Run) -> Trace {
+/// Flies `run`; an error when the plant does not trim or a setting is refused.
+pub fn fly(run: &Run) -> Result<Trace, EvalError> {
+    let model = |e: &dyn std::fmt::Display| EvalError::Model(e.to_string());
     let mut plant = Plant::new(
         Params::default(),
         YawGyro::default(),
         run.plant.clone(),
         Faults::default(),
     )
-    .expect("the plant trims");
-    let mut controller = Controller::new(run.controller.clone()).expect("valid settings");
-    let mut estimator = run
-        .estimator
-        .clone()
-        .map(|c| Estimator::new(c).expect("valid estimator settings"));
+    .map_err(|e| model(&e))?;
+    let mut controller = Controller::new(run.controller.clone()).map_err(|e| model(&e))?;
+    let mut estimator = match run.estimator.clone() {
+        Some(c) => Some(Estimator::new(c).map_err(|e| model(&e))?),
+        None => None,
+    };
     let trim = controller.apriori().trim;
     let steps = (run.duration / STEP).round() as usize;
     let mut trace = Trace::default();
@@ -159,5 +162,5 @@ pub fn fly(run: &Run) -> Trace {
             break;
         }
     }
-    trace
+    Ok(trace)
 }

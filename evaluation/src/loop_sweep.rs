@@ -8,6 +8,7 @@
 use std::f64::consts::PI;
 use std::fmt::Write;
 
+use crate::EvalError;
 use crate::cosim::Table;
 use crate::loop_metrics::Axis;
 
@@ -122,12 +123,12 @@ pub fn fit(times: &[f64], values: &[f64], omega: f64, from: f64) -> Phasor {
 }
 
 /// L(jω) = −C/U from a sweep run's table (`axis`'s injected signal and cyclic).
-pub fn loop_transfer(table: &Table, axis: Axis, omega: f64) -> Phasor {
+pub fn loop_transfer(table: &Table, axis: Axis, omega: f64) -> Result<Phasor, EvalError> {
     let (x, delta) = match axis {
         Axis::Roll => ("excitation_lat", "nnrfc.delta_lat"),
         Axis::Pitch => ("excitation_lon", "nnrfc.delta_lon"),
     };
-    let (x, u) = (table.column(x), table.column(delta));
+    let (x, u) = (table.column(x)?, table.column(delta)?);
     let c: Vec<f64> = u.iter().zip(&x).map(|(u, x)| u - x).collect();
     let from = 0.4 * duration(omega);
     let (pc, pu) = (
@@ -135,10 +136,10 @@ pub fn loop_transfer(table: &Table, axis: Axis, omega: f64) -> Phasor {
         fit(&table.times, &u, omega, from),
     );
     let l = pc.div(pu);
-    Phasor {
+    Ok(Phasor {
         re: -l.re,
         im: -l.im,
-    }
+    })
 }
 
 /// Margins read off measured points.
