@@ -1470,6 +1470,7 @@ macro_rules! export_fmi2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::description::{DefaultExperiment, ModelInfo};
     use crate::logger::Logger;
     use crate::model::ModelError;
     use crate::variables::{Causality, Start, VarType, Variability, VariableSpec, VariableTable};
@@ -1516,6 +1517,24 @@ mod tests {
 
         fn variables() -> &'static VariableTable {
             &VARIABLES
+        }
+
+        fn model_info() -> ModelInfo {
+            ModelInfo {
+                description: "a test model",
+
+                version: "0",
+
+                default_experiment: DefaultExperiment {
+                    start: 0.0,
+
+                    stop: 1.0,
+
+                    step: 0.1,
+                },
+
+                provides_directional_derivative: false,
+            }
         }
 
         fn instantiate(_info: &InstanceInfo) -> Result<Self, ModelError> {
@@ -1997,6 +2016,24 @@ mod tests {
 
         fn variables() -> &'static VariableTable {
             &TRACKED_VARIABLES
+        }
+
+        fn model_info() -> ModelInfo {
+            ModelInfo {
+                description: "a test model",
+
+                version: "0",
+
+                default_experiment: DefaultExperiment {
+                    start: 0.0,
+
+                    stop: 1.0,
+
+                    step: 0.1,
+                },
+
+                provides_directional_derivative: false,
+            }
         }
 
         fn instantiate(_info: &InstanceInfo) -> Result<Self, ModelError> {

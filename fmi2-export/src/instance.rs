@@ -11,16 +11,12 @@ use std::ffi::CString;
 use crate::logger::{Logger, status_category};
 use crate::machine::{Call, MachineState};
 use crate::model::{Fmi2Model, InstanceInfo, ModelError};
+use crate::state_blob;
 use crate::status::{FmuKind, Status, StatusKind};
 use crate::variables::VarType;
 
 /// Relative tolerance of the check of `currentCommunicationPoint` against the FMU's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
-
-/// Magic bytes at the start of a serialized FMU state.
-const STATE_MAGIC: &[u8; 8] = b"FMI2RSST";
-/// Version of the serialized FMU state layout.
-const STATE_FORMAT: u32 = 1;
 
 /// A saved FMU state (`fmi2FMUstate`): the model and the instance's own bookkeeping.
 #[derive(Clone, Serialize, Deserialize)]
@@ -614,46 +610,76 @@ impl<M: Fmi2Model> Instance<M> {
         self.refuse(call, why)
     }
 
-    /// `fmi2SerializeFMUstate` content: magic, format, GUID, then the state.
+    /// `fmi2SerializeFMUstate` content (layout in [`crate::state_blob`]).
     pub fn serialize_state(&mut self, saved: &SavedState<M>) -> Result<Vec<u8>, Status> {
-        let mut bytes = Vec::new();
-        bytes.extend_from_slice(STATE_MAGIC);
-        bytes.extend_from_slice(&STATE_FORMAT.to_le_bytes());
-        let guid = M::GUID.as_bytes();
-        bytes.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-        bytes.extend_from_slice(guid);
-        match bincode::serialize(saved) {
-            Ok(body) => {
-                bytes.extend_from_slice(&body);
-                Ok(bytes)
-            }
-            Err(e) => Err(self.refuse(Call::SerializeFMUstate, &format!("cannot serialize: {e}"))),
+        state_blob::encode(M::GUID, saved)
+            .map_err(|e| self.refuse(Call::SerializeFMUstate, &format!("cannot serialize: {e}")))
+    }
+
+    /// `fmi2DeSerializeFMUstate` content: refuses bytes of another FMU or layout, truncated
+    /// or changed bytes, and a state that decodes but is not one this model can be in (a
+    /// parameter or input outside its declared bounds, or the model's own consistency check).
+    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<SavedState<M>, Status> {
+        let call = Call::DeSerializeFMUstate;
+        let mut saved: SavedState<M> = match state_blob::decode(M::GUID, bytes) {
+            Ok(s) => s,
+            Err(e) => return Err(self.refuse(call, &e.to_string())),
+        };
+        // The model's own consistency first: reading values of an inconsistent model may
+        // already compute with what is corrupted.
+        let checked = saved
+            .model
+            .check_restored()
+            .and_then(|()| self.restored_values_in_bounds(&mut saved.model));
+        let time_ok = saved.time.is_finite()
+            && saved.last_successful_time.is_finite()
+            && saved.stop_time.is_none_or(f64::is_finite)
+            && Status::from_raw(saved.last_step_status).is_some();
+        match checked {
+            Ok(()) if time_ok => Ok(saved),
+            Ok(()) => Err(self.refuse(
+                call,
+                "corrupt serialized state: time or status out of range",
+            )),
+            Err(why) => Err(self.refuse(call, &format!("corrupt serialized state: {why}"))),
         }
     }
 
-    /// `fmi2DeSerializeFMUstate` content: refuses bytes of another FMU or format.
-    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<SavedState<M>, Status> {
-        let call = Call::DeSerializeFMUstate;
-        let guid = M::GUID.as_bytes();
-        let header = STATE_MAGIC.len() + 8 + guid.len();
-        if bytes.len() < header || &bytes[..8] != STATE_MAGIC {
-            return Err(self.refuse(
-                call,
-                "the bytes are not a serialized FMU state of this layer",
-            ));
+    /// Every bounded Real and Integer parameter and input of a restored model within its
+    /// declared `min`/`max` (and finite).
+    fn restored_values_in_bounds(&mut self, model: &mut M) -> Result<(), String> {
+        let table = M::variables();
+        for spec in table.variables() {
+            let bounded = spec.min.is_some() || spec.max.is_some();
+            let settable = matches!(
+                spec.causality,
+                crate::variables::Causality::Parameter | crate::variables::Causality::Input
+            );
+            if !bounded || !settable {
+                continue;
+            }
+            let value = match spec.var_type {
+                VarType::Real => {
+                    let mut v = [0.0];
+                    model
+                        .get_real(&[spec.vr], &mut v, &mut self.log)
+                        .map_err(|e| e.to_string())?;
+                    v[0]
+                }
+                VarType::Integer => {
+                    let mut v = [0];
+                    model
+                        .get_integer(&[spec.vr], &mut v)
+                        .map_err(|e| e.to_string())?;
+                    f64::from(v[0])
+                }
+                VarType::Boolean | VarType::String => continue,
+            };
+            if let Some(why) = spec.value_refusal(value) {
+                return Err(format!("{} = {value}: {why}", spec.name));
+            }
         }
-        let format = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]);
-        let guid_len = u32::from_le_bytes([bytes[12], bytes[13], bytes[14], bytes[15]]) as usize;
-        if format != STATE_FORMAT || guid_len != guid.len() || &bytes[16..16 + guid_len] != guid {
-            return Err(self.refuse(
-                call,
-                "the serialized state belongs to another FMU or format version (GUID mismatch)",
-            ));
-        }
-        match bincode::deserialize::<SavedState<M>>(&bytes[header..]) {
-            Ok(state) => Ok(state),
-            Err(e) => Err(self.refuse(call, &format!("corrupt serialized state: {e}"))),
-        }
+        Ok(())
     }
 
     /// `fmi2GetDirectionalDerivative`.

@@ -7,16 +7,20 @@
 //! is in [`ffi`].
 
 pub mod abi;
+pub mod description;
 pub mod ffi;
 pub mod instance;
 pub mod logger;
 pub mod machine;
 pub mod model;
 pub mod slots;
+pub mod state_blob;
+pub mod state_fuzz;
 pub mod status;
 mod uri;
 pub mod variables;
 
+pub use description::{DefaultExperiment, ModelInfo};
 pub use instance::{EventInfo, Instance, SavedState};
 pub use logger::{LogSink, Logger};
 pub use machine::{Call, MachineState};
@@ -26,4 +30,5 @@ pub use status::{FmuKind, Status, StatusKind};
 pub use uri::resource_dir_from_uri;
 pub use variables::{
     Causality, Initial, Start, VarType, Variability, VariableSpec, VariableTable, static_name,
+    static_names,
 };

@@ -7,6 +7,7 @@ use serde::Serialize;
 use serde::de::DeserializeOwned;
 use std::path::PathBuf;
 
+use crate::description::ModelInfo;
 use crate::logger::Logger;
 use crate::status::FmuKind;
 use crate::variables::VariableTable;
@@ -56,8 +57,20 @@ pub trait Fmi2Model: Clone + Serialize + DeserializeOwned + 'static {
     /// Number of event indicators (Model Exchange).
     const N_EVENT_INDICATORS: usize = 0;
 
-    /// The model's variables, as declared in its model description.
+    /// The model's variables: the `ModelVariables` and `ModelStructure` of its model
+    /// description are generated from them.
     fn variables() -> &'static VariableTable;
+
+    /// What the model description says besides the variables.
+    fn model_info() -> ModelInfo;
+
+    /// Whether a model read back by `fmi2DeSerializeFMUstate` is one this model can be in
+    /// (lengths and indices consistent with its settings, settings within their ranges); the
+    /// reason if not. The blob's integrity is checked before; this catches a state that is
+    /// whole but not one this FMU wrote, or wrote under other settings.
+    fn check_restored(&self) -> Result<(), String> {
+        Ok(())
+    }
 
     /// A new model with every variable at its start value.
     fn instantiate(info: &InstanceInfo) -> Result<Self, ModelError>;

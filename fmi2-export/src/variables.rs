@@ -2,8 +2,8 @@
 //!
 //! The export layer checks every get and set against this table (value reference, type,
 //! causality and variability rules of FMI 2.0 section 2.2.7, finiteness, `min`/`max`) so a
-//! model only ever sees valid requests. A test in each FMU crate compares the table with
-//! the hand-written XML.
+//! model only ever sees valid requests. The model description is generated from this table
+//! ([`crate::description`]).
 
 use crate::machine::MachineState;
 
@@ -142,12 +142,20 @@ pub struct VariableSpec {
     /// Whether NaN and infinities are values the model takes (a sample marked missing, say)
     /// rather than errors of the importer.
     pub non_finite_allowed: bool,
+    /// For an output or a state derivative: the names of the inputs and states its value
+    /// depends on directly (`ModelStructure` dependencies); `None` for other variables.
+    pub dependencies: Option<&'static [&'static str]>,
 }
 
 /// A name built at run time (`format!("{name}.ok")`), kept for the life of the program as
 /// variable tables need `&'static str`; tables are built once, so this leaks a bounded amount.
 pub fn static_name(name: String) -> &'static str {
     Box::leak(name.into_boxed_str())
+}
+
+/// A list of names built at run time, kept for the life of the program like [`static_name`].
+pub fn static_names(names: Vec<&'static str>) -> &'static [&'static str] {
+    Box::leak(names.into_boxed_slice())
 }
 
 impl VariableSpec {
@@ -172,6 +180,7 @@ impl VariableSpec {
             description: "",
             derivative_of: None,
             non_finite_allowed: false,
+            dependencies: None,
         }
     }
 
@@ -234,6 +243,13 @@ impl VariableSpec {
     /// The same variable declared as the derivative of the state with value reference `state_vr`.
     pub const fn derivative_of(mut self, state_vr: u32) -> Self {
         self.derivative_of = Some(state_vr);
+        self
+    }
+
+    /// The same variable declared to depend directly on the named inputs and states (an
+    /// output or a state derivative; an empty list: on none).
+    pub const fn depends_on(mut self, names: &'static [&'static str]) -> Self {
+        self.dependencies = Some(names);
         self
     }
 

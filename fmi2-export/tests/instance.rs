@@ -7,9 +7,9 @@ use std::sync::{Arc, LazyLock, Mutex};
 
 use fmi2_export::instance::InstantiateError;
 use fmi2_export::{
-    Call, Causality, Fmi2Model, FmuKind, Initial, Instance, InstanceInfo, Logger, MachineState,
-    ModelError, SavedState, Start, Status, StatusKind, VarType, Variability, VariableSpec,
-    VariableTable,
+    Call, Causality, DefaultExperiment, Fmi2Model, FmuKind, Initial, Instance, InstanceInfo,
+    Logger, MachineState, ModelError, ModelInfo, SavedState, Start, Status, StatusKind, VarType,
+    Variability, VariableSpec, VariableTable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -125,6 +125,24 @@ impl Fmi2Model for Osc {
 
     fn variables() -> &'static VariableTable {
         &OSC_VARIABLES
+    }
+
+    fn model_info() -> ModelInfo {
+        ModelInfo {
+            description: "a test model",
+
+            version: "0",
+
+            default_experiment: DefaultExperiment {
+                start: 0.0,
+
+                stop: 1.0,
+
+                step: 0.1,
+            },
+
+            provides_directional_derivative: false,
+        }
     }
 
     fn instantiate(_info: &InstanceInfo) -> Result<Self, ModelError> {
@@ -348,6 +366,24 @@ impl Fmi2Model for CsOnly {
 
     fn variables() -> &'static VariableTable {
         &CS_ONLY_VARIABLES
+    }
+
+    fn model_info() -> ModelInfo {
+        ModelInfo {
+            description: "a test model",
+
+            version: "0",
+
+            default_experiment: DefaultExperiment {
+                start: 0.0,
+
+                stop: 1.0,
+
+                step: 0.1,
+            },
+
+            provides_directional_derivative: false,
+        }
     }
 
     fn instantiate(info: &InstanceInfo) -> Result<Self, ModelError> {
@@ -1654,31 +1690,32 @@ fn corrupted_truncated_and_foreign_serialized_states_are_refused() {
     let other_state = cs.get_fmu_state().expect("cs state");
     let other = cs.serialize_state(&other_state).expect("cs bytes");
 
+    // One byte of the body changed (the model's first value), and the same with the
+    // checksum recomputed (a forged state: decodes, then the model's values are checked).
+    let body_at = header + 8;
+    let mut flipped = bytes.clone();
+    flipped[body_at + 3] ^= 0x10;
+    let mut longer = bytes.clone();
+    longer.push(0);
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         ("empty", Vec::new(), "not a serialized FMU state"),
         ("7 bytes", bytes[..7].to_vec(), "not a serialized FMU state"),
-        (
-            "magic only",
-            bytes[..8].to_vec(),
-            "not a serialized FMU state",
-        ),
-        ("no body", bytes[..header].to_vec(), "corrupt"),
-        (
-            "header cut",
-            bytes[..header - 1].to_vec(),
-            "not a serialized FMU state",
-        ),
+        ("magic only", bytes[..8].to_vec(), "truncated"),
+        ("no body", bytes[..header].to_vec(), "truncated"),
+        ("header cut", bytes[..header - 1].to_vec(), "truncated"),
         (
             "one byte short",
             bytes[..bytes.len() - 1].to_vec(),
-            "corrupt",
+            "truncated",
         ),
-        ("half", bytes[..bytes.len() / 2].to_vec(), "corrupt"),
+        ("one byte more", longer, "trailing"),
+        ("half", bytes[..bytes.len() / 2].to_vec(), "truncated"),
         ("bad magic", bad_magic, "not a serialized FMU state"),
-        ("bad format", bad_format, "GUID mismatch"),
-        ("bad GUID", bad_guid, "GUID mismatch"),
-        ("bad GUID length", bad_guid_len, "GUID mismatch"),
-        ("other FMU", other, "GUID mismatch"),
+        ("bad format", bad_format, "layout version"),
+        ("bad GUID", bad_guid, "another FMU"),
+        ("bad GUID length", bad_guid_len, "another FMU"),
+        ("other FMU", other, "another FMU"),
+        ("a body byte flipped", flipped, "checksum"),
     ];
     let before = inst.model().clone();
     for (what, data, why) in cases {
@@ -1725,7 +1762,14 @@ fn a_state_of_the_other_interface_is_refused() {
     // the bincode body) deserializes but is never restored.
     let model_len = bincode::serialize(cs.model()).expect("bincode").len();
     let cs_bytes = cs.serialize_state(&cs_state).expect("CS bytes");
-    let at = 16 + OSC_GUID.len() + model_len;
+    let at = 16 + OSC_GUID.len() + 8 + model_len;
+    // A forged blob: changed, then its checksum recomputed.
+    let reseal = |mut b: Vec<u8>| {
+        let n = b.len() - 8;
+        let sum = fmi2_export::state_blob::fnv1a(&b[..n]);
+        b[n..].copy_from_slice(&sum.to_le_bytes());
+        b
+    };
     let machine = |b: &[u8]| u32::from_le_bytes(b[at..at + 4].try_into().expect("4 bytes"));
     assert_eq!(
         machine(&cs_bytes),
@@ -1734,7 +1778,9 @@ fn a_state_of_the_other_interface_is_refused() {
     );
     let mut fatal = cs_bytes.clone();
     fatal[at..at + 4].copy_from_slice(&(MachineState::Fatal as u32).to_le_bytes());
-    let fatal = cs.deserialize_state(&fatal).expect("a valid encoding");
+    let fatal = cs
+        .deserialize_state(&reseal(fatal))
+        .expect("a valid encoding");
     let n = seen.len();
     assert_eq!(cs.set_fmu_state(&fatal), Status::Error);
     assert!(seen.texts_since(n)[0].contains("fatal"));
@@ -1742,7 +1788,7 @@ fn a_state_of_the_other_interface_is_refused() {
     let mut nonsense = cs_bytes;
     nonsense[at..at + 4].copy_from_slice(&99u32.to_le_bytes());
     assert!(
-        cs.deserialize_state(&nonsense).is_err(),
+        cs.deserialize_state(&reseal(nonsense)).is_err(),
         "no such machine state"
     );
     // States common to both machines remain exchangeable.

@@ -161,6 +161,51 @@ impl Estimator {
         })
     }
 
+    /// Whether an estimator read back from a serialized state is one [`Estimator::new`] and
+    /// [`Estimator::step`] can make: settings in range, every buffer sized for the window,
+    /// every network consistent; what is wrong if not. Without this a corrupted length
+    /// would reach an allocation or an index on the next step.
+    pub fn check_restored(&self) -> Result<(), String> {
+        let c = &self.config;
+        c.check().map_err(|e| e.to_string())?;
+        self.window.check()?;
+        if self.window.capacity() != c.window {
+            return Err(format!(
+                "window of {} samples under the setting window = {}",
+                self.window.capacity(),
+                c.window
+            ));
+        }
+        if self.nets.len() != N_CHANNELS {
+            return Err(format!(
+                "{} channel networks, not {N_CHANNELS}",
+                self.nets.len()
+            ));
+        }
+        for (channel, n) in self.nets.iter().enumerate() {
+            if n.predictions.len() != c.window || n.predicted.len() != c.window {
+                return Err(format!(
+                    "channel {channel}: predictions not sized for the window"
+                ));
+            }
+            n.net
+                .check(N_INPUTS, c.window)
+                .map_err(|e| format!("channel {channel}: {e}"))?;
+        }
+        if self.span == 0 || self.span > c.window {
+            return Err(format!(
+                "training span {} in a window of {}",
+                self.span, c.window
+            ));
+        }
+        match (&self.prefilter, c.variant.prefilter_hz) {
+            (Some(p), Some(_)) => p.check()?,
+            (None, None) => {}
+            _ => return Err("prefilter state does not match the prefilter setting".into()),
+        }
+        Ok(())
+    }
+
     /// The settings.
     pub fn config(&self) -> &Config {
         &self.config

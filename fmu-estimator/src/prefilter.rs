@@ -35,6 +35,20 @@ impl Prefilter {
         }
     }
 
+    /// Whether the filter holds one state per sample value (a filter read back from a
+    /// serialized state).
+    pub fn check(&self) -> Result<(), String> {
+        if self.z.len() == SAMPLE_LEN && self.cutoff_hz > 0.0 && self.cutoff_hz.is_finite() {
+            Ok(())
+        } else {
+            Err(format!(
+                "prefilter of {} states at {} Hz",
+                self.z.len(),
+                self.cutoff_hz
+            ))
+        }
+    }
+
     fn design(&mut self, h: f64) {
         // Prewarped analog cut-off, then the bilinear transform of ω²/(s² + √2 ω s + ω²).
         let nyquist_fraction = (self.cutoff_hz * h).min(0.49);

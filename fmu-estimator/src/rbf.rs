@@ -102,6 +102,29 @@ impl Network {
         self.inputs.iter().position(|&i| i == idx)
     }
 
+    /// Whether the network's vectors agree with each other, read at most `max_inputs`
+    /// inputs and have at most `max_neurons` neurons (a network read back from a serialized
+    /// state); what is wrong if not.
+    pub fn check(&self, max_inputs: usize, max_neurons: usize) -> Result<(), String> {
+        let n = self.inputs.len();
+        let consistent = self.inputs.iter().all(|&i| i < max_inputs)
+            && self.scaling.offset.len() == n
+            && self.scaling.factor.len() == n
+            && self.linear.len() == n
+            && self.weights.len() <= max_neurons
+            && self.weights.len().checked_mul(n) == Some(self.centres.len());
+        if consistent {
+            Ok(())
+        } else {
+            Err(format!(
+                "network of {} neurons over {n} inputs ({:?}) with {} centre values",
+                self.weights.len(),
+                self.inputs,
+                self.centres.len()
+            ))
+        }
+    }
+
     /// Memory held by the network (bytes): its vectors' capacities.
     pub fn memory_bytes(&self) -> usize {
         8 * (self.centres.capacity()

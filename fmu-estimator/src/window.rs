@@ -80,6 +80,26 @@ impl Window {
         &self.data[slot * SAMPLE_LEN..(slot + 1) * SAMPLE_LEN]
     }
 
+    /// Whether the buffer, its head and length are consistent with its capacity (a window
+    /// read back from a serialized state); what is wrong if not.
+    pub fn check(&self) -> Result<(), String> {
+        let consistent = self.capacity >= 1
+            && self.capacity.checked_mul(SAMPLE_LEN) == Some(self.data.len())
+            && self.head < self.capacity
+            && self.len <= self.capacity;
+        if consistent {
+            Ok(())
+        } else {
+            Err(format!(
+                "window of {} samples with {} values, head {}, length {}",
+                self.capacity,
+                self.data.len(),
+                self.head,
+                self.len
+            ))
+        }
+    }
+
     /// Memory held (bytes).
     pub fn memory_bytes(&self) -> usize {
         8 * self.data.capacity() + std::mem::size_of::<Self>()

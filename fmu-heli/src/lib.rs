@@ -6,6 +6,7 @@
 pub mod aero;
 pub mod dynamics;
 pub mod engine;
+pub mod fault_effects;
 pub mod fmu;
 pub mod frames;
 pub mod linearize;
@@ -15,6 +16,7 @@ pub mod plant;
 pub mod report;
 pub mod rigid_body;
 pub mod rng;
+pub mod saturate;
 pub mod sensors;
 pub mod servo;
 pub mod state;

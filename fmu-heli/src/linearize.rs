@@ -52,11 +52,12 @@ fn reduced_rates(
         omega: heli.params.Omega_nom,
     };
     let t = trim.actuators;
+    // Effectiveness faults scale the perturbations about trim, as the plant applies them.
     let act = Actuators::from_array([
-        t.lon + u[0],
-        t.lat + u[1],
-        t.col + u[2],
-        t.tail + u[3],
+        t.lon + faults.eff_lon * u[0],
+        t.lat + faults.eff_lat * u[1],
+        t.col + faults.eff_col * u[2],
+        t.tail + faults.eff_ped * u[3],
         t.throttle + u[4],
     ]);
     let af = airframe(&heli.params, &body, &act, faults, &Wind::default());

@@ -114,6 +114,12 @@ pub struct Plant {
     trim: TrimPoint,
     reference: ReducedModel,
     derivatives: Vec<Derivative>,
+    /// The faults of the trim (those `derivatives` were linearized with).
+    trimmed_faults: Faults,
+    /// The derivatives in effect under `in_effect_faults` ([`crate::fault_effects`]).
+    in_effect: Vec<Derivative>,
+    /// The faults `in_effect` was computed for.
+    in_effect_faults: Faults,
     x: PlantState,
     turbulence: [f64; TURBULENCE_STATES],
     suspension: [f64; SUSPENSION_STATES],
@@ -197,6 +203,9 @@ impl Plant {
             config,
             trim,
             reference,
+            trimmed_faults: faults,
+            in_effect: derivatives.clone(),
+            in_effect_faults: faults,
             derivatives,
             x,
             turbulence,
@@ -243,7 +252,25 @@ impl Plant {
         &self.reference
     }
 
-    /// The reference derivatives at trim (named as in DESIGN 4).
+    /// The derivatives in effect now: the trim point's reference derivatives with the exact
+    /// effect of the faults now in force ([`crate::fault_effects`]: a lost half of the
+    /// lateral cyclic's effectiveness halves B_lat, a softer hub lowers L_b1 and M_a1).
+    /// Equal to [`Self::reference_derivatives`] while the faults are those of the trim.
+    pub fn derivatives_in_effect(&mut self) -> &[Derivative] {
+        if self.in_effect_faults != self.faults {
+            self.in_effect = crate::fault_effects::in_effect(
+                &self.derivatives,
+                &self.heli.params,
+                &self.trimmed_faults,
+                &self.faults,
+                self.heli.gyro.kp,
+            );
+            self.in_effect_faults = self.faults;
+        }
+        &self.in_effect
+    }
+
+    /// The reference derivatives at trim, with the faults of the trim.
     pub fn reference_derivatives(&self) -> &[Derivative] {
         &self.derivatives
     }

@@ -38,6 +38,24 @@ pub struct AdaptiveElement {
     bound: f64,
 }
 
+impl AdaptiveElement {
+    /// Whether a network read back from a serialized state has its centres and finite
+    /// weights; what is wrong if not.
+    pub fn check(&self) -> Result<(), String> {
+        if self.centres.len() != N_CENTRES {
+            return Err(format!("{} centres, not {N_CENTRES}", self.centres.len()));
+        }
+        let finite = self.weights.iter().flatten().all(|w| w.is_finite())
+            && self.pb.iter().flatten().all(|v| v.is_finite())
+            && self.centres.iter().flatten().all(|v| v.is_finite());
+        if finite {
+            Ok(())
+        } else {
+            Err("non-finite network weights".into())
+        }
+    }
+}
+
 /// The i-th point of the Halton sequence in base `b` (in [0, 1)).
 fn halton(mut i: usize, b: usize) -> f64 {
     let (mut f, mut r) = (1.0, 0.0);

@@ -125,6 +125,13 @@ pub struct Controller {
 }
 
 impl Controller {
+    /// Whether a controller read back from a serialized state is one [`Controller::new`]
+    /// and [`Controller::step`] can make: settings in range, the network whole and finite.
+    pub fn check_restored(&self) -> Result<(), String> {
+        self.config.check().map_err(|e| e.to_string())?;
+        self.network.check()
+    }
+
     /// A controller trimmed for `config.trim_speed`, at rest on the trim attitude.
     pub fn new(config: Config) -> Result<Self, ControllerError> {
         config.check()?;

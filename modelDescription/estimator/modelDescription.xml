@@ -7,7 +7,7 @@
   author="X-Cell testbed"
   version="0.1.0"
   license="MIT OR Apache-2.0"
-  generationTool="hand-written"
+  generationTool="fmi2-export (cargo xtask package)"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 
@@ -64,443 +64,333 @@
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.02"/>
 
   <ModelVariables>
-    <!-- 1 -->
     <ScalarVariable name="u" valueReference="1" description="body velocity u (sensed)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- 2 -->
     <ScalarVariable name="v" valueReference="2" description="body velocity v (sensed)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- 3 -->
     <ScalarVariable name="w" valueReference="3" description="body velocity w (sensed)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- 4 -->
     <ScalarVariable name="p" valueReference="4" description="roll rate p (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 5 -->
     <ScalarVariable name="q" valueReference="5" description="pitch rate q (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 6 -->
     <ScalarVariable name="r" valueReference="6" description="yaw rate r (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 7 -->
     <ScalarVariable name="phi" valueReference="7" description="roll angle phi (sensed)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 8 -->
     <ScalarVariable name="theta" valueReference="8" description="pitch angle theta (sensed)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 9 -->
     <ScalarVariable name="a1" valueReference="9" description="longitudinal flapping a1 (sensed)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 10 -->
     <ScalarVariable name="b1" valueReference="10" description="lateral flapping b1 (sensed)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 11 -->
     <ScalarVariable name="delta_lon" valueReference="11" description="longitudinal cyclic perturbation as commanded" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 12 -->
     <ScalarVariable name="delta_lat" valueReference="12" description="lateral cyclic perturbation as commanded" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 13 -->
     <ScalarVariable name="delta_col" valueReference="13" description="collective perturbation as commanded" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 14 -->
     <ScalarVariable name="delta_ped" valueReference="14" description="pedal perturbation as commanded" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 15 -->
     <ScalarVariable name="delta_thr" valueReference="15" description="throttle perturbation as commanded" causality="input" variability="continuous">
       <Real unit="1" start="0"/>
     </ScalarVariable>
-    <!-- 16 -->
     <ScalarVariable name="ax" valueReference="16" description="body acceleration u' (sensed)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 17 -->
     <ScalarVariable name="ay" valueReference="17" description="body acceleration v' (sensed)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 18 -->
     <ScalarVariable name="az" valueReference="18" description="body acceleration w' (sensed)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- 19 -->
     <ScalarVariable name="p_dot" valueReference="19" description="roll acceleration (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- 20 -->
     <ScalarVariable name="q_dot" valueReference="20" description="pitch acceleration (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- 21 -->
     <ScalarVariable name="r_dot" valueReference="21" description="yaw acceleration (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- 22 -->
     <ScalarVariable name="a1_dot" valueReference="22" description="longitudinal flapping rate (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 23 -->
     <ScalarVariable name="b1_dot" valueReference="23" description="lateral flapping rate (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 24 -->
     <ScalarVariable name="mode" valueReference="100" description="0 thesis (appendix C), 1 scaled, 2 linear, 3 filtered, 4 adaptive, 5 variable window" causality="parameter" variability="fixed">
       <Integer min="0" max="5" start="4"/>
     </ScalarVariable>
-    <!-- 25 -->
     <ScalarVariable name="method" valueReference="101" description="0 Delta Method (absolute values), 1 Modified Delta Method (differences)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- 26 -->
     <ScalarVariable name="window" valueReference="102" description="moving window length in samples (thesis: 50, 100, 150)" causality="parameter" variability="fixed">
       <Integer min="10" max="500" start="100"/>
     </ScalarVariable>
-    <!-- 27 -->
     <ScalarVariable name="max_neurons" valueReference="103" description="neuron limit of each network (newrb: the number of samples)" causality="parameter" variability="fixed">
       <Integer min="1" max="500" start="150"/>
     </ScalarVariable>
-    <!-- 28 -->
     <ScalarVariable name="spread" valueReference="104" description="newrb spread: a neuron gives 0.5 at this distance (input units; standard deviations in the modes that scale)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.001" max="1000" start="0.8326"/>
+      <Real unit="1" min="1e-3" max="1e3" start="0.8326"/>
     </ScalarVariable>
-    <!-- 29 -->
     <ScalarVariable name="goal" valueReference="105" description="training MSE goal of every channel but r_dot (appendix C: 1e-7)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="1e-7"/>
     </ScalarVariable>
-    <!-- 30 -->
     <ScalarVariable name="goal_r_dot" valueReference="106" description="training MSE goal of r_dot (appendix C: 1e-5)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="1e-5"/>
     </ScalarVariable>
-    <!-- 31 -->
     <ScalarVariable name="validation_mse" valueReference="107" description="a stored network is kept while its MSE on the new window is at most this" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="1e-5"/>
     </ScalarVariable>
-    <!-- 32 -->
     <ScalarVariable name="excitation_gate" valueReference="108" description="modes past the thesis: an estimate is updated only while its input's spread is at least this fraction of the largest seen" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="0.6"/>
     </ScalarVariable>
-    <!-- 33 -->
     <ScalarVariable name="prefilter_hz" valueReference="109" description="modes filtered, adaptive and variable: cut-off of the low-pass on every signal" causality="parameter" variability="fixed">
-      <Real unit="Hz" min="0.01" max="1000" start="4"/>
+      <Real unit="Hz" min="0.01" max="1e3" start="4"/>
     </ScalarVariable>
-    <!-- 34 -->
     <ScalarVariable name="gyro_model" valueReference="110" description="modes past the thesis: model the heading-lock gyro between pedal and tail servo" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 35 -->
     <ScalarVariable name="enable.ax" valueReference="120" description="whether this channel is identified" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 36 -->
     <ScalarVariable name="enable.ay" valueReference="121" description="whether this channel is identified" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 37 -->
     <ScalarVariable name="enable.az" valueReference="122" description="whether this channel is identified" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 38 -->
     <ScalarVariable name="enable.p_dot" valueReference="123" description="whether this channel is identified" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 39 -->
     <ScalarVariable name="enable.q_dot" valueReference="124" description="whether this channel is identified" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 40 -->
     <ScalarVariable name="enable.r_dot" valueReference="125" description="whether this channel is identified" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 41 -->
     <ScalarVariable name="enable.a1_dot" valueReference="126" description="whether this channel is identified" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 42 -->
     <ScalarVariable name="enable.b1_dot" valueReference="127" description="whether this channel is identified" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 43 -->
     <ScalarVariable name="X_u" valueReference="200" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 44 -->
     <ScalarVariable name="X_theta" valueReference="201" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 45 -->
     <ScalarVariable name="X_a1" valueReference="202" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 46 -->
     <ScalarVariable name="Y_v" valueReference="203" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 47 -->
     <ScalarVariable name="Y_phi" valueReference="204" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 48 -->
     <ScalarVariable name="Y_b1" valueReference="205" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 49 -->
     <ScalarVariable name="Z_w" valueReference="206" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 50 -->
     <ScalarVariable name="Z_col" valueReference="207" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 51 -->
     <ScalarVariable name="L_v" valueReference="208" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/(m.s)"/>
     </ScalarVariable>
-    <!-- 52 -->
     <ScalarVariable name="L_b1" valueReference="209" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 53 -->
     <ScalarVariable name="M_a1" valueReference="210" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 54 -->
     <ScalarVariable name="M_col" valueReference="211" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 55 -->
     <ScalarVariable name="N_r" valueReference="212" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 56 -->
     <ScalarVariable name="N_ped" valueReference="213" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 57 -->
     <ScalarVariable name="N_thr" valueReference="214" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- 58 -->
     <ScalarVariable name="A_a1" valueReference="215" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 59 -->
     <ScalarVariable name="A_lon" valueReference="216" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 60 -->
     <ScalarVariable name="B_b1" valueReference="217" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 61 -->
     <ScalarVariable name="B_lat" valueReference="218" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 62 -->
     <ScalarVariable name="X_u.ci95" valueReference="300" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 63 -->
     <ScalarVariable name="X_theta.ci95" valueReference="301" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 64 -->
     <ScalarVariable name="X_a1.ci95" valueReference="302" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 65 -->
     <ScalarVariable name="Y_v.ci95" valueReference="303" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 66 -->
     <ScalarVariable name="Y_phi.ci95" valueReference="304" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 67 -->
     <ScalarVariable name="Y_b1.ci95" valueReference="305" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 68 -->
     <ScalarVariable name="Z_w.ci95" valueReference="306" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 69 -->
     <ScalarVariable name="Z_col.ci95" valueReference="307" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 70 -->
     <ScalarVariable name="L_v.ci95" valueReference="308" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/(m.s)"/>
     </ScalarVariable>
-    <!-- 71 -->
     <ScalarVariable name="L_b1.ci95" valueReference="309" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 72 -->
     <ScalarVariable name="M_a1.ci95" valueReference="310" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 73 -->
     <ScalarVariable name="M_col.ci95" valueReference="311" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 74 -->
     <ScalarVariable name="N_r.ci95" valueReference="312" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 75 -->
     <ScalarVariable name="N_ped.ci95" valueReference="313" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 76 -->
     <ScalarVariable name="N_thr.ci95" valueReference="314" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- 77 -->
     <ScalarVariable name="A_a1.ci95" valueReference="315" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 78 -->
     <ScalarVariable name="A_lon.ci95" valueReference="316" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 79 -->
     <ScalarVariable name="B_b1.ci95" valueReference="317" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 80 -->
     <ScalarVariable name="B_lat.ci95" valueReference="318" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 81 -->
     <ScalarVariable name="X_u.ok" valueReference="400" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 82 -->
     <ScalarVariable name="X_theta.ok" valueReference="401" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 83 -->
     <ScalarVariable name="X_a1.ok" valueReference="402" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 84 -->
     <ScalarVariable name="Y_v.ok" valueReference="403" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 85 -->
     <ScalarVariable name="Y_phi.ok" valueReference="404" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 86 -->
     <ScalarVariable name="Y_b1.ok" valueReference="405" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 87 -->
     <ScalarVariable name="Z_w.ok" valueReference="406" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 88 -->
     <ScalarVariable name="Z_col.ok" valueReference="407" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 89 -->
     <ScalarVariable name="L_v.ok" valueReference="408" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 90 -->
     <ScalarVariable name="L_b1.ok" valueReference="409" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 91 -->
     <ScalarVariable name="M_a1.ok" valueReference="410" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 92 -->
     <ScalarVariable name="M_col.ok" valueReference="411" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 93 -->
     <ScalarVariable name="N_r.ok" valueReference="412" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 94 -->
     <ScalarVariable name="N_ped.ok" valueReference="413" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 95 -->
     <ScalarVariable name="N_thr.ok" valueReference="414" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 96 -->
     <ScalarVariable name="A_a1.ok" valueReference="415" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 97 -->
     <ScalarVariable name="A_lon.ok" valueReference="416" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 98 -->
     <ScalarVariable name="B_b1.ok" valueReference="417" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 99 -->
     <ScalarVariable name="B_lat.ok" valueReference="418" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 100 -->
     <ScalarVariable name="net_size.ax" valueReference="500" description="neurons of this channel's network (0 without one)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 101 -->
     <ScalarVariable name="net_size.ay" valueReference="501" description="neurons of this channel's network (0 without one)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 102 -->
     <ScalarVariable name="net_size.az" valueReference="502" description="neurons of this channel's network (0 without one)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 103 -->
     <ScalarVariable name="net_size.p_dot" valueReference="503" description="neurons of this channel's network (0 without one)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 104 -->
     <ScalarVariable name="net_size.q_dot" valueReference="504" description="neurons of this channel's network (0 without one)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 105 -->
     <ScalarVariable name="net_size.r_dot" valueReference="505" description="neurons of this channel's network (0 without one)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 106 -->
     <ScalarVariable name="net_size.a1_dot" valueReference="506" description="neurons of this channel's network (0 without one)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 107 -->
     <ScalarVariable name="net_size.b1_dot" valueReference="507" description="neurons of this channel's network (0 without one)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 108 -->
     <ScalarVariable name="memory_bytes" valueReference="510" description="memory the estimator holds: window, networks, training buffers (bytes)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 109 -->
     <ScalarVariable name="retrains" valueReference="511" description="network trainings so far, all channels" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 110 -->
     <ScalarVariable name="samples" valueReference="512" description="samples in the window" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
@@ -578,74 +468,74 @@
       <Unknown index="110" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
     </InitialUnknowns>
   </ModelStructure>
 

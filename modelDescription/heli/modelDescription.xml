@@ -7,7 +7,7 @@
   author="X-Cell testbed"
   version="0.1.0"
   license="MIT OR Apache-2.0"
-  generationTool="hand-written"
+  generationTool="fmi2-export (cargo xtask package)"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 
@@ -107,920 +107,787 @@
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.02"/>
 
   <ModelVariables>
-    <!-- 1 -->
     <ScalarVariable name="delta_lon" valueReference="1" description="longitudinal cyclic perturbation about trim; positive tilts the disc back (nose up)" causality="input" variability="continuous">
       <Real unit="rad" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
-    <!-- 2 -->
     <ScalarVariable name="delta_lat" valueReference="2" description="lateral cyclic perturbation about trim; positive tilts the disc right (roll right)" causality="input" variability="continuous">
       <Real unit="rad" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
-    <!-- 3 -->
     <ScalarVariable name="delta_col" valueReference="3" description="collective pitch perturbation about trim; positive raises thrust" causality="input" variability="continuous">
       <Real unit="rad" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
-    <!-- 4 -->
     <ScalarVariable name="delta_ped" valueReference="4" description="pedal as tail rotor pitch perturbation into the heading-lock gyro; positive yaws right" causality="input" variability="continuous">
       <Real unit="rad" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
-    <!-- 5 -->
     <ScalarVariable name="delta_thr" valueReference="5" description="throttle perturbation added to the governor's command" causality="input" variability="continuous">
       <Real unit="1" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 6 -->
     <ScalarVariable name="eff_lon" valueReference="6" description="effectiveness of delta_lon: multiplies the perturbation about trim" causality="input" variability="continuous">
       <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
-    <!-- 7 -->
     <ScalarVariable name="eff_lat" valueReference="7" description="effectiveness of delta_lat: multiplies the perturbation about trim" causality="input" variability="continuous">
       <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
-    <!-- 8 -->
     <ScalarVariable name="eff_col" valueReference="8" description="effectiveness of delta_col: multiplies the perturbation about trim" causality="input" variability="continuous">
       <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
-    <!-- 9 -->
     <ScalarVariable name="eff_ped" valueReference="9" description="effectiveness of the tail rotor pitch perturbation (pedal and gyro)" causality="input" variability="continuous">
       <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
-    <!-- 10 -->
     <ScalarVariable name="fault_hub_stiffness" valueReference="10" description="multiplier on the hub torsional stiffness K_beta" causality="input" variability="continuous">
       <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
-    <!-- 11 -->
     <ScalarVariable name="fault_engine_power" valueReference="11" description="multiplier on the engine's maximum power P_eng_max" causality="input" variability="continuous">
       <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
-    <!-- 12 -->
     <ScalarVariable name="wind_N" valueReference="12" description="steady wind (air velocity over ground), north-east-down, added to the turbulence" causality="input" variability="continuous">
       <Real unit="m/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
-    <!-- 13 -->
     <ScalarVariable name="wind_E" valueReference="13" description="steady wind (air velocity over ground), north-east-down, added to the turbulence" causality="input" variability="continuous">
       <Real unit="m/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
-    <!-- 14 -->
     <ScalarVariable name="wind_D" valueReference="14" description="steady wind (air velocity over ground), north-east-down, added to the turbulence" causality="input" variability="continuous">
       <Real unit="m/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
-    <!-- 15 -->
     <ScalarVariable name="trim_speed" valueReference="100" description="forward speed of the level trim computed at initialization" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0" max="25" start="0"/>
     </ScalarVariable>
-    <!-- 16 -->
     <ScalarVariable name="altitude" valueReference="101" description="height above ground: start position and turbulence scale lengths" causality="parameter" variability="fixed">
       <Real unit="m" min="3" max="300" start="30"/>
     </ScalarVariable>
-    <!-- 17 -->
     <ScalarVariable name="turbulence_W20" valueReference="102" description="wind speed at 6 m of the Dryden model: 0 calm, 7.6 light, 15.3 moderate, 22.9 severe" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0" max="30" start="0"/>
     </ScalarVariable>
-    <!-- 18 -->
     <ScalarVariable name="turbulence_V_min" valueReference="103" description="least mean speed of the frozen-field turbulence (hover uses it)" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0.5" max="30" start="5"/>
     </ScalarVariable>
-    <!-- 19 -->
     <ScalarVariable name="sensor_noise" valueReference="104" description="sensor noise fraction: y (1 + f n1) + f scale n2 (0.05 in the thesis's noisy case)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <!-- 20 -->
     <ScalarVariable name="integration_step" valueReference="105" description="largest RK4 step inside a communication step" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0001" max="0.02" start="0.004"/>
+      <Real unit="s" min="1e-4" max="0.02" start="4e-3"/>
     </ScalarVariable>
-    <!-- 21 -->
     <ScalarVariable name="gyro_Kp" valueReference="106" description="heading-lock gyro: tail pitch per yaw rate" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.001" max="1" start="0.08"/>
+      <Real unit="s" min="1e-3" max="1" start="0.08"/>
     </ScalarVariable>
-    <!-- 22 -->
     <ScalarVariable name="gyro_Ki" valueReference="107" description="heading-lock gyro: tail pitch per heading error" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="10" start="0.2"/>
     </ScalarVariable>
-    <!-- 23 -->
     <ScalarVariable name="noise_scale.velocity" valueReference="108" description="reference magnitude of the additive sensor noise of this signal group" causality="parameter" variability="fixed">
-      <Real unit="m/s" min="0" max="1000" start="1"/>
+      <Real unit="m/s" min="0" max="1e3" start="1"/>
     </ScalarVariable>
-    <!-- 24 -->
     <ScalarVariable name="noise_scale.attitude" valueReference="109" description="reference magnitude of the additive sensor noise of this signal group" causality="parameter" variability="fixed">
-      <Real unit="rad" min="0" max="1000" start="0.05"/>
+      <Real unit="rad" min="0" max="1e3" start="0.05"/>
     </ScalarVariable>
-    <!-- 25 -->
     <ScalarVariable name="noise_scale.rate" valueReference="110" description="reference magnitude of the additive sensor noise of this signal group" causality="parameter" variability="fixed">
-      <Real unit="rad/s" min="0" max="1000" start="0.2"/>
+      <Real unit="rad/s" min="0" max="1e3" start="0.2"/>
     </ScalarVariable>
-    <!-- 26 -->
     <ScalarVariable name="noise_scale.flapping" valueReference="111" description="reference magnitude of the additive sensor noise of this signal group" causality="parameter" variability="fixed">
-      <Real unit="rad" min="0" max="1000" start="0.01"/>
+      <Real unit="rad" min="0" max="1e3" start="0.01"/>
     </ScalarVariable>
-    <!-- 27 -->
     <ScalarVariable name="noise_scale.acceleration" valueReference="112" description="reference magnitude of the additive sensor noise of this signal group" causality="parameter" variability="fixed">
-      <Real unit="m/s2" min="0" max="1000" start="1"/>
+      <Real unit="m/s2" min="0" max="1e3" start="1"/>
     </ScalarVariable>
-    <!-- 28 -->
     <ScalarVariable name="noise_scale.angular_acceleration" valueReference="113" description="reference magnitude of the additive sensor noise of this signal group" causality="parameter" variability="fixed">
-      <Real unit="rad/s2" min="0" max="1000" start="5"/>
+      <Real unit="rad/s2" min="0" max="1e3" start="5"/>
     </ScalarVariable>
-    <!-- 29 -->
     <ScalarVariable name="noise_scale.flapping_rate" valueReference="114" description="reference magnitude of the additive sensor noise of this signal group" causality="parameter" variability="fixed">
-      <Real unit="rad/s" min="0" max="1000" start="0.1"/>
+      <Real unit="rad/s" min="0" max="1e3" start="0.1"/>
     </ScalarVariable>
-    <!-- 30 -->
     <ScalarVariable name="seed" valueReference="120" description="seed of turbulence and sensor noise: same seed, same result, bit for bit" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <!-- 31 -->
     <ScalarVariable name="imu_suspension" valueReference="121" description="rate gyros on the resonant avionics suspension (f_p_s, f_q_s, f_r_s, xi_s); Co-Simulation only" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 32 -->
     <ScalarVariable name="gyro_on" valueReference="122" description="heading-lock gyro in the loop; off, delta_ped drives the tail servo directly" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 33 -->
     <ScalarVariable name="A_lon_nom" valueReference="200" description="Longitudinal cyclic to flap gain at nominal rotor speed, A_δlon^nom (rad/rad)." causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="20" start="4.2"/>
     </ScalarVariable>
-    <!-- 34 -->
     <ScalarVariable name="a_mr" valueReference="201" description="Main rotor blade lift curve slope a_mr (1/rad)." causality="parameter" variability="fixed">
       <Real unit="1/rad" min="0.1" max="10" start="5.5"/>
     </ScalarVariable>
-    <!-- 35 -->
     <ScalarVariable name="a_tr" valueReference="202" description="Tail rotor blade lift curve slope a_tr (1/rad)." causality="parameter" variability="fixed">
       <Real unit="1/rad" min="0.1" max="10" start="5"/>
     </ScalarVariable>
-    <!-- 36 -->
     <ScalarVariable name="B_lat_nom" valueReference="203" description="Lateral cyclic to flap gain at nominal rotor speed, B_δlat^nom (rad/rad)." causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="20" start="4.2"/>
     </ScalarVariable>
-    <!-- 37 -->
     <ScalarVariable name="CLa_vf" valueReference="204" description="Vertical fin lift curve slope C_Lα^vf (1/rad)." causality="parameter" variability="fixed">
       <Real unit="1/rad" min="0" max="10" start="2"/>
     </ScalarVariable>
-    <!-- 38 -->
     <ScalarVariable name="CLa_ht" valueReference="205" description="Horizontal stabilizer lift curve slope C_Lα^ht (1/rad)." causality="parameter" variability="fixed">
       <Real unit="1/rad" min="0" max="10" start="3"/>
     </ScalarVariable>
-    <!-- 39 -->
     <ScalarVariable name="CD0_mr" valueReference="206" description="Main rotor blade zero-lift drag coefficient C_D0^mr (1)." causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="0.5" start="0.024"/>
     </ScalarVariable>
-    <!-- 40 -->
     <ScalarVariable name="CTmax_mr" valueReference="207" description="Main rotor maximum thrust coefficient C_Tmax^mr (1)." causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0001" max="0.1" start="0.0055"/>
+      <Real unit="1" min="1e-4" max="0.1" start="0.0055"/>
     </ScalarVariable>
-    <!-- 41 -->
     <ScalarVariable name="c_mr" valueReference="208" description="Main rotor chord c_mr (m)." causality="parameter" variability="fixed">
-      <Real unit="m" min="0.001" max="1" start="0.058"/>
+      <Real unit="m" min="1e-3" max="1" start="0.058"/>
     </ScalarVariable>
-    <!-- 42 -->
     <ScalarVariable name="CD0_tr" valueReference="209" description="Tail rotor blade zero-lift drag coefficient C_D0^tr (1)." causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="0.5" start="0.024"/>
     </ScalarVariable>
-    <!-- 43 -->
     <ScalarVariable name="CTmax_tr" valueReference="210" description="Tail rotor maximum thrust coefficient C_Tmax^tr (1)." causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0001" max="0.5" start="0.05"/>
+      <Real unit="1" min="1e-4" max="0.5" start="0.05"/>
     </ScalarVariable>
-    <!-- 44 -->
     <ScalarVariable name="c_tr" valueReference="211" description="Tail rotor chord c_tr (m)." causality="parameter" variability="fixed">
-      <Real unit="m" min="0.001" max="1" start="0.029"/>
+      <Real unit="m" min="1e-3" max="1" start="0.029"/>
     </ScalarVariable>
-    <!-- 45 -->
     <ScalarVariable name="delta_r_trim" valueReference="212" description="Tail rotor pitch trim offset δ_r^trim (rad): the trim solver's first guess." causality="parameter" variability="fixed">
       <Real unit="rad" min="-0.5" max="0.5" start="0.1"/>
     </ScalarVariable>
-    <!-- 46 -->
     <ScalarVariable name="eps_vf_tr" valueReference="213" description="Fraction of the vertical fin exposed to the tail rotor induced velocity ε_vf^tr (1)." causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="0.2"/>
     </ScalarVariable>
-    <!-- 47 -->
     <ScalarVariable name="f_p_s" valueReference="214" description="Rolling resonance frequency of the avionics suspension f_p^s (Hz)." causality="parameter" variability="fixed">
-      <Real unit="Hz" min="0.1" max="1000" start="12.5"/>
+      <Real unit="Hz" min="0.1" max="1e3" start="12.5"/>
     </ScalarVariable>
-    <!-- 48 -->
     <ScalarVariable name="f_q_s" valueReference="215" description="Pitching resonance frequency of the avionics suspension f_q^s (Hz)." causality="parameter" variability="fixed">
-      <Real unit="Hz" min="0.1" max="1000" start="9"/>
+      <Real unit="Hz" min="0.1" max="1e3" start="9"/>
     </ScalarVariable>
-    <!-- 49 -->
     <ScalarVariable name="f_r_s" valueReference="216" description="Yawing resonance frequency of the avionics suspension f_r^s (Hz)." causality="parameter" variability="fixed">
-      <Real unit="Hz" min="0.1" max="1000" start="9.6"/>
+      <Real unit="Hz" min="0.1" max="1e3" start="9.6"/>
     </ScalarVariable>
-    <!-- 50 -->
     <ScalarVariable name="gamma_fb" valueReference="217" description="Stabilizer bar Lock number γ_fb (1)." causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="10" start="0.8"/>
     </ScalarVariable>
-    <!-- 51 -->
     <ScalarVariable name="h_mr" valueReference="218" description="Main rotor hub height above the c.g. h_mr (m)." causality="parameter" variability="fixed">
       <Real unit="m" min="-1" max="2" start="0.235"/>
     </ScalarVariable>
-    <!-- 52 -->
     <ScalarVariable name="h_tr" valueReference="219" description="Tail rotor hub height above the c.g. h_tr (m)." causality="parameter" variability="fixed">
-      <Real unit="m" min="0.001" max="2" start="0.08"/>
+      <Real unit="m" min="1e-3" max="2" start="0.08"/>
     </ScalarVariable>
-    <!-- 53 -->
     <ScalarVariable name="I_beta_mr" valueReference="220" description="Main rotor blade flapping inertia I_β,mr (kg m²)." causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0001" max="10" start="0.038"/>
+      <Real unit="kg.m2" min="1e-4" max="10" start="0.038"/>
     </ScalarVariable>
-    <!-- 54 -->
     <ScalarVariable name="Ixx" valueReference="221" description="Rolling moment of inertia I_xx (kg m²)." causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.001" max="100" start="0.18"/>
+      <Real unit="kg.m2" min="1e-3" max="100" start="0.18"/>
     </ScalarVariable>
-    <!-- 55 -->
     <ScalarVariable name="Iyy" valueReference="222" description="Pitching moment of inertia I_yy (kg m²)." causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.001" max="100" start="0.34"/>
+      <Real unit="kg.m2" min="1e-3" max="100" start="0.34"/>
     </ScalarVariable>
-    <!-- 56 -->
     <ScalarVariable name="Izz" valueReference="223" description="Yawing moment of inertia I_zz (kg m²)." causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.001" max="100" start="0.28"/>
+      <Real unit="kg.m2" min="1e-3" max="100" start="0.28"/>
     </ScalarVariable>
-    <!-- 57 -->
     <ScalarVariable name="K_beta" valueReference="224" description="Hub torsional stiffness K_β (N m/rad)." causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" min="0" max="1000" start="54"/>
+      <Real unit="N.m/rad" min="0" max="1e3" start="54"/>
     </ScalarVariable>
-    <!-- 58 -->
     <ScalarVariable name="K_i" valueReference="225" description="Integral governor gain K_i (1/rad)." causality="parameter" variability="fixed">
       <Real unit="1/rad" min="0" max="10" start="0.02"/>
     </ScalarVariable>
-    <!-- 59 -->
     <ScalarVariable name="K_p" valueReference="226" description="Proportional governor gain K_p (s/rad)." causality="parameter" variability="fixed">
       <Real unit="s/rad" min="0" max="10" start="0.01"/>
     </ScalarVariable>
-    <!-- 60 -->
     <ScalarVariable name="K_mu" valueReference="227" description="Scaling of the flap response to speed variation K_μ (1)." causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="10" start="0.2"/>
     </ScalarVariable>
-    <!-- 61 -->
     <ScalarVariable name="l_ht" valueReference="228" description="Stabilizer location behind the c.g. l_ht (m)." causality="parameter" variability="fixed">
       <Real unit="m" min="0" max="5" start="0.71"/>
     </ScalarVariable>
-    <!-- 62 -->
     <ScalarVariable name="l_tr" valueReference="229" description="Tail rotor hub location behind the c.g. l_tr (m)." causality="parameter" variability="fixed">
       <Real unit="m" min="0.01" max="5" start="0.91"/>
     </ScalarVariable>
-    <!-- 63 -->
     <ScalarVariable name="m" valueReference="230" description="Helicopter mass m (kg)." causality="parameter" variability="fixed">
       <Real unit="kg" min="0.1" max="200" start="8.2"/>
     </ScalarVariable>
-    <!-- 64 -->
     <ScalarVariable name="n_es" valueReference="231" description="Gear ratio of the engine shaft to the main rotor n_es (1)." causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="100" start="9"/>
     </ScalarVariable>
-    <!-- 65 -->
     <ScalarVariable name="n_tr" valueReference="232" description="Gear ratio of the tail rotor to the main rotor n_tr (1)." causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="100" start="4.66"/>
     </ScalarVariable>
-    <!-- 66 -->
     <ScalarVariable name="Omega_nom" valueReference="233" description="Nominal main rotor speed Ω_nom (rad/s), also the governor's set point." causality="parameter" variability="fixed">
-      <Real unit="rad/s" min="10" max="1000" start="167"/>
+      <Real unit="rad/s" min="10" max="1e3" start="167"/>
     </ScalarVariable>
-    <!-- 67 -->
     <ScalarVariable name="P_eng_idle" valueReference="234" description="Engine idle power P_eng^idle (W)." causality="parameter" variability="fixed">
-      <Real unit="W" min="0" max="100000" start="0"/>
+      <Real unit="W" min="0" max="1e5" start="0"/>
     </ScalarVariable>
-    <!-- 68 -->
     <ScalarVariable name="P_eng_max" valueReference="235" description="Engine maximum power P_eng^max (W)." causality="parameter" variability="fixed">
-      <Real unit="W" min="1" max="100000" start="2000"/>
+      <Real unit="W" min="1" max="1e5" start="2e3"/>
     </ScalarVariable>
-    <!-- 69 -->
     <ScalarVariable name="R_mr" valueReference="236" description="Main rotor radius R_mr (m)." causality="parameter" variability="fixed">
       <Real unit="m" min="0.05" max="10" start="0.775"/>
     </ScalarVariable>
-    <!-- 70 -->
     <ScalarVariable name="R_tr" valueReference="237" description="Tail rotor radius R_tr (m)." causality="parameter" variability="fixed">
       <Real unit="m" min="0.01" max="5" start="0.13"/>
     </ScalarVariable>
-    <!-- 71 -->
     <ScalarVariable name="S_x_fus" valueReference="238" description="Frontal fuselage drag area S_x^fus (m²)." causality="parameter" variability="fixed">
       <Real unit="m2" min="0" max="10" start="0.1"/>
     </ScalarVariable>
-    <!-- 72 -->
     <ScalarVariable name="S_y_fus" valueReference="239" description="Side fuselage drag area S_y^fus (m²)." causality="parameter" variability="fixed">
       <Real unit="m2" min="0" max="10" start="0.22"/>
     </ScalarVariable>
-    <!-- 73 -->
     <ScalarVariable name="S_z_fus" valueReference="240" description="Vertical fuselage drag area S_z^fus (m²)." causality="parameter" variability="fixed">
       <Real unit="m2" min="0" max="10" start="0.15"/>
     </ScalarVariable>
-    <!-- 74 -->
     <ScalarVariable name="S_ht" valueReference="241" description="Horizontal stabilizer area S_ht (m²)." causality="parameter" variability="fixed">
       <Real unit="m2" min="0" max="5" start="0.01"/>
     </ScalarVariable>
-    <!-- 75 -->
     <ScalarVariable name="S_vf" valueReference="242" description="Effective vertical fin area S_vf (m²)." causality="parameter" variability="fixed">
       <Real unit="m2" min="0" max="5" start="0.012"/>
     </ScalarVariable>
-    <!-- 76 -->
     <ScalarVariable name="xi_s" valueReference="243" description="Damping ratio of the avionics suspension ξ^s (1)." causality="parameter" variability="fixed">
-      <Real unit="1" min="0.001" max="2" start="0.05"/>
+      <Real unit="1" min="1e-3" max="2" start="0.05"/>
     </ScalarVariable>
-    <!-- 77 -->
     <ScalarVariable name="rho" valueReference="244" description="Air density ρ (kg/m³), sea-level standard atmosphere." causality="parameter" variability="fixed">
       <Real unit="kg/m3" min="0.1" max="2" start="1.225"/>
     </ScalarVariable>
-    <!-- 78 -->
     <ScalarVariable name="g" valueReference="245" description="Gravitational acceleration g (m/s²)." causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0.1" max="30" start="9.81"/>
     </ScalarVariable>
-    <!-- 79 -->
     <ScalarVariable name="eta_w" valueReference="246" description="Gavrilets et al. (2003)." causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="2" start="0.9"/>
     </ScalarVariable>
-    <!-- 80 -->
     <ScalarVariable name="I_rot_factor" valueReference="247" description="Rotating inertia as a multiple of I_β,mr (eq. 2.51: 2.5)." causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="100" start="2.5"/>
     </ScalarVariable>
-    <!-- 81 -->
     <ScalarVariable name="u" valueReference="300" description="sensed body velocity u (GPS-derived); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 82 -->
     <ScalarVariable name="v" valueReference="301" description="sensed body velocity v (GPS-derived); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 83 -->
     <ScalarVariable name="w" valueReference="302" description="sensed body velocity w (GPS-derived); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 84 -->
     <ScalarVariable name="phi" valueReference="303" description="sensed roll angle phi (attitude estimate); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 85 -->
     <ScalarVariable name="theta" valueReference="304" description="sensed pitch angle theta (attitude estimate); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 86 -->
     <ScalarVariable name="psi" valueReference="305" description="sensed heading psi (attitude estimate); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 87 -->
     <ScalarVariable name="p" valueReference="306" description="sensed roll rate p (rate gyro); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 88 -->
     <ScalarVariable name="q" valueReference="307" description="sensed pitch rate q (rate gyro); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 89 -->
     <ScalarVariable name="r" valueReference="308" description="sensed yaw rate r (rate gyro); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 90 -->
     <ScalarVariable name="a1" valueReference="309" description="sensed longitudinal flapping a1, positive disc back; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 91 -->
     <ScalarVariable name="b1" valueReference="310" description="sensed lateral flapping b1, positive disc right; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 92 -->
     <ScalarVariable name="ax" valueReference="311" description="sensed body-axis acceleration du/dt as in thesis 4.5.6 (not the specific force an accelerometer reads); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 93 -->
     <ScalarVariable name="ay" valueReference="312" description="sensed body-axis acceleration dv/dt as in thesis 4.5.6 (not the specific force an accelerometer reads); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 94 -->
     <ScalarVariable name="az" valueReference="313" description="sensed body-axis acceleration dw/dt as in thesis 4.5.6 (not the specific force an accelerometer reads); Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 95 -->
     <ScalarVariable name="p_dot" valueReference="314" description="sensed roll acceleration dp/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- 96 -->
     <ScalarVariable name="q_dot" valueReference="315" description="sensed pitch acceleration dq/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- 97 -->
     <ScalarVariable name="r_dot" valueReference="316" description="sensed yaw acceleration dr/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- 98 -->
     <ScalarVariable name="a1_dot" valueReference="317" description="sensed longitudinal flapping rate da1/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 99 -->
     <ScalarVariable name="b1_dot" valueReference="318" description="sensed lateral flapping rate db1/dt; Co-Simulation adds the configured sensor noise" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 100 -->
     <ScalarVariable name="truth.u" valueReference="400" description="noise-free body velocity u (GPS-derived)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 101 -->
     <ScalarVariable name="truth.v" valueReference="401" description="noise-free body velocity v (GPS-derived)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 102 -->
     <ScalarVariable name="truth.w" valueReference="402" description="noise-free body velocity w (GPS-derived)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 103 -->
     <ScalarVariable name="truth.phi" valueReference="403" description="noise-free roll angle phi (attitude estimate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 104 -->
     <ScalarVariable name="truth.theta" valueReference="404" description="noise-free pitch angle theta (attitude estimate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 105 -->
     <ScalarVariable name="truth.psi" valueReference="405" description="noise-free heading psi (attitude estimate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 106 -->
     <ScalarVariable name="truth.p" valueReference="406" description="noise-free roll rate p (rate gyro)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 107 -->
     <ScalarVariable name="truth.q" valueReference="407" description="noise-free pitch rate q (rate gyro)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 108 -->
     <ScalarVariable name="truth.r" valueReference="408" description="noise-free yaw rate r (rate gyro)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 109 -->
     <ScalarVariable name="truth.a1" valueReference="409" description="noise-free longitudinal flapping a1, positive disc back" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 110 -->
     <ScalarVariable name="truth.b1" valueReference="410" description="noise-free lateral flapping b1, positive disc right" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 111 -->
     <ScalarVariable name="truth.ax" valueReference="411" description="noise-free body-axis acceleration du/dt as in thesis 4.5.6 (not the specific force an accelerometer reads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 112 -->
     <ScalarVariable name="truth.ay" valueReference="412" description="noise-free body-axis acceleration dv/dt as in thesis 4.5.6 (not the specific force an accelerometer reads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 113 -->
     <ScalarVariable name="truth.az" valueReference="413" description="noise-free body-axis acceleration dw/dt as in thesis 4.5.6 (not the specific force an accelerometer reads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 114 -->
     <ScalarVariable name="truth.p_dot" valueReference="414" description="noise-free roll acceleration dp/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- 115 -->
     <ScalarVariable name="truth.q_dot" valueReference="415" description="noise-free pitch acceleration dq/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- 116 -->
     <ScalarVariable name="truth.r_dot" valueReference="416" description="noise-free yaw acceleration dr/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- 117 -->
     <ScalarVariable name="truth.a1_dot" valueReference="417" description="noise-free longitudinal flapping rate da1/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 118 -->
     <ScalarVariable name="truth.b1_dot" valueReference="418" description="noise-free lateral flapping rate db1/dt" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 119 -->
     <ScalarVariable name="x_E" valueReference="500" description="north position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 120 -->
     <ScalarVariable name="y_E" valueReference="501" description="east position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 121 -->
     <ScalarVariable name="z_E" valueReference="502" description="down position (negative altitude)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 122 -->
     <ScalarVariable name="Omega" valueReference="503" description="main rotor speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 123 -->
     <ScalarVariable name="thrust" valueReference="504" description="main rotor thrust" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 124 -->
     <ScalarVariable name="main_rotor.torque" valueReference="505" description="main rotor aerodynamic torque" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 125 -->
     <ScalarVariable name="tail_rotor.thrust" valueReference="506" description="tail rotor thrust (to the left, against the main rotor torque)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 126 -->
     <ScalarVariable name="engine.power" valueReference="507" description="engine shaft power" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- 127 -->
     <ScalarVariable name="throttle" valueReference="508" description="governed throttle" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 128 -->
     <ScalarVariable name="servo.lon" valueReference="509" description="longitudinal cyclic at the rotor (servo output)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 129 -->
     <ScalarVariable name="servo.lat" valueReference="510" description="lateral cyclic at the rotor (servo output)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 130 -->
     <ScalarVariable name="servo.col" valueReference="511" description="collective pitch at the rotor (servo output)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 131 -->
     <ScalarVariable name="servo.tail" valueReference="512" description="tail rotor pitch (servo output)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 132 -->
     <ScalarVariable name="gust.u" valueReference="513" description="turbulence along body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 133 -->
     <ScalarVariable name="gust.v" valueReference="514" description="turbulence along body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 134 -->
     <ScalarVariable name="gust.w" valueReference="515" description="turbulence along body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 135 -->
     <ScalarVariable name="airspeed" valueReference="516" description="air speed at the c.g." causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 136 -->
     <ScalarVariable name="inflow.lambda0" valueReference="517" description="main rotor inflow ratio" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 137 -->
     <ScalarVariable name="governor.integrator" valueReference="600" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 138 -->
     <ScalarVariable name="gyro.integrator" valueReference="601" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 139 -->
     <ScalarVariable name="servo.lon.x1" valueReference="602" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 140 -->
     <ScalarVariable name="servo.lon.x2" valueReference="603" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 141 -->
     <ScalarVariable name="servo.lon.z" valueReference="604" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 142 -->
     <ScalarVariable name="servo.lat.x1" valueReference="605" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 143 -->
     <ScalarVariable name="servo.lat.x2" valueReference="606" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 144 -->
     <ScalarVariable name="servo.lat.z" valueReference="607" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 145 -->
     <ScalarVariable name="servo.col.x1" valueReference="608" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 146 -->
     <ScalarVariable name="servo.col.x2" valueReference="609" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 147 -->
     <ScalarVariable name="servo.col.z" valueReference="610" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 148 -->
     <ScalarVariable name="servo.tail.x1" valueReference="611" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 149 -->
     <ScalarVariable name="servo.tail.x2" valueReference="612" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 150 -->
     <ScalarVariable name="servo.tail.z" valueReference="613" description="internal state (integrator or servo), a Model Exchange state" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 151 -->
     <ScalarVariable name="der(truth.u)" valueReference="700" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="100"/>
     </ScalarVariable>
-    <!-- 152 -->
     <ScalarVariable name="der(truth.v)" valueReference="701" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="101"/>
     </ScalarVariable>
-    <!-- 153 -->
     <ScalarVariable name="der(truth.w)" valueReference="702" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="102"/>
     </ScalarVariable>
-    <!-- 154 -->
     <ScalarVariable name="der(truth.p)" valueReference="703" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="106"/>
     </ScalarVariable>
-    <!-- 155 -->
     <ScalarVariable name="der(truth.q)" valueReference="704" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="107"/>
     </ScalarVariable>
-    <!-- 156 -->
     <ScalarVariable name="der(truth.r)" valueReference="705" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="108"/>
     </ScalarVariable>
-    <!-- 157 -->
     <ScalarVariable name="der(truth.phi)" valueReference="706" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="103"/>
     </ScalarVariable>
-    <!-- 158 -->
     <ScalarVariable name="der(truth.theta)" valueReference="707" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="104"/>
     </ScalarVariable>
-    <!-- 159 -->
     <ScalarVariable name="der(truth.psi)" valueReference="708" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="105"/>
     </ScalarVariable>
-    <!-- 160 -->
     <ScalarVariable name="der(x_E)" valueReference="709" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="119"/>
     </ScalarVariable>
-    <!-- 161 -->
     <ScalarVariable name="der(y_E)" valueReference="710" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="120"/>
     </ScalarVariable>
-    <!-- 162 -->
     <ScalarVariable name="der(z_E)" valueReference="711" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="121"/>
     </ScalarVariable>
-    <!-- 163 -->
     <ScalarVariable name="der(truth.a1)" valueReference="712" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="109"/>
     </ScalarVariable>
-    <!-- 164 -->
     <ScalarVariable name="der(truth.b1)" valueReference="713" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="110"/>
     </ScalarVariable>
-    <!-- 165 -->
     <ScalarVariable name="der(Omega)" valueReference="714" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="122"/>
     </ScalarVariable>
-    <!-- 166 -->
     <ScalarVariable name="der(governor.integrator)" valueReference="715" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="137"/>
     </ScalarVariable>
-    <!-- 167 -->
     <ScalarVariable name="der(gyro.integrator)" valueReference="716" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="138"/>
     </ScalarVariable>
-    <!-- 168 -->
     <ScalarVariable name="der(servo.lon.x1)" valueReference="717" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="139"/>
     </ScalarVariable>
-    <!-- 169 -->
     <ScalarVariable name="der(servo.lon.x2)" valueReference="718" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="140"/>
     </ScalarVariable>
-    <!-- 170 -->
     <ScalarVariable name="der(servo.lon.z)" valueReference="719" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="141"/>
     </ScalarVariable>
-    <!-- 171 -->
     <ScalarVariable name="der(servo.lat.x1)" valueReference="720" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="142"/>
     </ScalarVariable>
-    <!-- 172 -->
     <ScalarVariable name="der(servo.lat.x2)" valueReference="721" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="143"/>
     </ScalarVariable>
-    <!-- 173 -->
     <ScalarVariable name="der(servo.lat.z)" valueReference="722" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="144"/>
     </ScalarVariable>
-    <!-- 174 -->
     <ScalarVariable name="der(servo.col.x1)" valueReference="723" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="145"/>
     </ScalarVariable>
-    <!-- 175 -->
     <ScalarVariable name="der(servo.col.x2)" valueReference="724" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="146"/>
     </ScalarVariable>
-    <!-- 176 -->
     <ScalarVariable name="der(servo.col.z)" valueReference="725" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="147"/>
     </ScalarVariable>
-    <!-- 177 -->
     <ScalarVariable name="der(servo.tail.x1)" valueReference="726" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="148"/>
     </ScalarVariable>
-    <!-- 178 -->
     <ScalarVariable name="der(servo.tail.x2)" valueReference="727" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="149"/>
     </ScalarVariable>
-    <!-- 179 -->
     <ScalarVariable name="der(servo.tail.z)" valueReference="728" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="150"/>
     </ScalarVariable>
-    <!-- 180 -->
     <ScalarVariable name="trim.delta_lon" valueReference="800" description="longitudinal cyclic at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 181 -->
     <ScalarVariable name="trim.delta_lat" valueReference="801" description="lateral cyclic at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 182 -->
     <ScalarVariable name="trim.delta_col" valueReference="802" description="main rotor collective pitch at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 183 -->
     <ScalarVariable name="trim.delta_ped" valueReference="803" description="tail rotor blade pitch at trim (held by the heading-lock gyro)" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 184 -->
     <ScalarVariable name="trim.delta_thr" valueReference="804" description="throttle at trim (held by the governor)" causality="calculatedParameter" variability="fixed">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 185 -->
     <ScalarVariable name="trim.u" valueReference="805" description="body velocity u at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 186 -->
     <ScalarVariable name="trim.v" valueReference="806" description="body velocity v at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 187 -->
     <ScalarVariable name="trim.w" valueReference="807" description="body velocity w at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 188 -->
     <ScalarVariable name="trim.phi" valueReference="808" description="roll angle at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 189 -->
     <ScalarVariable name="trim.theta" valueReference="809" description="pitch angle at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 190 -->
     <ScalarVariable name="trim.psi" valueReference="810" description="heading at trim (north)" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 191 -->
     <ScalarVariable name="trim.p" valueReference="811" description="roll rate at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 192 -->
     <ScalarVariable name="trim.q" valueReference="812" description="pitch rate at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 193 -->
     <ScalarVariable name="trim.r" valueReference="813" description="yaw rate at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 194 -->
     <ScalarVariable name="trim.a1" valueReference="814" description="longitudinal flapping at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 195 -->
     <ScalarVariable name="trim.b1" valueReference="815" description="lateral flapping at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 196 -->
     <ScalarVariable name="trim.thrust" valueReference="816" description="main rotor thrust at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 197 -->
     <ScalarVariable name="trim.power" valueReference="817" description="engine power at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- 198 -->
     <ScalarVariable name="ref.X_u" valueReference="900" description="speed damping: du'/du" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 199 -->
     <ScalarVariable name="ref.X_theta" valueReference="901" description="gravity in pitch: du'/dtheta" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 200 -->
     <ScalarVariable name="ref.X_a1" valueReference="902" description="thrust tilt: du'/da1" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 201 -->
     <ScalarVariable name="ref.X_b1" valueReference="903" description="du'/db1" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 202 -->
     <ScalarVariable name="ref.Y_v" valueReference="904" description="side-force damping: dv'/dv" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 203 -->
     <ScalarVariable name="ref.Y_phi" valueReference="905" description="gravity in roll: dv'/dphi" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 204 -->
     <ScalarVariable name="ref.Y_a1" valueReference="906" description="dv'/da1" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 205 -->
     <ScalarVariable name="ref.Y_b1" valueReference="907" description="thrust tilt: dv'/db1" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 206 -->
     <ScalarVariable name="ref.Z_w" valueReference="908" description="heave damping: dw'/dw" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 207 -->
     <ScalarVariable name="ref.Z_a1" valueReference="909" description="dw'/da1" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 208 -->
     <ScalarVariable name="ref.Z_b1" valueReference="910" description="dw'/db1" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 209 -->
     <ScalarVariable name="ref.Z_col" valueReference="911" description="collective sensitivity: dw'/ddelta_col" causality="calculatedParameter" variability="fixed">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 210 -->
     <ScalarVariable name="ref.L_u" valueReference="912" description="dp'/du" causality="calculatedParameter" variability="fixed">
       <Real unit="rad/(m.s)"/>
     </ScalarVariable>
-    <!-- 211 -->
     <ScalarVariable name="ref.L_v" valueReference="913" description="dihedral effect: dp'/dv" causality="calculatedParameter" variability="fixed">
       <Real unit="rad/(m.s)"/>
     </ScalarVariable>
-    <!-- 212 -->
     <ScalarVariable name="ref.L_a1" valueReference="914" description="dp'/da1" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 213 -->
     <ScalarVariable name="ref.L_b1" valueReference="915" description="roll flapping spring: dp'/db1" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 214 -->
     <ScalarVariable name="ref.L_col" valueReference="916" description="dp'/ddelta_col" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 215 -->
     <ScalarVariable name="ref.M_u" valueReference="917" description="speed stability: dq'/du" causality="calculatedParameter" variability="fixed">
       <Real unit="rad/(m.s)"/>
     </ScalarVariable>
-    <!-- 216 -->
     <ScalarVariable name="ref.M_v" valueReference="918" description="dq'/dv" causality="calculatedParameter" variability="fixed">
       <Real unit="rad/(m.s)"/>
     </ScalarVariable>
-    <!-- 217 -->
     <ScalarVariable name="ref.M_a1" valueReference="919" description="pitch flapping spring: dq'/da1" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 218 -->
     <ScalarVariable name="ref.M_b1" valueReference="920" description="dq'/db1" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 219 -->
     <ScalarVariable name="ref.M_col" valueReference="921" description="collective to pitch: dq'/ddelta_col" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 220 -->
     <ScalarVariable name="ref.N_v" valueReference="922" description="weathercock stability: dr'/dv" causality="calculatedParameter" variability="fixed">
       <Real unit="rad/(m.s)"/>
     </ScalarVariable>
-    <!-- 221 -->
     <ScalarVariable name="ref.N_r" valueReference="923" description="bare-airframe yaw damping: dr'/dr" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 222 -->
     <ScalarVariable name="ref.N_col" valueReference="924" description="collective to yaw: dr'/ddelta_col" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 223 -->
     <ScalarVariable name="ref.N_ped" valueReference="925" description="tail rotor pitch sensitivity: dr'/ddelta_ped" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 224 -->
     <ScalarVariable name="ref.N_thr" valueReference="926" description="engine torque reaction: dr'/ddelta_thr" causality="calculatedParameter" variability="fixed">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- 225 -->
     <ScalarVariable name="ref.A_a1" valueReference="927" description="longitudinal flapping: da1'/da1 = -1/tau_e" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 226 -->
     <ScalarVariable name="ref.A_lon" valueReference="928" description="longitudinal cyclic: da1'/ddelta_lon = A_lon/tau_e" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 227 -->
     <ScalarVariable name="ref.B_b1" valueReference="929" description="lateral flapping: db1'/db1 = -1/tau_e" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 228 -->
     <ScalarVariable name="ref.B_lat" valueReference="930" description="lateral cyclic: db1'/ddelta_lat = B_lat/tau_e" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 229 -->
     <ScalarVariable name="ref.N_r_gyro" valueReference="931" description="yaw damping with the gyro's proportional path: N_r - N_ped gyro_Kp" causality="calculatedParameter" variability="fixed">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.X_u" valueReference="1000" description="speed damping: du'/du, in effect now: ref.X_u with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.X_theta" valueReference="1001" description="gravity in pitch: du'/dtheta, in effect now: ref.X_theta with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.X_a1" valueReference="1002" description="thrust tilt: du'/da1, in effect now: ref.X_a1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.X_b1" valueReference="1003" description="du'/db1, in effect now: ref.X_b1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.Y_v" valueReference="1004" description="side-force damping: dv'/dv, in effect now: ref.Y_v with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.Y_phi" valueReference="1005" description="gravity in roll: dv'/dphi, in effect now: ref.Y_phi with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.Y_a1" valueReference="1006" description="dv'/da1, in effect now: ref.Y_a1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.Y_b1" valueReference="1007" description="thrust tilt: dv'/db1, in effect now: ref.Y_b1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.Z_w" valueReference="1008" description="heave damping: dw'/dw, in effect now: ref.Z_w with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.Z_a1" valueReference="1009" description="dw'/da1, in effect now: ref.Z_a1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.Z_b1" valueReference="1010" description="dw'/db1, in effect now: ref.Z_b1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.Z_col" valueReference="1011" description="collective sensitivity: dw'/ddelta_col, in effect now: ref.Z_col with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.L_u" valueReference="1012" description="dp'/du, in effect now: ref.L_u with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/(m.s)"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.L_v" valueReference="1013" description="dihedral effect: dp'/dv, in effect now: ref.L_v with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/(m.s)"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.L_a1" valueReference="1014" description="dp'/da1, in effect now: ref.L_a1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.L_b1" valueReference="1015" description="roll flapping spring: dp'/db1, in effect now: ref.L_b1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.L_col" valueReference="1016" description="dp'/ddelta_col, in effect now: ref.L_col with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.M_u" valueReference="1017" description="speed stability: dq'/du, in effect now: ref.M_u with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/(m.s)"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.M_v" valueReference="1018" description="dq'/dv, in effect now: ref.M_v with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/(m.s)"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.M_a1" valueReference="1019" description="pitch flapping spring: dq'/da1, in effect now: ref.M_a1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.M_b1" valueReference="1020" description="dq'/db1, in effect now: ref.M_b1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.M_col" valueReference="1021" description="collective to pitch: dq'/ddelta_col, in effect now: ref.M_col with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.N_v" valueReference="1022" description="weathercock stability: dr'/dv, in effect now: ref.N_v with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/(m.s)"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.N_r" valueReference="1023" description="bare-airframe yaw damping: dr'/dr, in effect now: ref.N_r with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.N_col" valueReference="1024" description="collective to yaw: dr'/ddelta_col, in effect now: ref.N_col with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.N_ped" valueReference="1025" description="tail rotor pitch sensitivity: dr'/ddelta_ped, in effect now: ref.N_ped with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.N_thr" valueReference="1026" description="engine torque reaction: dr'/ddelta_thr, in effect now: ref.N_thr with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.A_a1" valueReference="1027" description="longitudinal flapping: da1'/da1 = -1/tau_e, in effect now: ref.A_a1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.A_lon" valueReference="1028" description="longitudinal cyclic: da1'/ddelta_lon = A_lon/tau_e, in effect now: ref.A_lon with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.B_b1" valueReference="1029" description="lateral flapping: db1'/db1 = -1/tau_e, in effect now: ref.B_b1 with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.B_lat" valueReference="1030" description="lateral cyclic: db1'/ddelta_lat = B_lat/tau_e, in effect now: ref.B_lat with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="truth.N_r_gyro" valueReference="1031" description="yaw damping with the gyro's proportional path, in effect now (faults applied)" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1083,6 +950,38 @@
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies="12 13 14 100 101 102 103 104 105"/>
       <Unknown index="136" dependencies="12 13 14 100 101 102 103 104 105 122 145 147"/>
+      <Unknown index="230" dependencies=""/>
+      <Unknown index="231" dependencies=""/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies=""/>
+      <Unknown index="235" dependencies=""/>
+      <Unknown index="236" dependencies=""/>
+      <Unknown index="237" dependencies=""/>
+      <Unknown index="238" dependencies=""/>
+      <Unknown index="239" dependencies=""/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies="8"/>
+      <Unknown index="242" dependencies=""/>
+      <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies="10"/>
+      <Unknown index="246" dependencies="8"/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies="10"/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies="8"/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
+      <Unknown index="254" dependencies="8"/>
+      <Unknown index="255" dependencies="9"/>
+      <Unknown index="256" dependencies="11"/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies="6"/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies="7"/>
+      <Unknown index="261" dependencies="9"/>
     </Outputs>
     <Derivatives>
       <Unknown index="151" dependencies="12 13 14 100 101 102 103 104 105 107 108 109 122 145 147"/>
@@ -1265,6 +1164,38 @@
       <Unknown index="227"/>
       <Unknown index="228"/>
       <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -7,7 +7,7 @@
   author="X-Cell testbed"
   version="0.1.0"
   license="MIT OR Apache-2.0"
-  generationTool="hand-written"
+  generationTool="fmi2-export (cargo xtask package)"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 
@@ -62,319 +62,240 @@
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.02"/>
 
   <ModelVariables>
-    <!-- 1 -->
     <ScalarVariable name="phi" valueReference="1" description="roll angle (sensed)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 2 -->
     <ScalarVariable name="theta" valueReference="2" description="pitch angle (sensed)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 3 -->
     <ScalarVariable name="p" valueReference="3" description="roll rate (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 4 -->
     <ScalarVariable name="q" valueReference="4" description="pitch rate (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- 5 -->
     <ScalarVariable name="a1" valueReference="5" description="longitudinal flapping (sensed)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 6 -->
     <ScalarVariable name="b1" valueReference="6" description="lateral flapping (sensed)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 7 -->
     <ScalarVariable name="p_dot" valueReference="7" description="roll acceleration (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- 8 -->
     <ScalarVariable name="q_dot" valueReference="8" description="pitch acceleration (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- 9 -->
     <ScalarVariable name="phi_ref" valueReference="9" description="roll attitude command about trim.phi (0 holds the trim)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 10 -->
     <ScalarVariable name="theta_ref" valueReference="10" description="pitch attitude command about trim.theta (0 holds the trim)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 11 -->
     <ScalarVariable name="excitation.lon" valueReference="11" description="added to delta_lon after the law and its limit (test input)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 12 -->
     <ScalarVariable name="excitation.lat" valueReference="12" description="added to delta_lat after the law and its limit (test input)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- 13 -->
     <ScalarVariable name="L_b1" valueReference="20" description="estimate from estimator.fmu" causality="input" variability="discrete">
       <Real unit="1/s2" start="0"/>
     </ScalarVariable>
-    <!-- 14 -->
     <ScalarVariable name="M_a1" valueReference="21" description="estimate from estimator.fmu" causality="input" variability="discrete">
       <Real unit="1/s2" start="0"/>
     </ScalarVariable>
-    <!-- 15 -->
     <ScalarVariable name="A_a1" valueReference="22" description="estimate from estimator.fmu" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <!-- 16 -->
     <ScalarVariable name="B_b1" valueReference="23" description="estimate from estimator.fmu" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <!-- 17 -->
     <ScalarVariable name="A_lon" valueReference="24" description="estimate from estimator.fmu" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <!-- 18 -->
     <ScalarVariable name="B_lat" valueReference="25" description="estimate from estimator.fmu" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <!-- 19 -->
     <ScalarVariable name="L_b1.ok" valueReference="30" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 20 -->
     <ScalarVariable name="M_a1.ok" valueReference="31" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 21 -->
     <ScalarVariable name="A_a1.ok" valueReference="32" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 22 -->
     <ScalarVariable name="B_b1.ok" valueReference="33" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 23 -->
     <ScalarVariable name="A_lon.ok" valueReference="34" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 24 -->
     <ScalarVariable name="B_lat.ok" valueReference="35" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 25 -->
     <ScalarVariable name="trim_speed" valueReference="100" description="forward speed of the flight condition the a priori model is trimmed at" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0" max="25" start="0"/>
     </ScalarVariable>
-    <!-- 26 -->
     <ScalarVariable name="use_estimates" valueReference="101" description="use the estimator's derivatives while valid (false: a priori only)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 27 -->
     <ScalarVariable name="adaptation" valueReference="102" description="run the neural-network adaptive element (false: plain dynamic inversion)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 28 -->
     <ScalarVariable name="roll.pole" valueReference="103" description="roll error dynamics: real pole" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0.01" max="200" start="3"/>
     </ScalarVariable>
-    <!-- 29 -->
     <ScalarVariable name="roll.zeta" valueReference="104" description="roll error dynamics: damping of the complex pair" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="5" start="0.4"/>
     </ScalarVariable>
-    <!-- 30 -->
     <ScalarVariable name="roll.omega_ratio" valueReference="105" description="roll error dynamics: frequency of the complex pair over sqrt(L_b1)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="200" start="0.8"/>
     </ScalarVariable>
-    <!-- 31 -->
     <ScalarVariable name="pitch.pole" valueReference="106" description="pitch error dynamics: real pole" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0.01" max="200" start="3"/>
     </ScalarVariable>
-    <!-- 32 -->
     <ScalarVariable name="pitch.zeta" valueReference="107" description="pitch error dynamics: damping of the complex pair" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="5" start="0.3"/>
     </ScalarVariable>
-    <!-- 33 -->
     <ScalarVariable name="pitch.omega_ratio" valueReference="108" description="pitch error dynamics: frequency of the complex pair over sqrt(M_a1)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="200" start="1"/>
     </ScalarVariable>
-    <!-- 34 -->
     <ScalarVariable name="reference.pole" valueReference="109" description="attitude command filter: real pole" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0.01" max="200" start="6"/>
     </ScalarVariable>
-    <!-- 35 -->
     <ScalarVariable name="reference.zeta" valueReference="110" description="attitude command filter: damping of the complex pair" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="5" start="0.9"/>
     </ScalarVariable>
-    <!-- 36 -->
     <ScalarVariable name="reference.omega" valueReference="111" description="attitude command filter: frequency of the complex pair" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0.01" max="200" start="4"/>
     </ScalarVariable>
-    <!-- 37 -->
     <ScalarVariable name="cyclic_limit" valueReference="112" description="cyclic authority the controller uses, each way (hedged beyond)" causality="parameter" variability="fixed">
-      <Real unit="rad" min="0.001" max="0.3" start="0.1"/>
+      <Real unit="rad" min="1e-3" max="0.3" start="0.1"/>
     </ScalarVariable>
-    <!-- 38 -->
     <ScalarVariable name="learning_rate" valueReference="113" description="adaptive element learning rate: a constant inversion error is learnt at half this rate (1/s)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0" max="1000000" start="4"/>
+      <Real unit="1" min="0" max="1e6" start="4"/>
     </ScalarVariable>
-    <!-- 39 -->
     <ScalarVariable name="e_modification" valueReference="114" description="e-modification gain of the weight update" causality="parameter" variability="fixed">
-      <Real unit="1" min="0" max="1000" start="0.1"/>
+      <Real unit="1" min="0" max="1e3" start="0.1"/>
     </ScalarVariable>
-    <!-- 40 -->
     <ScalarVariable name="weight_bound" valueReference="115" description="projection bound on each output's weight norm" causality="parameter" variability="fixed">
-      <Real unit="rad/s3" min="0" max="1000000000" start="500"/>
+      <Real unit="rad/s3" min="0" max="1e9" start="500"/>
     </ScalarVariable>
-    <!-- 41 -->
     <ScalarVariable name="estimate_tau" valueReference="116" description="time constant with which the model moves to an accepted estimate" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
-    <!-- 42 -->
     <ScalarVariable name="estimate_ratio" valueReference="117" description="an estimate is accepted only within this factor of its a priori value, same sign" causality="parameter" variability="fixed">
       <Real unit="1" min="1" max="100" start="4"/>
     </ScalarVariable>
-    <!-- 43 -->
     <ScalarVariable name="measured_acceleration" valueReference="118" description="track the sensed p_dot, q_dot (false: the model's L_b1 b1, M_a1 a1, as the thesis's model)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 44 -->
     <ScalarVariable name="rotor_ratio" valueReference="119" description="the flapping terms A_a1, B_b1 (rotor properties) are accepted only within this factor of a priori" causality="parameter" variability="fixed">
       <Real unit="1" min="1" max="100" start="1.3"/>
     </ScalarVariable>
-    <!-- 45 -->
     <ScalarVariable name="trim.phi" valueReference="150" description="roll angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 46 -->
     <ScalarVariable name="trim.theta" valueReference="151" description="pitch angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 47 -->
     <ScalarVariable name="trim.a1" valueReference="152" description="longitudinal flapping at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 48 -->
     <ScalarVariable name="trim.b1" valueReference="153" description="lateral flapping at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 49 -->
     <ScalarVariable name="apriori.L_b1" valueReference="160" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 50 -->
     <ScalarVariable name="apriori.M_a1" valueReference="161" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 51 -->
     <ScalarVariable name="apriori.A_a1" valueReference="162" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 52 -->
     <ScalarVariable name="apriori.B_b1" valueReference="163" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 53 -->
     <ScalarVariable name="apriori.A_lon" valueReference="164" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 54 -->
     <ScalarVariable name="apriori.B_lat" valueReference="165" description="a priori value: the nominal model linearized at trim_speed" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 55 -->
     <ScalarVariable name="delta_lon" valueReference="200" description="longitudinal cyclic perturbation about trim" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 56 -->
     <ScalarVariable name="delta_lat" valueReference="201" description="lateral cyclic perturbation about trim" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 57 -->
     <ScalarVariable name="nu_ad.roll" valueReference="202" description="adaptive element's correction of the roll pseudo-control" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 58 -->
     <ScalarVariable name="nu_ad.pitch" valueReference="203" description="adaptive element's correction of the pitch pseudo-control" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 59 -->
     <ScalarVariable name="hedge.roll" valueReference="204" description="roll pseudo-control lost to the cyclic limit" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 60 -->
     <ScalarVariable name="hedge.pitch" valueReference="205" description="pitch pseudo-control lost to the cyclic limit" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 61 -->
     <ScalarVariable name="phi_rm" valueReference="206" description="reference model roll attitude (absolute: trim.phi plus the filtered command)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 62 -->
     <ScalarVariable name="theta_rm" valueReference="207" description="reference model pitch attitude (absolute: trim.theta plus the filtered command)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 63 -->
     <ScalarVariable name="weights.roll" valueReference="208" description="norm of the roll output's network weights" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 64 -->
     <ScalarVariable name="weights.pitch" valueReference="209" description="norm of the pitch output's network weights" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s3"/>
     </ScalarVariable>
-    <!-- 65 -->
     <ScalarVariable name="saturated.roll" valueReference="210" description="lateral cyclic at its limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 66 -->
     <ScalarVariable name="saturated.pitch" valueReference="211" description="longitudinal cyclic at its limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 67 -->
     <ScalarVariable name="held_steps" valueReference="212" description="steps with NaN or infinite measurements (outputs held)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 68 -->
     <ScalarVariable name="model.L_b1" valueReference="220" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 69 -->
     <ScalarVariable name="model.M_a1" valueReference="221" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <!-- 70 -->
     <ScalarVariable name="model.A_a1" valueReference="222" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 71 -->
     <ScalarVariable name="model.B_b1" valueReference="223" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 72 -->
     <ScalarVariable name="model.A_lon" valueReference="224" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 73 -->
     <ScalarVariable name="model.B_lat" valueReference="225" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 74 -->
     <ScalarVariable name="from_estimate.L_b1" valueReference="230" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 75 -->
     <ScalarVariable name="from_estimate.M_a1" valueReference="231" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 76 -->
     <ScalarVariable name="from_estimate.A_a1" valueReference="232" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 77 -->
     <ScalarVariable name="from_estimate.B_b1" valueReference="233" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 78 -->
     <ScalarVariable name="from_estimate.A_lon" valueReference="234" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 79 -->
     <ScalarVariable name="from_estimate.B_lat" valueReference="235" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -419,31 +340,31 @@
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 8 10 11"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 9 12"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -44,11 +44,15 @@ fn outputs_are_listed_with_no_direct_dependency_and_it_is_true() {
         .collect();
     for list in [&f.outputs, &f.initial_unknowns] {
         assert_eq!(list.iter().map(|u| u.index).collect::<Vec<_>>(), outputs);
-        assert!(
-            list.iter()
-                .all(|u| u.dependencies.as_deref() == Some(&[][..]))
-        );
     }
+    assert!(
+        f.outputs
+            .iter()
+            .all(|u| u.dependencies.as_deref() == Some(&[][..]))
+    );
+    // In initialization the outputs follow the settings: their dependencies there are
+    // left undeclared (on every known), which the standard reads as complete.
+    assert!(f.initial_unknowns.iter().all(|u| u.dependencies.is_none()));
     // Setting an input between steps changes no output until the next step.
     let info = InstanceInfo {
         instance_name: "deps".into(),

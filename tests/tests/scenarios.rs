@@ -63,12 +63,17 @@ fn hover_fault_flies_the_closed_loop_and_reconfigures() {
     assert_eq!(run.outcome.ending, Ending::Completed);
     let t = &run.table;
     let (model, reference) = (t.col("nnrfc.model.B_lat"), t.col("heli.ref.B_lat"));
+    let in_effect = t.col("heli.truth.B_lat");
     let last = model.len() - 1;
-    // The inversion flies on the estimate of the damaged B_lat: half the plant's undamaged
-    // reference, within 10%.
-    let ratio = model[last] / reference[last];
+    // The plant publishes the damaged B_lat from the fault on: half its trim reference.
+    let fault = t.times.iter().position(|&time| time > 20.0 + 1e-9).expect("after the fault");
+    assert_eq!(in_effect[fault - 2], reference[fault - 2]);
+    assert_eq!(in_effect[last], 0.5 * reference[last]);
+    // The inversion flies on the estimate of the damaged B_lat: the value in effect,
+    // within 10%.
+    let ratio = model[last] / in_effect[last];
     assert!(
-        (ratio - 0.5).abs() < 0.05,
+        (ratio - 1.0).abs() < 0.1,
         "B_lat in use {} for {}",
         model[last],
         reference[last]

@@ -1,7 +1,7 @@
 //! `cargo xtask <task>`: the project's documented commands.
 //!
-//! - `package`: release cdylibs of every FMU, zipped to `target/fmu/<name>.fmu`, and the
-//!   systems to `target/ssp/<name>.ssp`.
+//! - `package`: the model descriptions generated from the FMUs' declarations, release cdylibs
+//!   of every FMU zipped to `target/fmu/<name>.fmu`, and the systems to `target/ssp/<name>.ssp`.
 //! - `setup`: the Python virtual environment `.venv` with the pinned test requirements and
 //!   rust-fmi's `fmi-sim` in `target/tools/bin`.
 //! - `demo`: the main job (package, then the closed-loop hover fault demonstration and the
@@ -11,6 +11,7 @@
 
 mod closure;
 mod docs;
+mod generate;
 mod package;
 mod python;
 mod system;

@@ -76,6 +76,7 @@ fn cargo() -> Command {
 
 /// `cargo xtask package`.
 pub fn package() -> Result<(), TaskError> {
+    crate::generate::model_descriptions(&root())?;
     for fmu in FMUS {
         run(cargo().args([
             "build",

@@ -9,7 +9,10 @@
 
 pub mod variables;
 
-use fmi2_export::{Fmi2Model, InstanceInfo, Logger, ModelError, VarType, VariableTable};
+use fmi2_export::{
+    DefaultExperiment, Fmi2Model, InstanceInfo, Logger, ModelError, ModelInfo, VarType,
+    VariableTable,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::config::{Config, MODES};
@@ -161,6 +164,26 @@ impl Fmi2Model for EstimatorFmu {
 
     fn variables() -> &'static VariableTable {
         &VARIABLES.table
+    }
+
+    fn model_info() -> ModelInfo {
+        ModelInfo {
+            description: "Online RBF identification of the X-Cell .60 on a moving window and its stability and control derivatives by the Delta and Modified Delta methods (Kantue 2011 ch. 4, appendix C)",
+            version: env!("CARGO_PKG_VERSION"),
+            default_experiment: DefaultExperiment {
+                start: 0.0,
+                stop: 10.0,
+                step: 0.02,
+            },
+            provides_directional_derivative: false,
+        }
+    }
+
+    fn check_restored(&self) -> Result<(), String> {
+        match &self.estimator {
+            Some(e) => e.check_restored(),
+            None => Ok(()),
+        }
     }
 
     fn instantiate(_info: &InstanceInfo) -> Result<Self, ModelError> {

@@ -227,7 +227,10 @@ fn build() -> EstimatorVariables {
         );
     }
     let output = |name: &'static str, vr: u32| {
-        VariableSpec::real(name, vr, Output, Discrete).initial(Initial::Calculated)
+        VariableSpec::real(name, vr, Output, Discrete)
+            .initial(Initial::Calculated)
+            // Computed in fmi2DoStep from the window: no direct feedthrough.
+            .depends_on(&[])
     };
     for (k, d) in DERIVATIVES.iter().enumerate() {
         b.push(

@@ -1,6 +1,7 @@
 //! Vertical fin with stall limit (thesis 2.4.4).
 
 use crate::params::Params;
+use crate::saturate::saturate;
 
 /// Vertical fin results.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,7 +23,7 @@ pub fn fin(p: &Params, v_vf: f64, v_axial: f64) -> FinOutput {
     let half_rho_s = 0.5 * p.rho * p.S_vf;
     let lift = -half_rho_s * (p.CLa_vf * v_axial + v_vf.abs()) * v_vf;
     let limit = half_rho_s * (v_axial * v_axial + v_vf * v_vf);
-    let side_force = lift.clamp(-limit, limit);
+    let side_force = saturate(lift, -limit, limit);
     FinOutput {
         side_force,
         roll_moment: side_force * p.h_tr,

@@ -7,6 +7,8 @@
 //! iteration to machine precision (not a fixed number of iterations), at hover, in fast
 //! forward flight and in the rotor's own wake alike.
 
+use crate::saturate::saturate;
+
 /// The rotor properties the inflow solution depends on.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RotorDisc {
@@ -72,7 +74,7 @@ impl RotorDisc {
         let a_sigma = self.lift_slope * self.solidity;
         let c0 = 0.5 * a_sigma * (theta0 * (1.0 / 3.0 + 0.5 * mu * mu) + 0.5 * mu_z);
         // First guess: hover momentum theory corrected for edgewise flow.
-        let ct_guess = c0.clamp(-self.ct_max, self.ct_max);
+        let ct_guess = saturate(c0, -self.ct_max, self.ct_max);
         let hover = ct_guess.signum() * (ct_guess.abs() / (2.0 * self.eta_w)).sqrt();
         let guess = ct_guess
             / (2.0 * self.eta_w * (mu * mu + hover * hover).sqrt().max(1e-6) + 0.25 * a_sigma);
@@ -99,7 +101,7 @@ impl RotorDisc {
                 iterations += 1;
             }
         }
-        let mut lambda = guess.clamp(lo, hi);
+        let mut lambda = saturate(guess, lo, hi);
         while iterations < MAX_ITERATIONS {
             iterations += 1;
             let (r, dr) = g(lambda);

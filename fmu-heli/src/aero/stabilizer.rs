@@ -1,6 +1,7 @@
 //! Horizontal stabilizer with stall limit (thesis 2.4.5).
 
 use crate::params::Params;
+use crate::saturate::saturate;
 
 /// Stabilizer results.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,7 +21,7 @@ pub fn stabilizer(p: &Params, u_a: f64, w_ht: f64) -> StabilizerOutput {
     let half_rho_s = 0.5 * p.rho * p.S_ht;
     let lift = -half_rho_s * (p.CLa_ht * u_a.abs() * w_ht + w_ht.abs() * w_ht);
     let limit = half_rho_s * (u_a * u_a + w_ht * w_ht);
-    let force_z = lift.clamp(-limit, limit);
+    let force_z = saturate(lift, -limit, limit);
     StabilizerOutput {
         force_z,
         pitch_moment: force_z * p.l_ht,

@@ -5,9 +5,13 @@
 //! published as calculated parameters. In Model Exchange the turbulence and sensor noise
 //! are off: wind comes only from the wind inputs.
 
+pub mod structure;
 pub mod variables;
 
-use fmi2_export::{Fmi2Model, FmuKind, InstanceInfo, Logger, ModelError, VarType, VariableTable};
+use fmi2_export::{
+    DefaultExperiment, Fmi2Model, FmuKind, InstanceInfo, Logger, ModelError, ModelInfo, VarType,
+    VariableTable,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::params::Params;
@@ -132,6 +136,12 @@ impl HeliFmu {
                 .get(i)
                 .map(|d| d.value)
                 .unwrap_or(0.0),
+            Slot::InEffect(i) => self
+                .with_inputs(log)?
+                .derivatives_in_effect()
+                .get(i)
+                .map(|d| d.value)
+                .unwrap_or(0.0),
         })
     }
 }
@@ -233,6 +243,41 @@ impl Fmi2Model for HeliFmu {
 
     fn variables() -> &'static VariableTable {
         &VARIABLES.table
+    }
+
+    fn model_info() -> ModelInfo {
+        ModelInfo {
+            description: "MIT X-Cell .60 miniature helicopter: nonlinear 6-DOF plant of Kantue (2011) ch. 2 after Gavrilets, Mettler and Feron (2003), trimmed at initialization",
+            version: env!("CARGO_PKG_VERSION"),
+            default_experiment: DefaultExperiment {
+                start: 0.0,
+                stop: 60.0,
+                step: 0.02,
+            },
+            provides_directional_derivative: false,
+        }
+    }
+
+    fn check_restored(&self) -> Result<(), String> {
+        let Some(plant) = &self.plant else {
+            return Ok(());
+        };
+        if plant.helicopter().params != self.params {
+            return Err("the plant's parameters are not the FMU's".into());
+        }
+        // The substep count of a step is h / integration_step: a corrupted step would spin.
+        let step = plant.config().integration_step;
+        if let Some(why) = VARIABLES
+            .table
+            .by_name("integration_step")
+            .and_then(|spec| spec.value_refusal(step))
+        {
+            return Err(format!("the plant's integration_step = {step}: {why}"));
+        }
+        if !plant.state().iter().all(|x| x.is_finite()) {
+            return Err("non-finite plant state".into());
+        }
+        Ok(())
     }
 
     fn instantiate(info: &InstanceInfo) -> Result<Self, ModelError> {

@@ -8,8 +8,10 @@ use std::sync::LazyLock;
 
 use fmi2_export::{
     Causality, Initial, SlotBuilder, SlottedVariables, Start, VarType, Variability, VariableSpec,
-    static_name,
+    static_name, static_names,
 };
+
+use super::structure;
 
 use crate::linearize::DERIVATIVES;
 use crate::params::PARAM_META;
@@ -43,6 +45,8 @@ pub enum Slot {
     Trim(usize),
     /// A reference derivative (index into the reference list: [`DERIVATIVES`], then N_r_gyro).
     Reference(usize),
+    /// A derivative in effect now, faults applied (index as for [`Slot::Reference`]).
+    InEffect(usize),
 }
 
 /// Scenario parameters.
@@ -174,6 +178,8 @@ pub mod vr {
     pub const TRIM: u32 = 800;
     /// First reference derivative.
     pub const REFERENCE: u32 = 900;
+    /// First derivative in effect (faults applied).
+    pub const IN_EFFECT: u32 = 1000;
 }
 
 /// The table and the slot of each variable.
@@ -401,6 +407,7 @@ fn build() -> HeliVariables {
         b.push(
             real(SENSED[i], vr::SENSED + i as u32, Output, Continuous)
                 .unit(SENSED_UNITS[i])
+                .depends_on(structure::sensed_dependencies(SENSED[i]))
                 .describe(static_name(format!(
                     "sensed {}; Co-Simulation adds the configured sensor noise",
                     SENSED_DESCRIPTIONS[i]
@@ -418,6 +425,7 @@ fn build() -> HeliVariables {
         b.push(
             real(name, vr::TRUTH + i as u32, Output, Continuous)
                 .unit(SENSED_UNITS[i])
+                .depends_on(structure::sensed_dependencies(SENSED[i]))
                 .describe(static_name(format!(
                     "noise-free {}",
                     SENSED_DESCRIPTIONS[i]
@@ -436,7 +444,8 @@ fn build() -> HeliVariables {
         b.push(
             real(name, vr::EXTRA + i as u32, Output, Continuous)
                 .unit(unit)
-                .describe(doc),
+                .describe(doc)
+                .depends_on(static_names(vec![name])),
             Slot::State(state),
         );
     }
@@ -520,7 +529,8 @@ fn build() -> HeliVariables {
         b.push(
             real(name, vr::EXTRA + 4 + i as u32, Output, Continuous)
                 .unit(unit)
-                .describe(doc),
+                .describe(doc)
+                .depends_on(structure::output_dependencies(name)),
             Slot::Extra(which),
         );
     }
@@ -536,7 +546,7 @@ fn build() -> HeliVariables {
             local += 1;
         }
     }
-    for state in 0..N_PLANT {
+    for (state, name) in STATE_NAMES.iter().enumerate() {
         b.push(
             real(
                 static_name(derivative_name(state)),
@@ -545,7 +555,8 @@ fn build() -> HeliVariables {
                 Continuous,
             )
             .derivative_of(0)
-            .describe("state derivative"),
+            .describe("state derivative")
+            .depends_on(structure::rate_dependencies(name)),
             Slot::Derivative(state),
         );
     }
@@ -580,6 +591,35 @@ fn build() -> HeliVariables {
         .unit("1/s")
         .describe("yaw damping with the gyro's proportional path: N_r - N_ped gyro_Kp"),
         Slot::Reference(DERIVATIVES.len()),
+    );
+    for (i, d) in DERIVATIVES.iter().enumerate() {
+        b.push(
+            real(
+                static_name(format!("truth.{}", d.name)),
+                vr::IN_EFFECT + i as u32,
+                Output,
+                Discrete,
+            )
+            .unit(d.unit)
+            .describe(static_name(format!(
+                "{}, in effect now: ref.{} with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with",
+                d.description, d.name
+            )))
+            .depends_on(crate::fault_effects::fault_inputs(d.name)),
+            Slot::InEffect(i),
+        );
+    }
+    b.push(
+        real(
+            "truth.N_r_gyro",
+            vr::IN_EFFECT + DERIVATIVES.len() as u32,
+            Output,
+            Discrete,
+        )
+        .unit("1/s")
+        .describe("yaw damping with the gyro's proportional path, in effect now (faults applied)")
+        .depends_on(crate::fault_effects::fault_inputs("N_r_gyro")),
+        Slot::InEffect(DERIVATIVES.len()),
     );
     // Each derivative names its state by value reference (resolved now all states exist).
     let state_vr: Vec<u32> = (0..N_PLANT)

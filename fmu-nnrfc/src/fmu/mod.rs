@@ -11,7 +11,10 @@
 
 pub mod variables;
 
-use fmi2_export::{Fmi2Model, InstanceInfo, Logger, ModelError, VarType, VariableTable};
+use fmi2_export::{
+    DefaultExperiment, Fmi2Model, InstanceInfo, Logger, ModelError, ModelInfo, VarType,
+    VariableTable,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::config::Config;
@@ -116,8 +119,7 @@ impl NnrfcFmu {
 
     fn read_real(&self, slot: Slot) -> f64 {
         let ctl = self.controller.as_ref();
-        let out = self.outputs();
-        let o = |f: fn(&Outputs) -> f64| out.as_ref().map_or(0.0, f);
+        let o = |f: fn(&Outputs) -> f64| self.outputs().as_ref().map_or(0.0, f);
         match slot {
             Slot::Input(i) => self.inputs[i],
             Slot::Estimate(k) => self.estimates[k],
@@ -188,6 +190,26 @@ impl Fmi2Model for NnrfcFmu {
 
     fn variables() -> &'static VariableTable {
         &VARIABLES.table
+    }
+
+    fn model_info() -> ModelInfo {
+        ModelInfo {
+            description: "Neural-network reconfigurable attitude controller of the X-Cell .60: dynamic inversion through the flapping states with an RBF adaptive element and pseudo-control hedging (Kantue 2011 ch. 5)",
+            version: env!("CARGO_PKG_VERSION"),
+            default_experiment: DefaultExperiment {
+                start: 0.0,
+                stop: 10.0,
+                step: 0.02,
+            },
+            provides_directional_derivative: true,
+        }
+    }
+
+    fn check_restored(&self) -> Result<(), String> {
+        match &self.controller {
+            Some(c) => c.check_restored(),
+            None => Ok(()),
+        }
     }
 
     fn instantiate(_info: &InstanceInfo) -> Result<Self, ModelError> {

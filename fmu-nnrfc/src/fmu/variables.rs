@@ -78,6 +78,45 @@ pub enum Out {
     HeldSteps,
 }
 
+/// The measurements every output of the law depends on: the inversion's states, and the
+/// adaptive element's network inputs.
+const LAW_STATES: [&str; 6] = ["phi", "theta", "p", "q", "a1", "b1"];
+
+/// The inputs an output depends on directly (the law evaluated at the present inputs); the
+/// reference model, the weights and the derivatives in use move only in `fmi2DoStep`.
+fn output_dependencies(out: Out) -> &'static [&'static str] {
+    const ROLL: [&str; 8] = ["phi", "theta", "p", "q", "a1", "b1", "p_dot", "phi_ref"];
+    const PITCH: [&str; 8] = ["phi", "theta", "p", "q", "a1", "b1", "q_dot", "theta_ref"];
+    match out {
+        Out::DeltaLat => &[
+            "phi",
+            "theta",
+            "p",
+            "q",
+            "a1",
+            "b1",
+            "p_dot",
+            "phi_ref",
+            "excitation.lat",
+        ],
+        Out::DeltaLon => &[
+            "phi",
+            "theta",
+            "p",
+            "q",
+            "a1",
+            "b1",
+            "q_dot",
+            "theta_ref",
+            "excitation.lon",
+        ],
+        Out::NuAdRoll | Out::NuAdPitch => &LAW_STATES,
+        Out::HedgeRoll | Out::SaturatedRoll => &ROLL,
+        Out::HedgePitch | Out::SaturatedPitch => &PITCH,
+        Out::PhiRm | Out::ThetaRm | Out::WeightsRoll | Out::WeightsPitch | Out::HeldSteps => &[],
+    }
+}
+
 /// The real inputs: sensed states, the attitude commands, the cyclic excitation.
 pub const INPUTS: [(&str, &str, &str); 12] = [
     ("phi", "rad", "roll angle (sensed)"),
@@ -477,7 +516,8 @@ fn build() -> NnrfcVariables {
         let mut spec = VariableSpec::real(name, vr, Output, variability)
             .of_type(ty)
             .initial(Initial::Calculated)
-            .describe(doc);
+            .describe(doc)
+            .depends_on(output_dependencies(out));
         if !unit.is_empty() {
             spec = spec.unit(unit);
         }
@@ -493,7 +533,8 @@ fn build() -> NnrfcVariables {
             )
             .initial(Initial::Calculated)
             .unit(UNITS[k])
-            .describe("the value the inversion uses"),
+            .describe("the value the inversion uses")
+            .depends_on(&[]),
             Slot::Model(k),
         );
     }
@@ -507,7 +548,8 @@ fn build() -> NnrfcVariables {
             )
             .of_type(VarType::Boolean)
             .initial(Initial::Calculated)
-            .describe("whether the latest estimate was taken"),
+            .describe("whether the latest estimate was taken")
+            .depends_on(&[]),
             Slot::FromEstimate(k),
         );
     }

@@ -1,0 +1,17 @@
+//! The committed `modelDescription/nnrfc/modelDescription.xml` is what nnrfc.fmu's variable
+//! declarations generate (`cargo xtask package` writes it).
+
+#[test]
+fn the_committed_model_description_is_the_generated_one() {
+    let generated = fmi2_export::description::render::<fmu_nnrfc::fmu::NnrfcFmu>()
+        .expect("the declarations render");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../modelDescription/nnrfc/modelDescription.xml"
+    );
+    let committed = std::fs::read_to_string(path).expect("the committed model description");
+    assert!(
+        generated == committed,
+        "{path} is not what the declarations generate: run `cargo xtask package` and commit it"
+    );
+}
