@@ -37,11 +37,40 @@ pub struct Measurements {
     pub q_dot: f64,
 }
 
+/// The largest magnitude of each measurement a flying X-Cell can show, in
+/// [`Measurements`] order: attitude within the Euler range (π, π/2), rates of 20 rad/s
+/// (the aerobatic rolls of Gavrilets et al. reach about 4), flapping of 0.5 rad (the hub
+/// stops near 0.3), angular accelerations of 500 rad/s². A measurement beyond them is a
+/// sensor or importer fault, treated as missing.
+pub const MEASUREMENT_LIMITS: [f64; 8] = [
+    std::f64::consts::PI,
+    std::f64::consts::FRAC_PI_2,
+    20.0,
+    20.0,
+    0.5,
+    0.5,
+    500.0,
+    500.0,
+];
+
+/// The largest attitude command (about trim) taken (rad); beyond it, the last valid one.
+pub const COMMAND_LIMIT: f64 = std::f64::consts::FRAC_PI_2;
+/// The largest excitation added to the cyclic (rad); beyond it, none.
+pub const EXCITATION_LIMIT: f64 = 0.5;
+
 impl Measurements {
     fn to_array(self) -> [f64; 8] {
         [
             self.phi, self.theta, self.p, self.q, self.a1, self.b1, self.p_dot, self.q_dot,
         ]
+    }
+
+    /// Whether every measurement is finite and within [`MEASUREMENT_LIMITS`].
+    pub fn plausible(&self) -> bool {
+        self.to_array()
+            .iter()
+            .zip(MEASUREMENT_LIMITS)
+            .all(|(v, limit)| v.abs() <= limit)
     }
 }
 
@@ -75,6 +104,19 @@ pub struct Outputs {
     pub reference: [f64; 2],
     /// Attitude tracking error reference − measured (rad).
     pub error: [f64; 2],
+}
+
+impl Outputs {
+    /// Whether every value is finite.
+    pub fn finite(&self) -> bool {
+        [self.delta_lon, self.delta_lat]
+            .iter()
+            .chain(&self.nu_ad)
+            .chain(&self.hedge)
+            .chain(&self.reference)
+            .chain(&self.error)
+            .all(|v| v.is_finite())
+    }
 }
 
 /// Why a controller cannot be made.
@@ -224,15 +266,26 @@ impl Controller {
         ]
     }
 
+    /// Whether every command is finite and within [`COMMAND_LIMIT`] and
+    /// [`EXCITATION_LIMIT`] (else the step replaces it).
+    pub fn commands_valid(&self, c: &Commands) -> bool {
+        self.valid_commands(c) == *c
+    }
+
+    /// The commands with a non-finite or implausible one replaced: an attitude command by
+    /// the last valid one, an excitation by none.
     fn valid_commands(&self, c: &Commands) -> Commands {
+        let valid = |x: f64, limit: f64| x.abs() <= limit;
         Commands {
-            excitation: c.excitation.map(|x| if x.is_finite() { x } else { 0.0 }),
-            phi_ref: if c.phi_ref.is_finite() {
+            excitation: c
+                .excitation
+                .map(|x| if valid(x, EXCITATION_LIMIT) { x } else { 0.0 }),
+            phi_ref: if valid(c.phi_ref, COMMAND_LIMIT) {
                 c.phi_ref
             } else {
                 self.last_commands.phi_ref
             },
-            theta_ref: if c.theta_ref.is_finite() {
+            theta_ref: if valid(c.theta_ref, COMMAND_LIMIT) {
                 c.theta_ref
             } else {
                 self.last_commands.theta_ref
@@ -312,13 +365,15 @@ impl Controller {
         }
     }
 
-    /// The outputs for the present inputs (no state change). Non-finite measurements give
-    /// the last outputs; a non-finite command is replaced by the last valid one.
+    /// The outputs for the present inputs (no state change). Non-finite or implausible
+    /// measurements give the last outputs; such a command is replaced by the last valid
+    /// one. The outputs are always finite.
     pub fn outputs(&self, m: &Measurements, c: &Commands) -> Outputs {
-        if !m.to_array().iter().all(|v| v.is_finite()) {
+        if !m.plausible() {
             return self.last_outputs;
         }
-        self.evaluate(m, &self.valid_commands(c)).outputs
+        let out = self.evaluate(m, &self.valid_commands(c)).outputs;
+        if out.finite() { out } else { self.last_outputs }
     }
 
     /// Applies the law at the present inputs and moves the state `h` seconds on; returns the
@@ -332,12 +387,17 @@ impl Controller {
         estimates: &[Option<Estimate>; N_DERIVATIVES],
         h: f64,
     ) -> Outputs {
-        if !m.to_array().iter().all(|v| v.is_finite()) {
+        if !m.plausible() {
             self.held_steps += 1;
             return self.last_outputs;
         }
         let c = self.valid_commands(c);
         let ev = self.evaluate(m, &c);
+        if !ev.outputs.finite() {
+            // Plausible inputs cannot get here; hold rather than let a NaN into the state.
+            self.held_steps += 1;
+            return self.last_outputs;
+        }
         for i in 0..2 {
             self.reference[i].advance(ev.commands[i], ev.outputs.hedge[i], h);
         }

@@ -66,7 +66,11 @@ fn hover_fault_flies_the_closed_loop_and_reconfigures() {
     let in_effect = t.col("heli.truth.B_lat");
     let last = model.len() - 1;
     // The plant publishes the damaged B_lat from the fault on: half its trim reference.
-    let fault = t.times.iter().position(|&time| time > 20.0 + 1e-9).expect("after the fault");
+    let fault = t
+        .times
+        .iter()
+        .position(|&time| time > 20.0 + 1e-9)
+        .expect("after the fault");
     assert_eq!(in_effect[fault - 2], reference[fault - 2]);
     assert_eq!(in_effect[last], 0.5 * reference[last]);
     // The inversion flies on the estimate of the damaged B_lat: the value in effect,

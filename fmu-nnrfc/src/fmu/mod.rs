@@ -37,6 +37,8 @@ pub struct NnrfcFmu {
     estimates: [f64; N_DERIVATIVES],
     estimate_ok: [bool; N_DERIVATIVES],
     controller: Option<Controller>,
+    /// Steps whose attitude command or excitation was NaN, infinite or implausible.
+    replaced_commands: u64,
 }
 
 impl NnrfcFmu {
@@ -219,6 +221,7 @@ impl Fmi2Model for NnrfcFmu {
             estimates: [0.0; N_DERIVATIVES],
             estimate_ok: [false; N_DERIVATIVES],
             controller: None,
+            replaced_commands: 0,
         })
     }
 
@@ -317,13 +320,24 @@ impl Fmi2Model for NnrfcFmu {
             .controller
             .as_mut()
             .ok_or_else(|| ModelError::Failed("the controller was not initialized".into()))?;
+        if !controller.commands_valid(&c) {
+            self.replaced_commands += 1;
+            let n = self.replaced_commands;
+            if n <= LOGGED_HOLDS || n % 100 == 0 {
+                log.warning(&format!(
+                    "t = {t}: an attitude command beyond {:.3} rad or an excitation beyond {} rad (or NaN) ({n} so far): the last valid command is used, no excitation",
+                    crate::controller::COMMAND_LIMIT,
+                    crate::controller::EXCITATION_LIMIT
+                ));
+            }
+        }
         let held_before = controller.held_steps();
         let accepted_before = controller.accepted();
         controller.step(&m, &c, &estimates, h);
         let held = controller.held_steps();
         if held > held_before && (held <= LOGGED_HOLDS || held % 100 == 0) {
             log.warning(&format!(
-                "t = {t}: NaN or infinite measurement ({held} so far): cyclic held at its last value, controller state frozen"
+                "t = {t}: a measurement is NaN, infinite or beyond what the helicopter can show ({held} so far; limits |phi| pi, |theta| pi/2, |p|,|q| 20 rad/s, |a1|,|b1| 0.5 rad, |p_dot|,|q_dot| 500 rad/s2): cyclic held at its last value, controller state frozen"
             ));
         }
         let accepted = controller.accepted();
