@@ -27,10 +27,13 @@ pub fn packaged(relative: &str) -> Result<PathBuf, EvalError> {
     }
 }
 
-/// The interpreter of the project's Python environment (`.venv`), or the error naming the
-/// command that creates it.
+/// The interpreter of the project's Python environment (`.venv`, or the one the environment
+/// variable `TESTBED_VENV` names), or the error naming the command that creates it.
 pub fn venv_python() -> Result<PathBuf, EvalError> {
-    let python = workspace_root().join(".venv/bin/python");
+    let venv = std::env::var_os("TESTBED_VENV")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace_root().join(".venv"));
+    let python = venv.join("bin/python");
     if python.exists() {
         Ok(python)
     } else {

@@ -90,7 +90,16 @@ fn replay(samples: &Samples, config: &Config) -> Result<Vec<f64>, EvalError> {
         .collect())
 }
 
+/// The benchmark takes no arguments (a misspelt one is an error, not ignored).
+#[derive(clap::Parser)]
+#[command(
+    name = "bench-estimator",
+    about = "See the module documentation and the README's Speed section"
+)]
+struct Options {}
+
 fn main() -> std::process::ExitCode {
+    let _: Options = clap::Parser::parse();
     evaluation::run_main("bench-estimator", bench)
 }
 

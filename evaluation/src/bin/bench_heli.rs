@@ -30,7 +30,16 @@ struct Case {
     start: Vec<(&'static str, f64)>,
 }
 
+/// The benchmark takes no arguments (a misspelt one is an error, not ignored).
+#[derive(clap::Parser)]
+#[command(
+    name = "bench-heli",
+    about = "See the module documentation and the README's Speed section"
+)]
+struct Options {}
+
 fn main() -> std::process::ExitCode {
+    let _: Options = clap::Parser::parse();
     evaluation::run_main("bench-heli", bench)
 }
 

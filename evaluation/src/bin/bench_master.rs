@@ -100,7 +100,16 @@ fn direct(scenario: &Scenario, columns: usize, csv: &Path) -> Result<f64, EvalEr
     Ok(t0.elapsed().as_secs_f64() / n as f64)
 }
 
+/// The benchmark takes no arguments (a misspelt one is an error, not ignored).
+#[derive(clap::Parser)]
+#[command(
+    name = "bench-master",
+    about = "See the module documentation and the README's Speed section"
+)]
+struct Options {}
+
 fn main() -> std::process::ExitCode {
+    let _: Options = clap::Parser::parse();
     evaluation::run_main("bench-master", bench)
 }
 

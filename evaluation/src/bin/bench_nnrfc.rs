@@ -46,7 +46,16 @@ fn sorted_us(ns: &[u64]) -> Vec<f64> {
     us
 }
 
+/// The benchmark takes no arguments (a misspelt one is an error, not ignored).
+#[derive(clap::Parser)]
+#[command(
+    name = "bench-nnrfc",
+    about = "See the module documentation and the README's Speed section"
+)]
+struct Options {}
+
 fn main() -> std::process::ExitCode {
+    let _: Options = clap::Parser::parse();
     evaluation::run_main("bench-nnrfc", bench)
 }
 
