@@ -4,6 +4,7 @@
 #![forbid(unsafe_code)]
 
 pub mod aero;
+pub mod delay;
 pub mod dynamics;
 pub mod engine;
 pub mod fault_effects;

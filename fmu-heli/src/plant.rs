@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::delay::CyclicDelay;
 use crate::dynamics::{Airframe, Helicopter};
 use crate::frames::{apply, earth_to_body};
 use crate::linearize::{Derivative, ReducedModel, linearize_reduced};
@@ -129,6 +130,8 @@ pub struct Plant {
     pub faults: Faults,
     /// Steady wind in north-east-down axes (m/s), added to the turbulence.
     pub wind_ned: [f64; 3],
+    /// Transport delay of the cyclic inputs (Co-Simulation), with their history.
+    pub cyclic_delay: CyclicDelay,
     dryden: Dryden,
     gust_noise: [Gaussian; 3],
     sensor_rng: Gaussian,
@@ -213,6 +216,7 @@ impl Plant {
             controls: Controls::default(),
             faults,
             wind_ned: [0.0; 3],
+            cyclic_delay: CyclicDelay::default(),
             dryden,
             gust_noise,
             sensor_rng: Gaussian::new(seed, 4),
@@ -302,6 +306,22 @@ impl Plant {
         self.time = time;
     }
 
+    /// The control perturbations the rotor sees at `time`: those set, with the cyclic
+    /// delayed by [`Plant::cyclic_delay`].
+    fn controls_at(&self, time: f64) -> Controls {
+        if !self.cyclic_delay.active() {
+            return self.controls;
+        }
+        let [lon, lat] = self
+            .cyclic_delay
+            .at(time, [self.controls.lon, self.controls.lat]);
+        Controls {
+            lon,
+            lat,
+            ..self.controls
+        }
+    }
+
     /// Draws the sensor noise of a new sampling instant (when the sensors are noisy).
     fn sample_sensors(&mut self) {
         if self.config.sensor_noise > 0.0 {
@@ -315,12 +335,11 @@ impl Plant {
         let turbulence = self.active_turbulence(&self.turbulence);
         let wind = self.wind(&self.x, &turbulence);
         let mut dx = [0.0; N_PLANT];
+        let controls = self.controls_at(self.time);
         let af = self
             .heli
-            .derivatives(&self.x, &self.controls, &self.faults, &wind, &mut dx);
-        let chain = self
-            .heli
-            .actuator_chain(&self.x, &self.controls, &self.faults);
+            .derivatives(&self.x, &controls, &self.faults, &wind, &mut dx);
+        let chain = self.heli.actuator_chain(&self.x, &controls, &self.faults);
         let x = &self.x;
         let truth = [
             x[U], x[V], x[W], x[PHI], x[THETA], x[PSI], x[P], x[Q], x[R], x[A1], x[B1], dx[U],
@@ -375,15 +394,14 @@ impl Plant {
             .derivatives(&self.x, &self.controls, &self.faults, &wind, dx)
     }
 
-    fn all_rates(&self, y: &[f64; N_ALL], eta: [f64; 3], dy: &mut [f64; N_ALL]) {
+    fn all_rates(&self, y: &[f64; N_ALL], c: &Controls, eta: [f64; 3], dy: &mut [f64; N_ALL]) {
         let mut x = [0.0; N_PLANT];
         x.copy_from_slice(&y[..N_PLANT]);
         let turb = &y[N_PLANT..N_PLANT + TURBULENCE_STATES];
         let gusts = self.active_turbulence(turb);
         let wind = self.wind(&x, &gusts);
         let mut dx = [0.0; N_PLANT];
-        self.heli
-            .derivatives(&x, &self.controls, &self.faults, &wind, &mut dx);
+        self.heli.derivatives(&x, c, &self.faults, &wind, &mut dx);
         dy[..N_PLANT].copy_from_slice(&dx);
         if self.dryden.is_calm() {
             dy[N_PLANT..N_PLANT + TURBULENCE_STATES].fill(0.0);
@@ -404,25 +422,25 @@ impl Plant {
         }
     }
 
-    fn rk4(&self, y: &mut [f64; N_ALL], eta: [f64; 3], h: f64) {
+    fn rk4(&self, y: &mut [f64; N_ALL], c: &Controls, eta: [f64; 3], h: f64) {
         let mut k1 = [0.0; N_ALL];
         let mut k2 = [0.0; N_ALL];
         let mut k3 = [0.0; N_ALL];
         let mut k4 = [0.0; N_ALL];
         let mut tmp = [0.0; N_ALL];
-        self.all_rates(y, eta, &mut k1);
+        self.all_rates(y, c, eta, &mut k1);
         for i in 0..N_ALL {
             tmp[i] = y[i] + 0.5 * h * k1[i];
         }
-        self.all_rates(&tmp, eta, &mut k2);
+        self.all_rates(&tmp, c, eta, &mut k2);
         for i in 0..N_ALL {
             tmp[i] = y[i] + 0.5 * h * k2[i];
         }
-        self.all_rates(&tmp, eta, &mut k3);
+        self.all_rates(&tmp, c, eta, &mut k3);
         for i in 0..N_ALL {
             tmp[i] = y[i] + h * k3[i];
         }
-        self.all_rates(&tmp, eta, &mut k4);
+        self.all_rates(&tmp, c, eta, &mut k4);
         for i in 0..N_ALL {
             y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
@@ -472,6 +490,10 @@ impl Plant {
         y[N_PLANT..N_PLANT + TURBULENCE_STATES].copy_from_slice(&self.turbulence);
         y[N_PLANT + TURBULENCE_STATES..].copy_from_slice(&self.suspension);
         let noise_backup = self.gust_noise.clone();
+        let delay_backup = self.cyclic_delay.clone();
+        // Always recorded, so that a delay set during a run has the inputs before it.
+        self.cyclic_delay
+            .record(self.time, [self.controls.lon, self.controls.lat]);
         let calm = self.dryden.is_calm();
         let scale = (std::f64::consts::PI / dt).sqrt();
         for k in 0..n {
@@ -484,9 +506,11 @@ impl Plant {
                     self.gust_noise[2].sample() * scale,
                 ]
             };
-            self.rk4(&mut y, eta, dt);
+            let controls = self.controls_at(self.time + k as f64 * dt);
+            self.rk4(&mut y, &controls, eta, dt);
             if let Err(e) = self.check(&y, self.time + (k + 1) as f64 * dt) {
                 self.gust_noise = noise_backup;
+                self.cyclic_delay = delay_backup;
                 return Err(e);
             }
         }

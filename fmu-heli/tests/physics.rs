@@ -485,3 +485,35 @@ fn a_step_that_cannot_continue_leaves_the_plant_unchanged() {
     assert_eq!(p.state(), last.state());
     assert_eq!(p.time(), last.time());
 }
+
+/// A cyclic delay of 0.1 s shifts the response by 0.1 s and changes nothing else: the
+/// delayed flight at t + 0.1 is the undelayed one at t (within rounding of the time grid).
+#[test]
+fn a_cyclic_delay_shifts_the_response_by_the_delay() {
+    let fly = |delay: f64| -> Vec<[f64; 2]> {
+        let mut p = at(0.0);
+        p.cyclic_delay.delay = [delay, delay];
+        let mut out = Vec::new();
+        for k in 0..100 {
+            let t = k as f64 * 0.02;
+            p.controls.lat = if t >= 0.5 { 0.01 } else { 0.0 };
+            p.controls.lon = if t >= 0.7 { -0.01 } else { 0.0 };
+            p.step(0.02).expect("step");
+            out.push([p.state()[B1], p.state()[A1]]);
+        }
+        out
+    };
+    let (plain, delayed) = (fly(0.0), fly(0.1));
+    for k in 0..95 {
+        for axis in 0..2 {
+            let (a, b) = (plain[k][axis], delayed[k + 5][axis]);
+            assert!(
+                (a - b).abs() <= 1e-12 * a.abs().max(1e-6),
+                "step {k}: {a} vs {b}"
+            );
+        }
+    }
+    // And before the delayed step arrives (0.6 s), the disc has not moved from trim.
+    let moved = (delayed[28][0] - delayed[0][0]).abs();
+    assert!(moved < 1e-12, "{moved}");
+}

@@ -149,6 +149,12 @@
     <ScalarVariable name="wind_D" valueReference="14" description="steady wind (air velocity over ground), north-east-down, added to the turbulence" causality="input" variability="continuous">
       <Real unit="m/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="delay_lon" valueReference="15" description="transport delay of delta_lon at the plant (Co-Simulation; a latency fault, and how a time-delay margin is measured): the rotor sees the cyclic commanded this long before, at the integration step's resolution" causality="input" variability="continuous">
+      <Real unit="s" min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="delay_lat" valueReference="16" description="transport delay of delta_lat at the plant (Co-Simulation; a latency fault, and how a time-delay margin is measured): the rotor sees the cyclic commanded this long before, at the integration step's resolution" causality="input" variability="continuous">
+      <Real unit="s" min="0" max="0.5" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="trim_speed" valueReference="100" description="forward speed of the level trim computed at initialization" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0" max="25" start="0"/>
     </ScalarVariable>
@@ -558,91 +564,91 @@
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(truth.u)" valueReference="700" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(truth.v)" valueReference="701" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="101"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(truth.w)" valueReference="702" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="102"/>
     </ScalarVariable>
-    <ScalarVariable name="der(truth.p)" valueReference="703" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="106"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(truth.q)" valueReference="704" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="107"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(truth.r)" valueReference="705" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="108"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(truth.phi)" valueReference="706" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(truth.v)" valueReference="701" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="103"/>
     </ScalarVariable>
-    <ScalarVariable name="der(truth.theta)" valueReference="707" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(truth.w)" valueReference="702" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="104"/>
     </ScalarVariable>
-    <ScalarVariable name="der(truth.psi)" valueReference="708" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="105"/>
+    <ScalarVariable name="der(truth.p)" valueReference="703" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="108"/>
     </ScalarVariable>
-    <ScalarVariable name="der(x_E)" valueReference="709" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="119"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(y_E)" valueReference="710" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="120"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(z_E)" valueReference="711" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="121"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(truth.a1)" valueReference="712" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(truth.q)" valueReference="704" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="109"/>
     </ScalarVariable>
-    <ScalarVariable name="der(truth.b1)" valueReference="713" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(truth.r)" valueReference="705" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="110"/>
     </ScalarVariable>
-    <ScalarVariable name="der(Omega)" valueReference="714" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(truth.phi)" valueReference="706" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="105"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(truth.theta)" valueReference="707" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="106"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(truth.psi)" valueReference="708" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="107"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_E)" valueReference="709" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="121"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y_E)" valueReference="710" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="122"/>
     </ScalarVariable>
+    <ScalarVariable name="der(z_E)" valueReference="711" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="123"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(truth.a1)" valueReference="712" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="111"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(truth.b1)" valueReference="713" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="112"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(Omega)" valueReference="714" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="124"/>
+    </ScalarVariable>
     <ScalarVariable name="der(governor.integrator)" valueReference="715" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="137"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(gyro.integrator)" valueReference="716" description="state derivative" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="138"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(servo.lon.x1)" valueReference="717" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="139"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.lon.x2)" valueReference="718" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(gyro.integrator)" valueReference="716" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="140"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.lon.z)" valueReference="719" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.lon.x1)" valueReference="717" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="141"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.lat.x1)" valueReference="720" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.lon.x2)" valueReference="718" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="142"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.lat.x2)" valueReference="721" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.lon.z)" valueReference="719" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="143"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.lat.z)" valueReference="722" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.lat.x1)" valueReference="720" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="144"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.col.x1)" valueReference="723" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.lat.x2)" valueReference="721" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="145"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.col.x2)" valueReference="724" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.lat.z)" valueReference="722" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="146"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.col.z)" valueReference="725" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.col.x1)" valueReference="723" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="147"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.tail.x1)" valueReference="726" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.col.x2)" valueReference="724" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="148"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.tail.x2)" valueReference="727" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.col.z)" valueReference="725" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="149"/>
     </ScalarVariable>
-    <ScalarVariable name="der(servo.tail.z)" valueReference="728" description="state derivative" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(servo.tail.x1)" valueReference="726" description="state derivative" causality="local" variability="continuous" initial="calculated">
       <Real derivative="150"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(servo.tail.x2)" valueReference="727" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="151"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(servo.tail.z)" valueReference="728" description="state derivative" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="152"/>
     </ScalarVariable>
     <ScalarVariable name="trim.delta_lon" valueReference="800" description="longitudinal cyclic at trim" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
@@ -894,8 +900,6 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="81" dependencies="100"/>
-      <Unknown index="82" dependencies="101"/>
       <Unknown index="83" dependencies="102"/>
       <Unknown index="84" dependencies="103"/>
       <Unknown index="85" dependencies="104"/>
@@ -905,16 +909,16 @@
       <Unknown index="89" dependencies="108"/>
       <Unknown index="90" dependencies="109"/>
       <Unknown index="91" dependencies="110"/>
-      <Unknown index="92" dependencies="12 13 14 100 101 102 103 104 105 107 108 109 122 145 147"/>
-      <Unknown index="93" dependencies="12 13 14 100 101 102 103 104 105 106 107 108 110 122 145 147 148 150"/>
-      <Unknown index="94" dependencies="12 13 14 100 101 102 103 104 105 106 107 122 145 147"/>
-      <Unknown index="95" dependencies="10 12 13 14 100 101 102 103 104 105 106 107 108 110 122 145 147 148 150"/>
-      <Unknown index="96" dependencies="10 12 13 14 100 101 102 103 104 105 106 107 108 109 122 145 147"/>
-      <Unknown index="97" dependencies="5 11 12 13 14 100 101 102 103 104 105 106 107 108 122 137 145 147 148 150"/>
-      <Unknown index="98" dependencies="12 13 14 100 101 102 103 104 105 107 109 122 139 141 145 147"/>
-      <Unknown index="99" dependencies="12 13 14 100 101 102 103 104 105 106 110 122 142 144 145 147"/>
-      <Unknown index="100" dependencies="100"/>
-      <Unknown index="101" dependencies="101"/>
+      <Unknown index="92" dependencies="111"/>
+      <Unknown index="93" dependencies="112"/>
+      <Unknown index="94" dependencies="12 13 14 102 103 104 105 106 107 109 110 111 124 147 149"/>
+      <Unknown index="95" dependencies="12 13 14 102 103 104 105 106 107 108 109 110 112 124 147 149 150 152"/>
+      <Unknown index="96" dependencies="12 13 14 102 103 104 105 106 107 108 109 124 147 149"/>
+      <Unknown index="97" dependencies="10 12 13 14 102 103 104 105 106 107 108 109 110 112 124 147 149 150 152"/>
+      <Unknown index="98" dependencies="10 12 13 14 102 103 104 105 106 107 108 109 110 111 124 147 149"/>
+      <Unknown index="99" dependencies="5 11 12 13 14 102 103 104 105 106 107 108 109 110 124 139 147 149 150 152"/>
+      <Unknown index="100" dependencies="12 13 14 102 103 104 105 106 107 109 111 124 141 143 147 149"/>
+      <Unknown index="101" dependencies="12 13 14 102 103 104 105 106 107 108 112 124 144 146 147 149"/>
       <Unknown index="102" dependencies="102"/>
       <Unknown index="103" dependencies="103"/>
       <Unknown index="104" dependencies="104"/>
@@ -924,34 +928,34 @@
       <Unknown index="108" dependencies="108"/>
       <Unknown index="109" dependencies="109"/>
       <Unknown index="110" dependencies="110"/>
-      <Unknown index="111" dependencies="12 13 14 100 101 102 103 104 105 107 108 109 122 145 147"/>
-      <Unknown index="112" dependencies="12 13 14 100 101 102 103 104 105 106 107 108 110 122 145 147 148 150"/>
-      <Unknown index="113" dependencies="12 13 14 100 101 102 103 104 105 106 107 122 145 147"/>
-      <Unknown index="114" dependencies="10 12 13 14 100 101 102 103 104 105 106 107 108 110 122 145 147 148 150"/>
-      <Unknown index="115" dependencies="10 12 13 14 100 101 102 103 104 105 106 107 108 109 122 145 147"/>
-      <Unknown index="116" dependencies="5 11 12 13 14 100 101 102 103 104 105 106 107 108 122 137 145 147 148 150"/>
-      <Unknown index="117" dependencies="12 13 14 100 101 102 103 104 105 107 109 122 139 141 145 147"/>
-      <Unknown index="118" dependencies="12 13 14 100 101 102 103 104 105 106 110 122 142 144 145 147"/>
-      <Unknown index="119" dependencies="119"/>
-      <Unknown index="120" dependencies="120"/>
+      <Unknown index="111" dependencies="111"/>
+      <Unknown index="112" dependencies="112"/>
+      <Unknown index="113" dependencies="12 13 14 102 103 104 105 106 107 109 110 111 124 147 149"/>
+      <Unknown index="114" dependencies="12 13 14 102 103 104 105 106 107 108 109 110 112 124 147 149 150 152"/>
+      <Unknown index="115" dependencies="12 13 14 102 103 104 105 106 107 108 109 124 147 149"/>
+      <Unknown index="116" dependencies="10 12 13 14 102 103 104 105 106 107 108 109 110 112 124 147 149 150 152"/>
+      <Unknown index="117" dependencies="10 12 13 14 102 103 104 105 106 107 108 109 110 111 124 147 149"/>
+      <Unknown index="118" dependencies="5 11 12 13 14 102 103 104 105 106 107 108 109 110 124 139 147 149 150 152"/>
+      <Unknown index="119" dependencies="12 13 14 102 103 104 105 106 107 109 111 124 141 143 147 149"/>
+      <Unknown index="120" dependencies="12 13 14 102 103 104 105 106 107 108 112 124 144 146 147 149"/>
       <Unknown index="121" dependencies="121"/>
       <Unknown index="122" dependencies="122"/>
-      <Unknown index="123" dependencies="12 13 14 100 101 102 103 104 105 122 145 147"/>
-      <Unknown index="124" dependencies="12 13 14 100 101 102 103 104 105 122 145 147"/>
-      <Unknown index="125" dependencies="12 13 14 100 101 102 103 104 105 106 107 108 122 145 147 148 150"/>
-      <Unknown index="126" dependencies="5 11 122 137"/>
-      <Unknown index="127" dependencies="5 122 137"/>
-      <Unknown index="128" dependencies="139 141"/>
-      <Unknown index="129" dependencies="142 144"/>
-      <Unknown index="130" dependencies="145 147"/>
-      <Unknown index="131" dependencies="148 150"/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
+      <Unknown index="123" dependencies="123"/>
+      <Unknown index="124" dependencies="124"/>
+      <Unknown index="125" dependencies="12 13 14 102 103 104 105 106 107 124 147 149"/>
+      <Unknown index="126" dependencies="12 13 14 102 103 104 105 106 107 124 147 149"/>
+      <Unknown index="127" dependencies="12 13 14 102 103 104 105 106 107 108 109 110 124 147 149 150 152"/>
+      <Unknown index="128" dependencies="5 11 124 139"/>
+      <Unknown index="129" dependencies="5 124 139"/>
+      <Unknown index="130" dependencies="141 143"/>
+      <Unknown index="131" dependencies="144 146"/>
+      <Unknown index="132" dependencies="147 149"/>
+      <Unknown index="133" dependencies="150 152"/>
       <Unknown index="134" dependencies=""/>
-      <Unknown index="135" dependencies="12 13 14 100 101 102 103 104 105"/>
-      <Unknown index="136" dependencies="12 13 14 100 101 102 103 104 105 122 145 147"/>
-      <Unknown index="230" dependencies=""/>
-      <Unknown index="231" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies="12 13 14 102 103 104 105 106 107"/>
+      <Unknown index="138" dependencies="12 13 14 102 103 104 105 106 107 124 147 149"/>
       <Unknown index="232" dependencies=""/>
       <Unknown index="233" dependencies=""/>
       <Unknown index="234" dependencies=""/>
@@ -961,62 +965,62 @@
       <Unknown index="238" dependencies=""/>
       <Unknown index="239" dependencies=""/>
       <Unknown index="240" dependencies=""/>
-      <Unknown index="241" dependencies="8"/>
+      <Unknown index="241" dependencies=""/>
       <Unknown index="242" dependencies=""/>
-      <Unknown index="243" dependencies=""/>
+      <Unknown index="243" dependencies="8"/>
       <Unknown index="244" dependencies=""/>
-      <Unknown index="245" dependencies="10"/>
-      <Unknown index="246" dependencies="8"/>
-      <Unknown index="247" dependencies=""/>
-      <Unknown index="248" dependencies=""/>
-      <Unknown index="249" dependencies="10"/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies=""/>
+      <Unknown index="247" dependencies="10"/>
+      <Unknown index="248" dependencies="8"/>
+      <Unknown index="249" dependencies=""/>
       <Unknown index="250" dependencies=""/>
-      <Unknown index="251" dependencies="8"/>
+      <Unknown index="251" dependencies="10"/>
       <Unknown index="252" dependencies=""/>
-      <Unknown index="253" dependencies=""/>
-      <Unknown index="254" dependencies="8"/>
-      <Unknown index="255" dependencies="9"/>
-      <Unknown index="256" dependencies="11"/>
-      <Unknown index="257" dependencies=""/>
-      <Unknown index="258" dependencies="6"/>
+      <Unknown index="253" dependencies="8"/>
+      <Unknown index="254" dependencies=""/>
+      <Unknown index="255" dependencies=""/>
+      <Unknown index="256" dependencies="8"/>
+      <Unknown index="257" dependencies="9"/>
+      <Unknown index="258" dependencies="11"/>
       <Unknown index="259" dependencies=""/>
-      <Unknown index="260" dependencies="7"/>
-      <Unknown index="261" dependencies="9"/>
+      <Unknown index="260" dependencies="6"/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies="7"/>
+      <Unknown index="263" dependencies="9"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="151" dependencies="12 13 14 100 101 102 103 104 105 107 108 109 122 145 147"/>
-      <Unknown index="152" dependencies="12 13 14 100 101 102 103 104 105 106 107 108 110 122 145 147 148 150"/>
-      <Unknown index="153" dependencies="12 13 14 100 101 102 103 104 105 106 107 122 145 147"/>
-      <Unknown index="154" dependencies="10 12 13 14 100 101 102 103 104 105 106 107 108 110 122 145 147 148 150"/>
-      <Unknown index="155" dependencies="10 12 13 14 100 101 102 103 104 105 106 107 108 109 122 145 147"/>
-      <Unknown index="156" dependencies="5 11 12 13 14 100 101 102 103 104 105 106 107 108 122 137 145 147 148 150"/>
-      <Unknown index="157" dependencies="103 104 106 107 108"/>
-      <Unknown index="158" dependencies="103 107 108"/>
-      <Unknown index="159" dependencies="103 104 107 108"/>
-      <Unknown index="160" dependencies="100 101 102 103 104 105"/>
-      <Unknown index="161" dependencies="100 101 102 103 104 105"/>
-      <Unknown index="162" dependencies="100 101 102 103 104"/>
-      <Unknown index="163" dependencies="12 13 14 100 101 102 103 104 105 107 109 122 139 141 145 147"/>
-      <Unknown index="164" dependencies="12 13 14 100 101 102 103 104 105 106 110 122 142 144 145 147"/>
-      <Unknown index="165" dependencies="5 11 12 13 14 100 101 102 103 104 105 106 107 108 122 137 145 147 148 150"/>
-      <Unknown index="166" dependencies="122"/>
-      <Unknown index="167" dependencies="4 108"/>
-      <Unknown index="168" dependencies="140"/>
-      <Unknown index="169" dependencies="1 6 139 140"/>
-      <Unknown index="170" dependencies="139 141"/>
-      <Unknown index="171" dependencies="143"/>
-      <Unknown index="172" dependencies="2 7 142 143"/>
-      <Unknown index="173" dependencies="142 144"/>
-      <Unknown index="174" dependencies="146"/>
-      <Unknown index="175" dependencies="3 8 145 146"/>
-      <Unknown index="176" dependencies="145 147"/>
-      <Unknown index="177" dependencies="149"/>
-      <Unknown index="178" dependencies="4 9 108 138 148 149"/>
-      <Unknown index="179" dependencies="148 150"/>
+      <Unknown index="153" dependencies="12 13 14 102 103 104 105 106 107 109 110 111 124 147 149"/>
+      <Unknown index="154" dependencies="12 13 14 102 103 104 105 106 107 108 109 110 112 124 147 149 150 152"/>
+      <Unknown index="155" dependencies="12 13 14 102 103 104 105 106 107 108 109 124 147 149"/>
+      <Unknown index="156" dependencies="10 12 13 14 102 103 104 105 106 107 108 109 110 112 124 147 149 150 152"/>
+      <Unknown index="157" dependencies="10 12 13 14 102 103 104 105 106 107 108 109 110 111 124 147 149"/>
+      <Unknown index="158" dependencies="5 11 12 13 14 102 103 104 105 106 107 108 109 110 124 139 147 149 150 152"/>
+      <Unknown index="159" dependencies="105 106 108 109 110"/>
+      <Unknown index="160" dependencies="105 109 110"/>
+      <Unknown index="161" dependencies="105 106 109 110"/>
+      <Unknown index="162" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="163" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="164" dependencies="102 103 104 105 106"/>
+      <Unknown index="165" dependencies="12 13 14 102 103 104 105 106 107 109 111 124 141 143 147 149"/>
+      <Unknown index="166" dependencies="12 13 14 102 103 104 105 106 107 108 112 124 144 146 147 149"/>
+      <Unknown index="167" dependencies="5 11 12 13 14 102 103 104 105 106 107 108 109 110 124 139 147 149 150 152"/>
+      <Unknown index="168" dependencies="124"/>
+      <Unknown index="169" dependencies="4 110"/>
+      <Unknown index="170" dependencies="142"/>
+      <Unknown index="171" dependencies="1 6 141 142"/>
+      <Unknown index="172" dependencies="141 143"/>
+      <Unknown index="173" dependencies="145"/>
+      <Unknown index="174" dependencies="2 7 144 145"/>
+      <Unknown index="175" dependencies="144 146"/>
+      <Unknown index="176" dependencies="148"/>
+      <Unknown index="177" dependencies="3 8 147 148"/>
+      <Unknown index="178" dependencies="147 149"/>
+      <Unknown index="179" dependencies="151"/>
+      <Unknown index="180" dependencies="4 9 110 140 150 151"/>
+      <Unknown index="181" dependencies="150 152"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
@@ -1196,6 +1200,8 @@
       <Unknown index="259"/>
       <Unknown index="260"/>
       <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
     </InitialUnknowns>
   </ModelStructure>
 

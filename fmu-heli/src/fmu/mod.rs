@@ -34,6 +34,8 @@ pub struct HeliFmu {
     controls: Controls,
     faults: Faults,
     wind_ned: [f64; 3],
+    /// Cyclic transport delays [lon, lat] (s).
+    delays: [f64; 2],
     start_time: f64,
     plant: Option<Plant>,
     outputs_stale: bool,
@@ -74,6 +76,7 @@ impl HeliFmu {
     fn with_inputs(&mut self, log: &mut Logger) -> Result<&mut Plant, ModelError> {
         let (controls, faults, wind, start) =
             (self.controls, self.faults, self.wind_ned, self.start_time);
+        let delays = self.delays;
         let fresh = self.plant.is_none();
         let plant = self.plant(log)?;
         if fresh {
@@ -82,6 +85,7 @@ impl HeliFmu {
         plant.controls = controls;
         plant.faults = faults;
         plant.wind_ned = wind;
+        plant.cyclic_delay.delay = delays;
         Ok(plant)
     }
 
@@ -117,6 +121,7 @@ impl HeliFmu {
             Slot::Control(i) => self.controls.to_array()[i],
             Slot::Fault(i) => fault_array(&self.faults)[i],
             Slot::Wind(i) => self.wind_ned[i],
+            Slot::Delay(i) => self.delays[i],
             Slot::Config(field) => self.config_real(field).map(|v| *v).unwrap_or(0.0),
             Slot::Vehicle(i) => self.params.get(i).unwrap_or(0.0),
             Slot::Sensed(i) => self.sync(log)?.outputs().sensed[i],
@@ -277,6 +282,7 @@ impl Fmi2Model for HeliFmu {
         if !plant.state().iter().all(|x| x.is_finite()) {
             return Err("non-finite plant state".into());
         }
+        plant.cyclic_delay.check()?;
         Ok(())
     }
 
@@ -289,6 +295,7 @@ impl Fmi2Model for HeliFmu {
             controls: Controls::default(),
             faults: Faults::default(),
             wind_ned: [0.0; 3],
+            delays: [0.0; 2],
             start_time: 0.0,
             plant: None,
             outputs_stale: true,
@@ -340,6 +347,7 @@ impl Fmi2Model for HeliFmu {
                     }
                 }
                 Slot::Wind(i) => self.wind_ned[i] = v,
+                Slot::Delay(i) => self.delays[i] = v,
                 Slot::Config(field) => {
                     if let Some(c) = self.config_real(field) {
                         *c = v;

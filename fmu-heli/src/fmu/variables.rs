@@ -27,6 +27,8 @@ pub enum Slot {
     Fault(usize),
     /// Steady wind, north-east-down component.
     Wind(usize),
+    /// Transport delay of the cyclic input [lon, lat].
+    Delay(usize),
     /// A scenario parameter.
     Config(ConfigField),
     /// A vehicle parameter (index into [`PARAM_META`]).
@@ -160,6 +162,8 @@ pub mod vr {
     pub const FAULTS: u32 = 6;
     /// First wind input.
     pub const WIND: u32 = 12;
+    /// First cyclic delay input.
+    pub const DELAY: u32 = 15;
     /// First scenario parameter.
     pub const CONFIG: u32 = 100;
     /// First vehicle parameter.
@@ -273,6 +277,23 @@ fn build() -> HeliVariables {
                 .unit("m/s")
                 .describe("steady wind (air velocity over ground), north-east-down, added to the turbulence"),
             Slot::Wind(i),
+        );
+    }
+    for (i, axis) in ["lon", "lat"].iter().enumerate() {
+        b.push(
+            real(
+                static_name(format!("delay_{axis}")),
+                vr::DELAY + i as u32,
+                Input,
+                Continuous,
+            )
+            .start(Start::Real(0.0))
+            .bounds(0.0, crate::delay::MAX_DELAY)
+            .unit("s")
+            .describe(static_name(format!(
+                "transport delay of delta_{axis} at the plant (Co-Simulation; a latency fault, and how a time-delay margin is measured): the rotor sees the cyclic commanded this long before, at the integration step's resolution"
+            ))),
+            Slot::Delay(i),
         );
     }
     let configs: [(&str, f64, f64, f64, &str, &str, ConfigField); 8] = [
