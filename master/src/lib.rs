@@ -12,6 +12,7 @@ pub mod plot;
 pub mod record;
 pub mod report;
 pub mod scenario;
+pub mod show;
 pub mod ssp;
 pub mod system;
 pub mod xml;

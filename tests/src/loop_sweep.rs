@@ -43,9 +43,11 @@ impl Phasor {
     }
 }
 
-/// Seconds simulated at `omega` (rad/s): 4 periods to settle and 6 to fit, at least 12 s.
+/// Seconds simulated at `omega` (rad/s): 4 periods to settle and 6 to fit, at least 12 s,
+/// rounded up to whole 0.02 s steps (cosim refuses a stop time the step does not reach).
 pub fn duration(omega: f64) -> f64 {
-    (10.0 * 2.0 * PI / omega).max(12.0)
+    let step = 0.02;
+    ((10.0 * 2.0 * PI / omega).max(12.0) / step).ceil() * step
 }
 
 /// The scenario of one sweep point: no commands, a sine of [`AMPLITUDE`] at `omega` on the

@@ -13,12 +13,14 @@
 //! the step that produced them, no row is written at t0, and time advances by repeated
 //! addition while t < stop. Only Jacobi is defined there.
 
+mod grid;
 mod outcome;
 mod prepare;
 mod runtime;
 
 use std::time::{Duration, Instant};
 
+pub use grid::{FIT_TOLERANCE, step_count};
 pub use outcome::{Ending, RunOutcome};
 use prepare::target;
 use runtime::{Read, Runtime, Write, read_outputs, set_parameter, step};
@@ -53,6 +55,9 @@ pub struct Settings {
     pub stop: f64,
     /// Communication step (s).
     pub step: f64,
+    /// Number of steps from start to stop ((stop − start)/step, whole within
+    /// [`FIT_TOLERANCE`]).
+    pub steps: u64,
     /// Algorithm.
     pub algorithm: Algorithm,
     /// Whether FMPy's conventions are reproduced.
@@ -307,9 +312,9 @@ impl Simulation {
         let started = Instant::now();
         let mut steps: u64 = 0;
         let mut time = s.start;
-        // Standard: t_n = t0 + n h, as many whole steps as fit (rounding of (stop-t0)/h
-        // within 1e-9 counts as whole). FMPy: time += h while time < stop.
-        let whole = ((s.stop - s.start) / s.step * (1.0 + 1e-12)).floor() as u64;
+        // Standard: t_n = t0 + n h for the whole number of steps prepare found.
+        // FMPy: time += h while time < stop.
+        let whole = s.steps;
         let mut ending = Ending::Completed;
         let mut messages = Vec::new();
         loop {
@@ -419,6 +424,19 @@ impl Simulation {
             progress(time, &s);
         }
         let wall_time = started.elapsed().as_secs_f64();
+        if ending == Ending::Completed && time < s.stop - FIT_TOLERANCE * (s.stop - s.start) {
+            // Not reachable with the grid prepare checked; never call such a run complete.
+            ending = Ending::Failed {
+                component: String::new(),
+                call: "the stepping loop".into(),
+                status: "stopped short".into(),
+                time,
+                messages: vec![format!(
+                    "the run ended at t = {time} s before its stop time {} s",
+                    s.stop
+                )],
+            };
+        }
         for rt in runtimes.iter_mut() {
             let _ = rt.instance.terminate();
             messages.extend(rt.instance.take_messages());

@@ -77,6 +77,7 @@ impl Simulation {
                 "the stop time {stop} must be after the start time {start}"
             )));
         }
+        let steps = super::step_count(start, stop, step)?;
         let order: Vec<usize> = match algorithm {
             Algorithm::Jacobi => (0..system.components.len()).collect(),
             Algorithm::GaussSeidel => system.gauss_seidel_order()?,
@@ -269,6 +270,7 @@ impl Simulation {
             start,
             stop,
             step,
+            steps,
             algorithm,
             fmpy_compat: compat,
             order: order
