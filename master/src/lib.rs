@@ -8,6 +8,7 @@
 pub mod engine;
 pub mod error;
 pub mod fmu;
+pub mod limits;
 pub mod plot;
 pub mod record;
 pub mod report;

@@ -8,6 +8,7 @@ use std::path::Path;
 
 use master::engine::{RunOptions, Simulation};
 use master::error::{CosimError, EXIT_USAGE};
+use master::limits::{MAX_CSV_BYTES, MAX_STEPS};
 use master::scenario::Scenario;
 use master::system::ResolvedSystem;
 use support::{cosim, heli_ssp, p};
@@ -108,4 +109,155 @@ fn cli_a_step_that_does_not_fit_is_a_usage_error_and_nothing_runs() {
         assert!(!stdout.contains("completed"), "{stdout}");
         assert!(!out_dir.join("results.csv").exists());
     }
+}
+
+/// Runs cosim with `args`, killing it if it is still running after `seconds` (a refused
+/// run must be refused at once, not start writing).
+fn cosim_within(args: &[&str], seconds: u64) -> std::process::Output {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("start cosim");
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(seconds);
+    while child.try_wait().expect("poll cosim").is_none() {
+        if std::time::Instant::now() > deadline {
+            let _ = child.kill();
+            let out = child.wait_with_output().expect("cosim output");
+            panic!(
+                "cosim {args:?} still running after {seconds} s:\n{}{}",
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    child.wait_with_output().expect("cosim output")
+}
+
+#[test]
+fn cli_a_run_says_its_size_before_it_starts() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let out_dir = dir.path().join("out");
+    let out = cosim_within(
+        &[
+            "run",
+            p(&heli_ssp()),
+            "--stop",
+            "10",
+            "--out",
+            p(&out_dir),
+            "--quiet",
+        ],
+        60,
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    let first = stdout.lines().next().unwrap_or_default();
+    assert!(
+        first.contains("500 steps of 0.02 s from 0 s to 10 s")
+            && first.contains("501 rows of 51 columns")
+            && first.contains("of CSV"),
+        "{stdout}"
+    );
+    // The estimate is of the right size: within a factor 1.5 of what was written.
+    let size = std::fs::metadata(out_dir.join("results.csv"))
+        .expect("results.csv")
+        .len() as f64;
+    let sim = prepare(with(0.02, 10.0)).expect("prepares");
+    let estimate = sim.size().csv_bytes as f64;
+    assert!(
+        estimate > size && estimate < 1.5 * size,
+        "estimated {estimate} bytes, wrote {size}"
+    );
+}
+
+#[test]
+fn cli_a_run_over_the_step_limit_is_refused_at_once() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let out_dir = dir.path().join("out");
+    let out = cosim_within(
+        &[
+            "run",
+            p(&heli_ssp()),
+            "--stop",
+            "1e9",
+            "--out",
+            p(&out_dir),
+            "--quiet",
+        ],
+        30,
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(i32::from(EXIT_USAGE)), "{stderr}");
+    assert!(
+        stderr.contains("50000000000 steps")
+            && stderr.contains(&format!("{} steps", MAX_STEPS))
+            && stderr.contains("--allow-long"),
+        "{stderr}"
+    );
+    assert!(!out_dir.join("results.csv").exists(), "nothing is written");
+}
+
+#[test]
+fn cli_a_run_over_the_csv_limit_is_refused_and_fewer_columns_fit() {
+    // 5 million steps are within the step limit, but 51 columns of them are not within the
+    // CSV limit; recording one signal is.
+    let dir = tempfile::tempdir().expect("tmp");
+    let out_dir = dir.path().join("out");
+    let ssp = heli_ssp();
+    let args = |extra: &[&'static str]| {
+        let mut a = vec!["check", p(&ssp), "--stop", "1e5"];
+        a.extend_from_slice(extra);
+        a.into_iter().map(str::to_owned).collect::<Vec<_>>()
+    };
+    let run = |a: Vec<String>| {
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        cosim_within(&a, 30)
+    };
+    let out = run(args(&[]));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(i32::from(EXIT_USAGE)), "{stderr}");
+    assert!(
+        stderr.contains("5000000 steps")
+            && stderr.contains("GB of CSV")
+            && stderr.contains("the limit is 2.00 GB")
+            && stderr.contains("--allow-long"),
+        "{stderr}"
+    );
+    let out = run(args(&["--allow-long"]));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let scenario = dir.path().join("one.toml");
+    std::fs::write(&scenario, "[record]\nsignals = [\"phi\"]\n").expect("write");
+    let mut a = args(&["--scenario"]);
+    a.push(p(&scenario).to_owned());
+    let out = run(a);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(stdout.contains("5000001 rows of 2 columns"), "{stdout}");
+    assert!(!out_dir.exists());
+}
+
+#[test]
+fn the_limits_are_documented_in_help_and_readme() {
+    let out = cosim(&["run", "--help"]);
+    let help = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        help.contains("--allow-long") && help.contains("10000000 steps") && help.contains("2 GB"),
+        "{help}"
+    );
+    assert_eq!(MAX_STEPS, 10_000_000);
+    assert_eq!(MAX_CSV_BYTES, 2_000_000_000);
+    let readme =
+        std::fs::read_to_string(support::workspace_root().join("README.md")).expect("README.md");
+    assert!(
+        readme.contains("--allow-long") && readme.contains("10 000 000 steps"),
+        "the README's cosim section names the limits"
+    );
 }

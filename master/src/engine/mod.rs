@@ -28,6 +28,7 @@ use runtime::{Read, Runtime, Write, read_outputs, set_parameter, step};
 use crate::error::CosimError;
 use crate::fmu::description::VarType;
 use crate::fmu::import::CallError;
+use crate::limits::RunSize;
 use crate::scenario::{Algorithm, Scenario, Signal, Value};
 use crate::system::{Endpoint, ResolvedSystem};
 
@@ -116,6 +117,21 @@ impl Simulation {
     /// The scenario.
     pub fn scenario(&self) -> &Scenario {
         &self.scenario
+    }
+
+    /// The size of the run: steps, rows and columns of the CSV and its estimated bytes.
+    pub fn size(&self) -> RunSize {
+        let names = self.recorded_names();
+        // "time" and a comma before each name, and the line end.
+        let header: usize = 5 + names.iter().map(|n| n.len() + 1).sum::<usize>();
+        let steps = self.settings.steps;
+        // Standard: a row at t0 and after each step; FMPy: after each step only.
+        let rows = if self.settings.fmpy_compat {
+            steps
+        } else {
+            steps.saturating_add(1)
+        };
+        RunSize::estimate(steps, rows, names.len() as u64 + 1, header as u64)
     }
 
     /// The names of the recorded columns.

@@ -4,13 +4,14 @@
 //! failed or stopped early (results up to that point are written), 5 results could not be
 //! written.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use master::engine::{RunOptions, Simulation};
 use master::error::CosimError;
 use master::scenario::{Algorithm, Scenario};
+use master::show;
 use master::system::ResolvedSystem;
 
 /// `println!` that ignores a closed stdout (`cosim ... | head` must not panic).
@@ -42,30 +43,44 @@ struct Cli {
     command: Command,
 }
 
+/// What `run` and `check` both take: the system, the scenario and the overrides.
+#[derive(Args)]
+struct Setup {
+    /// The system: an .ssp archive or a SystemStructure.ssd beside its FMUs.
+    system: PathBuf,
+    /// A scenario (TOML).
+    #[arg(long)]
+    scenario: Option<PathBuf>,
+    /// Co-simulation algorithm.
+    #[arg(long, value_parser = parse_algorithm)]
+    algorithm: Option<Algorithm>,
+    /// Communication step (s); it must fit the run a whole number of times.
+    #[arg(long)]
+    step: Option<f64>,
+    /// Stop time (s).
+    #[arg(long)]
+    stop: Option<f64>,
+    /// Directories to look for FMUs the system does not carry.
+    #[arg(long = "fmus")]
+    fmus: Vec<PathBuf>,
+    /// Allow a run of more than 10000000 steps or of more than 2 GB of CSV (estimated
+    /// before it starts); without it such a run is refused.
+    #[arg(long)]
+    allow_long: bool,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Run a system and write results.csv, summary.json and the scenario's plots.
+    ///
+    /// Before it starts, the run says its step count and the estimated size of its CSV, and
+    /// is refused (exit 2) above 10000000 steps or 2 GB of CSV unless --allow-long is given.
     Run {
-        /// The system: an .ssp archive or a SystemStructure.ssd beside its FMUs.
-        system: PathBuf,
-        /// A scenario (TOML).
-        #[arg(long)]
-        scenario: Option<PathBuf>,
+        #[command(flatten)]
+        setup: Setup,
         /// Output directory.
         #[arg(long, default_value = "out/cosim")]
         out: PathBuf,
-        /// Co-simulation algorithm.
-        #[arg(long, value_parser = parse_algorithm)]
-        algorithm: Option<Algorithm>,
-        /// Communication step (s).
-        #[arg(long)]
-        step: Option<f64>,
-        /// Stop time (s).
-        #[arg(long)]
-        stop: Option<f64>,
-        /// Directories to look for FMUs the system does not carry.
-        #[arg(long = "fmus")]
-        fmus: Vec<PathBuf>,
         /// Ask the FMUs for debug logging.
         #[arg(long)]
         fmu_logging: bool,
@@ -75,14 +90,8 @@ enum Command {
     },
     /// Check a system (and scenario) against its FMUs without running.
     Check {
-        /// The system.
-        system: PathBuf,
-        /// A scenario (TOML).
-        #[arg(long)]
-        scenario: Option<PathBuf>,
-        /// Directories to look for FMUs.
-        #[arg(long = "fmus")]
-        fmus: Vec<PathBuf>,
+        #[command(flatten)]
+        setup: Setup,
     },
     /// Print an FMU's variables, units, causalities, start values and capabilities.
     Inspect {
@@ -99,28 +108,47 @@ fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
     }
 }
 
-/// Reads the scenario and the system and prepares the run.
-fn prepare(
-    system: &Path,
-    scenario: Option<&Path>,
-    fmus: &[PathBuf],
-    options: RunOptions,
-) -> Result<Simulation, CosimError> {
-    let scenario = match scenario {
+/// Reads the scenario and the system and prepares the run; refuses a run over the size
+/// limits unless `--allow-long`.
+fn prepare(setup: &Setup, fmu_logging: bool) -> Result<Simulation, CosimError> {
+    let scenario = match &setup.scenario {
         Some(p) => Scenario::load(p)?,
         None => Scenario::default(),
     };
-    let resolved = ResolvedSystem::load(system, fmus)?;
-    Simulation::prepare(resolved, scenario, options)
+    let resolved = ResolvedSystem::load(&setup.system, &setup.fmus)?;
+    let options = RunOptions {
+        algorithm: setup.algorithm,
+        step: setup.step,
+        stop: setup.stop,
+        start: None,
+        fmu_logging,
+    };
+    let sim = Simulation::prepare(resolved, scenario, options)?;
+    sim.size().check(setup.allow_long)?;
+    Ok(sim)
+}
+
+/// One line: the steps, the interval and the size of the CSV.
+fn describe_size(sim: &Simulation) -> String {
+    let s = sim.settings();
+    format!(
+        "{} steps of {} s from {} s to {} s ({}); {}",
+        s.steps,
+        show::number(s.step),
+        show::number(s.start),
+        show::number(s.stop),
+        s.algorithm.name(),
+        sim.size().describe()
+    )
 }
 
 /// `cosim check`: prepares everything and says what a run would do.
-fn check(system: &Path, scenario: Option<&Path>, fmus: &[PathBuf]) -> Result<(), CosimError> {
-    let sim = prepare(system, scenario, fmus, RunOptions::default())?;
+fn check(setup: &Setup) -> Result<(), CosimError> {
+    let sim = prepare(setup, false)?;
     let s = sim.settings();
     say!(
         "{}: {} components, {} connections; {} from {} s to {} s, step {} s, order {}",
-        system.display(),
+        setup.system.display(),
         sim.system().components.len(),
         sim.system().links.len(),
         s.algorithm.name(),
@@ -129,6 +157,7 @@ fn check(system: &Path, scenario: Option<&Path>, fmus: &[PathBuf]) -> Result<(),
         s.step,
         s.order.join(" → ")
     );
+    say!("a run makes {}", describe_size(&sim));
     say!(
         "records {} signals; the system and scenario are consistent",
         sim.recorded_names().len()
@@ -140,34 +169,12 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run {
-            system,
-            scenario,
+            setup,
             out,
-            algorithm,
-            step,
-            stop,
-            fmus,
             fmu_logging,
             quiet,
-        } => run::run(
-            &system,
-            scenario.as_deref(),
-            &out,
-            RunOptions {
-                algorithm,
-                step,
-                stop,
-                start: None,
-                fmu_logging,
-            },
-            &fmus,
-            quiet,
-        ),
-        Command::Check {
-            system,
-            scenario,
-            fmus,
-        } => check(&system, scenario.as_deref(), &fmus).map(|_| ExitCode::SUCCESS),
+        } => run::run(&setup, &out, fmu_logging, quiet),
+        Command::Check { setup } => check(&setup).map(|_| ExitCode::SUCCESS),
         Command::Inspect { fmu } => inspect::inspect(&fmu).map(|_| ExitCode::SUCCESS),
     };
     match result {

@@ -1,28 +1,28 @@
 //! `cosim run`: prepare, run, and write results.csv, the plots and summary.json.
 
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::ExitCode;
 
-use master::engine::{Ending, RunOptions};
+use master::engine::Ending;
 use master::error::{CosimError, EXIT_RUN_FAILED};
 use master::plot;
 use master::record::CsvSink;
 use master::report::Summary;
 
+use crate::Setup;
 use crate::progress::Bar;
 
-/// Runs `system` and writes its results into `out`.
-#[allow(clippy::too_many_arguments)]
+/// Runs the system of `setup` and writes its results into `out`.
 pub fn run(
-    system: &Path,
-    scenario: Option<&Path>,
+    setup: &Setup,
     out: &Path,
-    options: RunOptions,
-    fmus: &[PathBuf],
+    fmu_logging: bool,
     quiet: bool,
 ) -> Result<ExitCode, CosimError> {
-    let sim = crate::prepare(system, scenario, fmus, options)?;
+    let sim = crate::prepare(setup, fmu_logging)?;
+    let (system, scenario) = (setup.system.as_path(), setup.scenario.as_deref());
+    say!("{}: {}", system.display(), crate::describe_size(&sim));
     std::fs::create_dir_all(out)
         .map_err(|e| CosimError::Output(format!("{}: {e}", out.display())))?;
     let plots = sim.scenario().plots.clone();
