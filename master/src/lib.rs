@@ -9,6 +9,7 @@ pub mod engine;
 pub mod error;
 pub mod fmu;
 pub mod limits;
+pub mod output;
 pub mod plot;
 pub mod record;
 pub mod report;

@@ -31,6 +31,11 @@ pub struct Summary {
     pub scenario: Option<String>,
     /// The scenario's description.
     pub description: Option<String>,
+    /// How the run ended, as a word: completed, discarded, failed, interrupted,
+    /// output_failed or error (the `outcome` of `ending`).
+    pub status: String,
+    /// How it ended, as one line (what cosim printed).
+    pub message: String,
     /// Settings in force.
     pub settings: Settings,
     /// How it ended (status, and the cause if it stopped early).
@@ -73,6 +78,8 @@ impl Summary {
             system,
             scenario: scenario.0,
             description: scenario.1,
+            status: outcome.ending.status().to_owned(),
+            message: outcome.ending.describe(),
             ending: outcome.ending.clone(),
             steps: outcome.steps,
             final_time: outcome.final_time,
@@ -85,14 +92,21 @@ impl Summary {
             },
             fmus: fmus
                 .into_iter()
-                .zip(&outcome.fmu_time)
-                .map(|((component, fmu, model, guid), (_, t))| FmuSummary {
-                    component,
-                    fmu,
-                    model,
-                    guid,
-                    time_in_fmu: *t,
-                    share: t / wall,
+                .map(|(component, fmu, model, guid)| {
+                    // No time for a component the run did not reach (a failed start).
+                    let t = outcome
+                        .fmu_time
+                        .iter()
+                        .find(|(c, _)| *c == component)
+                        .map_or(0.0, |(_, t)| *t);
+                    FmuSummary {
+                        component,
+                        fmu,
+                        model,
+                        guid,
+                        time_in_fmu: t,
+                        share: t / wall,
+                    }
                 })
                 .collect(),
             rows,

@@ -534,19 +534,28 @@ fn a_failing_initialization_names_the_fmu_and_exits_4() {
     )
     .expect("consistent");
     let mut sink = CsvSink::create(&dir.path().join("r.csv"), &[]).expect("csv");
-    match sim.run(&mut sink, &mut |_, _| {}) {
-        Err(e @ CosimError::Setup(_)) => {
-            assert_eq!(e.exit_code(), EXIT_RUN_FAILED);
-            let m = e.to_string();
-            assert!(
-                m.starts_with(
-                    "heli (scenario parameter heli.trim_speed): fmi2SetReal returned fmi2Error"
-                ) && m.contains("above max = 25"),
-                "{m}"
+    let outcome = sim
+        .run(&mut sink, &mut |_, _| {})
+        .expect("an FMU failure is an ending, not an error");
+    match &outcome.ending {
+        Ending::Failed {
+            component,
+            call,
+            status,
+            time,
+            messages,
+        } => {
+            assert_eq!(
+                (component.as_str(), call.as_str(), status.as_str(), *time),
+                ("heli", "fmi2SetReal", "fmi2Error", 0.0)
             );
+            assert_eq!(messages[0], "setting scenario parameter heli.trim_speed");
+            assert!(messages[1].contains("above max = 25"), "{messages:?}");
         }
         other => panic!("expected a set-up failure, got {other:?}"),
     }
+    assert_eq!(outcome.ending.exit_code(), EXIT_RUN_FAILED);
+    assert_eq!(outcome.steps, 0);
     let path = dir.path().join("trim.toml");
     std::fs::write(&path, scenario).expect("write");
     let out = cosim(&[

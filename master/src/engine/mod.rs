@@ -27,7 +27,7 @@ use runtime::{Read, Runtime, Write, read_outputs, set_parameter, step};
 
 use crate::error::CosimError;
 use crate::fmu::description::VarType;
-use crate::fmu::import::CallError;
+use crate::fmu::import::{CallError, LogMessage};
 use crate::limits::RunSize;
 use crate::scenario::{Algorithm, Scenario, Signal, Value};
 use crate::system::{Endpoint, ResolvedSystem};
@@ -77,6 +77,17 @@ pub trait RowSink {
 
 /// Called with the simulated time after each step (progress display).
 pub type Progress<'a> = &'a mut dyn FnMut(f64, &Settings);
+
+/// Why initialization stopped: an FMU call that failed (the run's ending), or anything
+/// else (an FMU that does not instantiate, initial outputs that do not settle).
+enum InitFailure {
+    Call {
+        component: usize,
+        context: Option<String>,
+        error: CallError,
+    },
+    Other(CosimError),
+}
 
 /// A system prepared to run: resolved, with its scenario checked against it.
 pub struct Simulation {
@@ -154,43 +165,61 @@ impl Simulation {
         &self.scenario.signals
     }
 
-    /// Instantiates and initializes every component (the standard order), returning the
-    /// runtimes; a failure names the component and the call.
-    fn initialize(&self, values: &mut [f64]) -> Result<Vec<Runtime>, CosimError> {
+    /// Instantiates and initializes every component (the standard order) into `runtimes`;
+    /// a failure names the component and the call.
+    fn initialize(
+        &self,
+        values: &mut [f64],
+        runtimes: &mut Vec<Runtime>,
+    ) -> Result<(), InitFailure> {
         let s = &self.settings;
-        let setup = |name: &str, e: CallError| CosimError::Setup(format!("{name}: {e}"));
-        let mut runtimes = Vec::new();
+        let call = |ci: usize, context: Option<String>| {
+            move |error: CallError| InitFailure::Call {
+                component: ci,
+                context,
+                error,
+            }
+        };
         for (ci, c) in self.system.components.iter().enumerate() {
-            let mut instance = c.fmu.instantiate(&c.name, self.options.fmu_logging)?;
+            let mut instance = c
+                .fmu
+                .instantiate(&c.name, self.options.fmu_logging)
+                .map_err(|e| InitFailure::Other(e.into()))?;
             // FMPy's simulate_ssp gives no stop time (and may step past it by rounding).
-            instance
-                .setup_experiment(None, s.start, (!s.fmpy_compat).then_some(s.stop))
-                .map_err(|e| setup(&c.name, e))?;
+            let setup =
+                instance.setup_experiment(None, s.start, (!s.fmpy_compat).then_some(s.stop));
             let md = c.fmu.description();
-            for (vi, value, origin) in &c.parameters {
-                let v = &md.variables[*vi];
-                set_parameter(&mut instance, v.vr, v.var_type, &Value::from(value.clone()))
-                    .map_err(|e| {
-                        CosimError::Setup(format!(
-                            "{} (parameter {} from {origin}): {e}",
-                            c.name, v.name
-                        ))
-                    })?;
-            }
-            for (name, value) in &self.scenario.parameters {
-                let (pc, vi) = target(&self.system, name).map_err(CosimError::Invalid)?;
-                if pc == ci {
-                    let v = &md.variables[vi];
-                    set_parameter(&mut instance, v.vr, v.var_type, value).map_err(|e| {
-                        CosimError::Setup(format!("{} (scenario parameter {name}): {e}", c.name))
-                    })?;
-                }
-            }
-            instance
-                .enter_initialization_mode()
-                .map_err(|e| setup(&c.name, e))?;
             let (writes, reads) = &self.plan[ci];
             runtimes.push(Runtime::new(instance, writes.clone(), reads.clone()));
+            let Some(rt) = runtimes.last_mut() else {
+                continue;
+            };
+            setup.map_err(call(ci, None))?;
+            for (vi, value, origin) in &c.parameters {
+                let v = &md.variables[*vi];
+                set_parameter(
+                    &mut rt.instance,
+                    v.vr,
+                    v.var_type,
+                    &Value::from(value.clone()),
+                )
+                .map_err(call(
+                    ci,
+                    Some(format!("setting parameter {} from {origin}", v.name)),
+                ))?;
+            }
+            for (name, value) in &self.scenario.parameters {
+                let (pc, vi) = target(&self.system, name)
+                    .map_err(|m| InitFailure::Other(CosimError::Invalid(m)))?;
+                if pc == ci {
+                    let v = &md.variables[vi];
+                    set_parameter(&mut rt.instance, v.vr, v.var_type, value)
+                        .map_err(call(ci, Some(format!("setting scenario parameter {name}"))))?;
+                }
+            }
+            rt.instance
+                .enter_initialization_mode()
+                .map_err(call(ci, None))?;
         }
         if !s.fmpy_compat {
             // Inputs at t0, then initial outputs propagated to a fixed point.
@@ -200,12 +229,11 @@ impl Simulation {
             for _ in 0..limit {
                 for (ci, rt) in runtimes.iter_mut().enumerate() {
                     self.write_inputs(rt, values, s.start, false)
-                        .map_err(|e| setup(&self.system.components[ci].name, e))?;
+                        .map_err(call(ci, None))?;
                 }
                 let before: Vec<u64> = values.iter().map(|v| v.to_bits()).collect();
                 for (ci, rt) in runtimes.iter_mut().enumerate() {
-                    read_outputs(rt, values)
-                        .map_err(|e| setup(&self.system.components[ci].name, e))?;
+                    read_outputs(rt, values).map_err(call(ci, None))?;
                 }
                 self.update_system_outputs(values);
                 if values.iter().map(|v| v.to_bits()).eq(before) {
@@ -214,23 +242,23 @@ impl Simulation {
                 }
             }
             if !converged {
-                return Err(CosimError::Setup(format!(
+                return Err(InitFailure::Other(CosimError::Setup(format!(
                     "the initial outputs did not settle after {limit} exchanges: an algebraic loop through components with direct feedthrough"
-                )));
+                ))));
             }
         }
         for (ci, rt) in runtimes.iter_mut().enumerate() {
             rt.instance
                 .exit_initialization_mode()
-                .map_err(|e| setup(&self.system.components[ci].name, e))?;
+                .map_err(call(ci, None))?;
         }
         if !s.fmpy_compat {
             for (ci, rt) in runtimes.iter_mut().enumerate() {
-                read_outputs(rt, values).map_err(|e| setup(&self.system.components[ci].name, e))?;
+                read_outputs(rt, values).map_err(call(ci, None))?;
             }
             self.update_system_outputs(values);
         }
-        Ok(runtimes)
+        Ok(())
     }
 
     /// Sets the signalled system connectors for time `t`: each starts from 0 (what an
@@ -308,8 +336,50 @@ impl Simulation {
     ) -> Result<RunOutcome, CosimError> {
         let s = self.settings.clone();
         let mut values = vec![0.0; self.slots.len()];
-        sink.header(&self.recorded_names())?;
-        let mut runtimes = self.initialize(&mut values)?;
+        let mut messages = Vec::new();
+        let stopped = |ending: Ending, messages: Vec<LogMessage>| RunOutcome {
+            ending,
+            steps: 0,
+            final_time: s.start,
+            wall_time: 0.0,
+            fmu_time: Vec::new(),
+            messages,
+        };
+        if let Err(e) = sink.header(&self.recorded_names()) {
+            return Ok(stopped(
+                Ending::OutputFailed {
+                    time: s.start,
+                    message: e.to_string(),
+                },
+                messages,
+            ));
+        }
+        let mut runtimes = Vec::new();
+        let initialized = self.initialize(&mut values, &mut runtimes);
+        if let Err(failure) = initialized {
+            // fmi2Terminate is not allowed before initialization ended: the instances are
+            // only freed (when `runtimes` drops).
+            for rt in &runtimes {
+                messages.extend(rt.instance.take_messages());
+            }
+            return match failure {
+                InitFailure::Other(e) => Err(e),
+                InitFailure::Call {
+                    component,
+                    context,
+                    error,
+                } => Ok(stopped(
+                    Ending::Failed {
+                        component: self.system.components[component].name.clone(),
+                        call: error.call.to_owned(),
+                        status: error.status.to_owned(),
+                        time: s.start,
+                        messages: context.into_iter().chain(error.messages).collect(),
+                    },
+                    messages,
+                )),
+            };
+        }
         // Time in the FMUs is reported against the stepping loop's wall time: the loop's only.
         for rt in &mut runtimes {
             rt.time = Duration::ZERO;
@@ -322,7 +392,6 @@ impl Simulation {
         };
         if !s.fmpy_compat {
             record(&values, &mut row);
-            sink.row(s.start, &row)?;
         }
         let order = self.order();
         let started = Instant::now();
@@ -332,8 +401,18 @@ impl Simulation {
         // FMPy: time += h while time < stop.
         let whole = s.steps;
         let mut ending = Ending::Completed;
-        let mut messages = Vec::new();
+        if !s.fmpy_compat
+            && let Err(e) = sink.row(s.start, &row)
+        {
+            ending = Ending::OutputFailed {
+                time: s.start,
+                message: e.to_string(),
+            };
+        }
         loop {
+            if ending != Ending::Completed {
+                break;
+            }
             if s.fmpy_compat {
                 if time >= s.stop {
                     break;
@@ -429,13 +508,24 @@ impl Simulation {
                     values[to] = values[from];
                 }
                 record(&values, &mut row);
-                sink.row(time, &row)?;
+                let written = sink.row(time, &row);
                 time += s.step;
+                if let Err(e) = written {
+                    ending = Ending::OutputFailed {
+                        time,
+                        message: e.to_string(),
+                    };
+                }
             } else {
                 self.update_system_outputs(&mut values);
                 time = s.start + steps as f64 * s.step;
                 record(&values, &mut row);
-                sink.row(time, &row)?;
+                if let Err(e) = sink.row(time, &row) {
+                    ending = Ending::OutputFailed {
+                        time,
+                        message: e.to_string(),
+                    };
+                }
             }
             progress(time, &s);
         }

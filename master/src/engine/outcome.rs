@@ -1,10 +1,11 @@
 //! How a run ended, and what it produced besides its rows.
 
+use crate::error::{CosimError, EXIT_OUTPUT, EXIT_RUN_FAILED};
 use crate::fmu::import::LogMessage;
 
 /// How a run ended.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
-#[serde(tag = "outcome", rename_all = "lowercase")]
+#[serde(tag = "outcome", rename_all = "snake_case")]
 pub enum Ending {
     /// Ran to the stop time.
     Completed,
@@ -32,9 +33,53 @@ pub enum Ending {
         /// What the FMU logged.
         messages: Vec<String>,
     },
+    /// A row could not be written (a full disk); the run stopped there.
+    OutputFailed {
+        /// Simulated time of the row that was not written (s).
+        time: f64,
+        /// Why.
+        message: String,
+    },
+    /// The run could not start or go on for a reason that is no FMU status (an FMU that
+    /// does not instantiate, initial outputs that do not settle); made from the error.
+    Error {
+        /// The error.
+        message: String,
+        /// The exit code of the error.
+        exit_code: u8,
+    },
 }
 
 impl Ending {
+    /// The ending of a run that returned `error`.
+    pub fn from_error(error: &CosimError) -> Self {
+        Self::Error {
+            message: error.to_string(),
+            exit_code: error.exit_code(),
+        }
+    }
+
+    /// The name of the ending, as `outcome` and `status` in summary.json.
+    pub fn status(&self) -> &'static str {
+        match self {
+            Self::Completed => "completed",
+            Self::Discarded { .. } => "discarded",
+            Self::Failed { .. } => "failed",
+            Self::OutputFailed { .. } => "output_failed",
+            Self::Error { .. } => "error",
+        }
+    }
+
+    /// The process exit code of a run that ended so.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            Self::Completed => 0,
+            Self::Discarded { .. } | Self::Failed { .. } => EXIT_RUN_FAILED,
+            Self::OutputFailed { .. } => EXIT_OUTPUT,
+            Self::Error { exit_code, .. } => *exit_code,
+        }
+    }
+
     /// One line for the terminal.
     pub fn describe(&self) -> String {
         match self {
@@ -71,6 +116,10 @@ impl Ending {
                     format!(": {}", messages.join(" | "))
                 }
             ),
+            Self::OutputFailed { time, message } => {
+                format!("stopped at t = {time}: results could not be written: {message}")
+            }
+            Self::Error { message, .. } => format!("not run: {message}"),
         }
     }
 }

@@ -1,11 +1,14 @@
-//! `cosim run`: prepare, run, and write results.csv, the plots and summary.json.
+//! `cosim run`: prepare, run, and write results.csv, the plots and summary.json. Once the
+//! run is prepared, every ending writes summary.json (failures before the first step too),
+//! after what an earlier run left in the folder is cleared.
 
 use std::io::IsTerminal;
 use std::path::Path;
 use std::process::ExitCode;
 
-use master::engine::Ending;
-use master::error::{CosimError, EXIT_RUN_FAILED};
+use master::engine::{Ending, RunOutcome, Simulation};
+use master::error::{CosimError, EXIT_OUTPUT};
+use master::output;
 use master::plot;
 use master::record::CsvSink;
 use master::report::Summary;
@@ -21,37 +24,97 @@ pub fn run(
     quiet: bool,
 ) -> Result<ExitCode, CosimError> {
     let sim = crate::prepare(setup, fmu_logging)?;
-    let (system, scenario) = (setup.system.as_path(), setup.scenario.as_deref());
-    say!("{}: {}", system.display(), crate::describe_size(&sim));
-    std::fs::create_dir_all(out)
-        .map_err(|e| CosimError::Output(format!("{}: {e}", out.display())))?;
+    say!("{}: {}", setup.system.display(), crate::describe_size(&sim));
     let plots = sim.scenario().plots.clone();
+    let planned: Vec<String> = plots.iter().map(plot::file_name).collect();
+    output::prepare_dir(out, &planned)?;
     let keep: Vec<String> = plots
         .iter()
         .flat_map(|p| p.signals.iter().cloned())
         .collect();
-    let csv_path = out.join("results.csv");
-    let mut sink = CsvSink::create(&csv_path, &keep)?;
-    let mut bar = Bar::new(!quiet && std::io::stderr().is_terminal());
-    let result = sim.run(&mut sink, &mut |t, s| bar.update(t, s.start, s.stop));
-    bar.done();
-    let rows = sink.finish()?;
-    let outcome = result?;
-    let mut files = vec![csv_path.display().to_string()];
-    for p in &plots {
-        let path = out.join(plot::file_name(p));
-        let series: Vec<(&str, &[f64])> = p
-            .signals
-            .iter()
-            .filter_map(|s| sink.column(s).map(|c| (s.as_str(), c)))
-            .collect();
-        match plot::draw(&path, p, &sink.times, &series) {
-            Ok(()) => files.push(path.display().to_string()),
-            Err(e) => warn!("cosim: plot skipped: {e}"),
+    let csv_path = out.join(output::RESULTS);
+    let mut files = Vec::new();
+    let (outcome, rows, sink) = match CsvSink::create(&csv_path, &keep) {
+        Ok(mut sink) => {
+            files.push(csv_path.display().to_string());
+            let mut bar = Bar::new(!quiet && std::io::stderr().is_terminal());
+            let result = sim.run(&mut sink, &mut |t, s| bar.update(t, s.start, s.stop));
+            bar.done();
+            let mut outcome = result.unwrap_or_else(|e| not_run(&sim, &e));
+            let rows = match sink.finish() {
+                Ok(rows) => rows,
+                Err(e) => {
+                    if outcome.ending == Ending::Completed {
+                        outcome.ending = Ending::OutputFailed {
+                            time: outcome.final_time,
+                            message: e.to_string(),
+                        };
+                    }
+                    0
+                }
+            };
+            (outcome, rows, Some(sink))
+        }
+        Err(e) => (not_run(&sim, &e), 0, None),
+    };
+    if let Some(sink) = sink.as_ref().filter(|s| !s.times.is_empty()) {
+        for p in &plots {
+            let path = out.join(plot::file_name(p));
+            let series: Vec<(&str, &[f64])> = p
+                .signals
+                .iter()
+                .filter_map(|s| sink.column(s).map(|c| (s.as_str(), c)))
+                .collect();
+            match plot::draw(&path, p, &sink.times, &series) {
+                Ok(()) => files.push(path.display().to_string()),
+                Err(e) => warn!("cosim: plot skipped: {e}"),
+            }
         }
     }
-    let summary_path = out.join("summary.json");
-    files.push(summary_path.display().to_string());
+    files.push(out.join(output::SUMMARY).display().to_string());
+    let summary = summarize(setup, &sim, &outcome, rows, files.clone());
+    let written = output::write_summary(out, &summary);
+    for m in &summary.messages {
+        warn!(
+            "[{}] {} ({}): {}",
+            m.status, m.instance, m.category, m.message
+        );
+    }
+    report(&sim, &outcome, &summary);
+    match written {
+        Ok(_) => {
+            for f in &files {
+                say!("wrote {f}");
+            }
+        }
+        Err(e) => {
+            warn!("cosim: {e}");
+            return Ok(ExitCode::from(EXIT_OUTPUT));
+        }
+    }
+    Ok(ExitCode::from(outcome.ending.exit_code()))
+}
+
+/// The outcome of a run that could not start (or go on) because of `error`.
+fn not_run(sim: &Simulation, error: &CosimError) -> RunOutcome {
+    RunOutcome {
+        ending: Ending::from_error(error),
+        steps: 0,
+        final_time: sim.settings().start,
+        wall_time: 0.0,
+        fmu_time: Vec::new(),
+        messages: Vec::new(),
+    }
+}
+
+/// The summary of the run.
+fn summarize(
+    setup: &Setup,
+    sim: &Simulation,
+    outcome: &RunOutcome,
+    rows: u64,
+    files: Vec<String>,
+) -> Summary {
     let fmus_info = sim
         .system()
         .components
@@ -66,30 +129,28 @@ pub fn run(
             )
         })
         .collect();
-    let summary = Summary::new(
-        system.display().to_string(),
+    Summary::new(
+        setup.system.display().to_string(),
         (
-            scenario.map(|p| p.display().to_string()),
+            setup.scenario.as_ref().map(|p| p.display().to_string()),
             sim.scenario().description.clone(),
         ),
         sim.settings().clone(),
-        &outcome,
+        outcome,
         fmus_info,
         rows,
-        files.clone(),
-    );
-    let json =
-        serde_json::to_string_pretty(&summary).map_err(|e| CosimError::Output(e.to_string()))?;
-    std::fs::write(&summary_path, json)
-        .map_err(|e| CosimError::Output(format!("{}: {e}", summary_path.display())))?;
-    for m in &summary.messages {
-        warn!(
-            "[{}] {} ({}): {}",
-            m.status, m.instance, m.category, m.message
-        );
+        files,
+    )
+}
+
+/// Says how the run ended.
+fn report(sim: &Simulation, outcome: &RunOutcome, summary: &Summary) {
+    if let Ending::Error { message, .. } = &outcome.ending {
+        warn!("cosim: {message}");
+        return;
     }
     let s = sim.settings();
-    say!(
+    let line = format!(
         "{}: {} steps of {} s ({}), t = {} s; {:.3} s wall, real-time factor {:.0}",
         outcome.ending.describe(),
         outcome.steps,
@@ -99,12 +160,5 @@ pub fn run(
         outcome.wall_time,
         summary.real_time_factor
     );
-    for f in &files {
-        say!("wrote {f}");
-    }
-    Ok(if outcome.ending == Ending::Completed {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(EXIT_RUN_FAILED)
-    })
+    say!("{line}");
 }
