@@ -216,7 +216,7 @@ impl ResolvedSystem {
                     p.origin, component.name, p.variable, v.causality
                 )));
             }
-            if let Some(why) = crate::scenario::Value::from(p.value.clone()).misfit(v.var_type) {
+            if let Some(why) = crate::scenario::Value::from(p.value.clone()).refusal(v) {
                 return Err(invalid(format!(
                     "{}: {}.{}: {why}",
                     p.origin, component.name, p.variable

@@ -1611,3 +1611,89 @@ fn cli_usage_errors_exit_2() {
         &["the stop time 0 must be after the start time 0"],
     );
 }
+
+// ---------------------------------------------------------------------------------------
+// Parameter values against the declared types and ranges
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn scenario_parameter_outside_its_declared_range_is_invalid_input() {
+    let (trim, seed) = ("\"heli.trim_speed\" = 0.0", "\"heli.seed\" = 3");
+    for (from, line, needle) in [
+        (
+            trim,
+            "\"heli.trim_speed\" = 100",
+            "scenario parameter heli.trim_speed: 100 is above its declared max 25 m/s",
+        ),
+        (
+            trim,
+            "\"heli.trim_speed\" = -1.0",
+            "scenario parameter heli.trim_speed: -1 is below its declared min 0 m/s",
+        ),
+        (
+            seed,
+            "\"heli.seed\" = -3",
+            "scenario parameter heli.seed: -3 is below its declared min 0",
+        ),
+        (
+            seed,
+            "\"heli.seed\" = 2.5",
+            "scenario parameter heli.seed: 2.5 is not a value for an Integer variable",
+        ),
+        (
+            seed,
+            "\"heli.gyro_on\" = 2",
+            "scenario parameter heli.gyro_on: 2 is not a value for a Boolean variable",
+        ),
+    ] {
+        let text = replace_once(SCENARIO, from, line);
+        let m = prepare_invalid(&text);
+        assert!(m.contains(needle), "{line}: {m}");
+    }
+    // The bounds themselves are fine.
+    let text = replace_once(
+        SCENARIO,
+        "\"heli.trim_speed\" = 0.0",
+        "\"heli.trim_speed\" = 25",
+    );
+    let scenario = Scenario::parse(&text, Path::new(".")).expect("parses");
+    let system = ResolvedSystem::load(&heli_ssp(), &[]).expect("heli.ssp");
+    Simulation::prepare(system, scenario, RunOptions::default()).expect("25 m/s is allowed");
+}
+
+#[test]
+fn ssd_parameter_outside_its_declared_range_is_invalid_input() {
+    let text = replace_once(SSD, "<ssv:Real value=\"0\"/>", "<ssv:Real value=\"100\"/>");
+    let m = invalid(&text);
+    assert!(
+        m.contains("heli.trim_speed: 100 is above its declared max 25 m/s"),
+        "{m}"
+    );
+}
+
+#[test]
+fn cli_check_and_run_refuse_a_parameter_above_its_max() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let scenario = dir.path().join("fast.toml");
+    std::fs::write(&scenario, "[parameters]\n\"heli.trim_speed\" = 100\n").expect("write");
+    let ssp = p(&heli_ssp()).to_owned();
+    let needle = "scenario parameter heli.trim_speed: 100 is above its declared max 25 m/s";
+    let out = cosim(&["check", &ssp, "--scenario", p(&scenario)]);
+    assert_cli(&out, EXIT_INVALID_INPUT, &[needle]);
+    assert!(
+        !String::from_utf8_lossy(&out.stdout).contains("consistent"),
+        "check must not call it consistent"
+    );
+    let out_dir = dir.path().join("out");
+    let out = cosim(&[
+        "run",
+        &ssp,
+        "--scenario",
+        p(&scenario),
+        "--out",
+        p(&out_dir),
+        "--quiet",
+    ]);
+    assert_cli(&out, EXIT_INVALID_INPUT, &[needle]);
+    assert!(!out_dir.exists(), "refused before anything is written");
+}

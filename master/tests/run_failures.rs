@@ -524,11 +524,19 @@ fn cli_discard_exits_4_with_the_results() {
 
 #[test]
 fn a_failing_initialization_names_the_fmu_and_exits_4() {
-    // heli refuses a trim speed above its maximum of 25 m/s before initialization.
+    // heli refuses a trim speed above its maximum of 25 m/s before initialization. The
+    // master refuses it itself from the declared max (prepare), so the model description is
+    // stripped of that max: only heli's fmi2SetReal can refuse it then.
     let scenario = "[parameters]\n\"heli.trim_speed\" = 30.0\n";
     let dir = tempfile::tempdir().expect("tmp");
+    let system = support::heli_system_with_edited_md(dir.path(), |md| {
+        md.replace(
+            r#"<Real unit="m/s" min="0" max="25" start="0"/>"#,
+            r#"<Real unit="m/s" min="0" start="0"/>"#,
+        )
+    });
     let sim = Simulation::prepare(
-        ResolvedSystem::load(&heli_ssp(), &[]).expect("heli.ssp"),
+        ResolvedSystem::load(&system, &[]).expect("the system"),
         Scenario::parse(scenario, Path::new(".")).expect("parses"),
         RunOptions::default(),
     )
@@ -560,7 +568,7 @@ fn a_failing_initialization_names_the_fmu_and_exits_4() {
     std::fs::write(&path, scenario).expect("write");
     let out = cosim(&[
         "run",
-        p(&heli_ssp()),
+        p(&system),
         "--scenario",
         p(&path),
         "--out",
@@ -569,6 +577,17 @@ fn a_failing_initialization_names_the_fmu_and_exits_4() {
     ]);
     assert_eq!(out.status.code(), Some(i32::from(EXIT_RUN_FAILED)));
     assert!(String::from_utf8_lossy(&out.stderr).contains("trim_speed = 30 refused"));
+    // With heli's own model description the master refuses 30 before anything runs.
+    let e = Simulation::prepare(
+        ResolvedSystem::load(&heli_ssp(), &[]).expect("heli.ssp"),
+        Scenario::parse(scenario, Path::new(".")).expect("parses"),
+        RunOptions::default(),
+    )
+    .expect_err("30 m/s is above the declared max");
+    assert!(
+        matches!(e, CosimError::Invalid(_)) && e.to_string().contains("above its declared max 25"),
+        "{e}"
+    );
 }
 
 /// A scenario parameter the FMU cannot take (an output, a wrong type) is invalid input found

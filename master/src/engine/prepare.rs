@@ -147,7 +147,7 @@ impl Simulation {
                     v.causality
                 )));
             }
-            if let Some(why) = value.misfit(v.var_type) {
+            if let Some(why) = value.refusal(v) {
                 return Err(invalid(format!("scenario parameter {name}: {why}")));
             }
         }

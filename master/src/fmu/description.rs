@@ -50,10 +50,38 @@ pub struct Variable {
     pub start: Option<String>,
     /// `unit`.
     pub unit: Option<String>,
+    /// Declared `min` (in the variable's unit), from the variable or its declared type; for
+    /// an Enumeration without one, the smallest item value.
+    pub min: Option<f64>,
+    /// Declared `max`, likewise (for an Enumeration: the largest item value).
+    pub max: Option<f64>,
     /// `description`.
     pub description: Option<String>,
     /// 1-based index in `ModelVariables`.
     pub index: usize,
+}
+
+impl Variable {
+    /// Why `x` is outside the declared range (`"100 is above its declared max 25 m/s"`), or
+    /// `None` if it is within it.
+    pub fn out_of_range(&self, x: f64) -> Option<String> {
+        let unit = self
+            .unit
+            .as_deref()
+            .map(|u| format!(" {u}"))
+            .unwrap_or_default();
+        if let Some(min) = self.min
+            && x < min
+        {
+            return Some(format!("{x} is below its declared min {min}{unit}"));
+        }
+        if let Some(max) = self.max
+            && x > max
+        {
+            return Some(format!("{x} is above its declared max {max}{unit}"));
+        }
+        None
+    }
 }
 
 /// The Co-Simulation element.
@@ -142,7 +170,46 @@ fn xml_error(e: XmlError) -> DescriptionError {
     }
 }
 
-fn variable(sv: &Element, index: usize) -> Result<Variable, DescriptionError> {
+/// `TypeDefinitions/SimpleType` elements by name.
+type SimpleTypes<'a> = Vec<(&'a str, &'a Element)>;
+
+/// A numeric attribute of the type element, else of its declared type's element.
+fn bound(
+    typed: &Element,
+    declared: Option<&Element>,
+    key: &str,
+) -> Result<Option<f64>, DescriptionError> {
+    match typed.number(key).map_err(xml_error)? {
+        Some(x) => Ok(Some(x)),
+        None => match declared {
+            Some(d) => d.number(key).map_err(xml_error),
+            None => Ok(None),
+        },
+    }
+}
+
+/// The range of an Enumeration's items (`Item value`), if it has any.
+fn item_range(declared: Option<&Element>) -> (Option<f64>, Option<f64>) {
+    let values: Vec<f64> = declared
+        .map(|d| {
+            d.children
+                .iter()
+                .filter(|c| c.name == "Item")
+                .filter_map(|c| c.attr("value").and_then(|v| v.trim().parse().ok()))
+                .collect()
+        })
+        .unwrap_or_default();
+    (
+        values.iter().copied().reduce(f64::min),
+        values.iter().copied().reduce(f64::max),
+    )
+}
+
+fn variable(
+    sv: &Element,
+    index: usize,
+    types: &SimpleTypes<'_>,
+) -> Result<Variable, DescriptionError> {
     let name = sv
         .attr("name")
         .ok_or_else(|| content(sv, "a ScalarVariable has no name".into()))?
@@ -168,7 +235,30 @@ fn variable(sv: &Element, index: usize) -> Result<Variable, DescriptionError> {
         "String" => VarType::String,
         _ => VarType::Enumeration,
     };
+    // The declared type's element of the same kind (SimpleType name="T"><Real .../>).
+    let declared = typed.attr("declaredType").and_then(|t| {
+        types
+            .iter()
+            .find(|(n, _)| *n == t)
+            .and_then(|(_, st)| st.children.iter().find(|c| c.name == typed.name))
+    });
+    let (mut min, mut max) = match var_type {
+        VarType::Real | VarType::Integer | VarType::Enumeration => (
+            bound(typed, declared, "min")?,
+            bound(typed, declared, "max")?,
+        ),
+        VarType::Boolean | VarType::String => (None, None),
+    };
+    if var_type == VarType::Enumeration {
+        let (lo, hi) = item_range(declared);
+        min = min.or(lo);
+        max = max.or(hi);
+    }
     let text = |k: &str| sv.attr(k).map(str::to_owned);
+    let unit = typed
+        .attr("unit")
+        .or_else(|| declared.and_then(|d| d.attr("unit")))
+        .map(str::to_owned);
     Ok(Variable {
         name,
         vr,
@@ -177,7 +267,9 @@ fn variable(sv: &Element, index: usize) -> Result<Variable, DescriptionError> {
         variability: text("variability").unwrap_or_else(|| "continuous".into()),
         initial: text("initial"),
         start: typed.attr("start").map(str::to_owned),
-        unit: typed.attr("unit").map(str::to_owned),
+        unit,
+        min,
+        max,
         description: text("description"),
         index,
     })
@@ -229,8 +321,12 @@ impl ModelDescription {
                 tolerance: de.number("tolerance").map_err(xml_error)?,
             });
         }
+        let types: SimpleTypes<'_> = root
+            .nested("TypeDefinitions", "SimpleType")
+            .filter_map(|t| t.attr("name").map(|n| (n, t)))
+            .collect();
         for (i, sv) in root.nested("ModelVariables", "ScalarVariable").enumerate() {
-            md.variables.push(variable(sv, i + 1)?);
+            md.variables.push(variable(sv, i + 1, &types)?);
         }
         let n = md.variables.len();
         if let Some(structure) = root.child("ModelStructure") {
@@ -311,6 +407,47 @@ mod tests {
         );
         assert!(md.feedthrough(y, u));
         assert!(!md.feedthrough(z, u));
+    }
+
+    #[test]
+    fn ranges_come_from_the_variable_its_declared_type_or_the_enumeration_items() {
+        let text = GOOD
+            .replace(
+                "<CoSimulation",
+                r#"<TypeDefinitions>
+    <SimpleType name="Speed"><Real unit="m/s" min="0" max="25"/></SimpleType>
+    <SimpleType name="Mode"><Enumeration><Item name="a" value="1"/><Item name="b" value="3"/></Enumeration></SimpleType>
+  </TypeDefinitions>
+  <CoSimulation"#,
+            )
+            .replace(
+                r#"<Real start="0"/>"#,
+                r#"<Real declaredType="Speed" max="20" start="0"/>"#,
+            )
+            .replace(
+                "</ModelVariables>",
+                r#"<ScalarVariable name="mode" valueReference="4" causality="parameter" variability="fixed"><Enumeration declaredType="Mode" start="1"/></ScalarVariable>
+  </ModelVariables>"#,
+            );
+        let md = ModelDescription::parse(&text).expect("parses");
+        let u = md.variable("u").expect("u");
+        assert_eq!(
+            (u.min, u.max, u.unit.as_deref()),
+            (Some(0.0), Some(20.0), Some("m/s"))
+        );
+        assert_eq!(
+            u.out_of_range(21.0).as_deref(),
+            Some("21 is above its declared max 20 m/s")
+        );
+        assert_eq!(
+            u.out_of_range(-1.0).as_deref(),
+            Some("-1 is below its declared min 0 m/s")
+        );
+        assert_eq!(u.out_of_range(20.0), None);
+        let mode = md.variable("mode").expect("mode");
+        assert_eq!((mode.min, mode.max), (Some(1.0), Some(3.0)));
+        let y = md.variable("y").expect("y");
+        assert_eq!((y.min, y.max), (None, None));
     }
 
     #[test]

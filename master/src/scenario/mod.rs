@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use crate::fmu::description::VarType;
+use crate::fmu::description::{VarType, Variable};
 use crate::ssp::ParameterValue;
 pub use signal::{Interpolation, Mode, Shape, Signal, Sweep};
 
@@ -193,6 +193,17 @@ impl Value {
                 "{shown} is not a value for {article} {} variable",
                 ty.name()
             )
+        })
+    }
+}
+
+impl Value {
+    /// Why this value cannot be given to `variable`: a type it does not fit (see
+    /// [`Value::misfit`]) or a number outside the declared min/max; `None` if it fits.
+    pub fn refusal(&self, variable: &Variable) -> Option<String> {
+        self.misfit(variable.var_type).or_else(|| match self {
+            Value::Number(x) => variable.out_of_range(*x),
+            Value::Boolean(_) | Value::Text(_) => None,
         })
     }
 }
