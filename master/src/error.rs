@@ -12,6 +12,9 @@ pub const EXIT_INVALID_INPUT: u8 = 3;
 pub const EXIT_RUN_FAILED: u8 = 4;
 /// Exit code of a failure to write results.
 pub const EXIT_OUTPUT: u8 = 5;
+/// Exit code of a run stopped by SIGINT or SIGTERM (results up to there written, temporary
+/// folders removed); 128 + SIGINT, as shells report an interrupted command.
+pub const EXIT_INTERRUPTED: u8 = 130;
 
 /// Everything that keeps a system from being run.
 #[derive(Debug, thiserror::Error)]

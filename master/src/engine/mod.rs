@@ -78,6 +78,10 @@ pub trait RowSink {
 /// Called with the simulated time after each step (progress display).
 pub type Progress<'a> = &'a mut dyn FnMut(f64, &Settings);
 
+/// Asked before initialization and before each step: the name of the signal that asks the
+/// run to stop (`"SIGINT"`), or `None` to go on.
+pub type Interrupt<'a> = &'a dyn Fn() -> Option<String>;
+
 /// Why initialization stopped: an FMU call that failed (the run's ending), or anything
 /// else (an FMU that does not instantiate, initial outputs that do not settle).
 enum InitFailure {
@@ -328,11 +332,26 @@ impl Simulation {
         Ok(())
     }
 
-    /// Runs the prepared system, sending rows to `sink` (the header first).
+    /// Runs the prepared system, sending rows to `sink` (the header first); see
+    /// [`Simulation::run_interruptible`].
     pub fn run(
         &self,
         sink: &mut dyn RowSink,
         progress: Progress<'_>,
+    ) -> Result<RunOutcome, CosimError> {
+        self.run_interruptible(sink, progress, &|| None)
+    }
+
+    /// Runs the prepared system, sending rows to `sink` (the header first) and stopping
+    /// after the step in progress when `interrupt` names a signal. An FMU failure (in
+    /// initialization too), an interrupt and a row that cannot be written end the run with
+    /// their [`Ending`]; `Err` only when it cannot start for another reason (an FMU that
+    /// does not instantiate, initial outputs that do not settle).
+    pub fn run_interruptible(
+        &self,
+        sink: &mut dyn RowSink,
+        progress: Progress<'_>,
+        interrupt: Interrupt<'_>,
     ) -> Result<RunOutcome, CosimError> {
         let s = self.settings.clone();
         let mut values = vec![0.0; self.slots.len()];
@@ -353,6 +372,13 @@ impl Simulation {
                 },
                 messages,
             ));
+        }
+        if let Some(signal) = interrupt() {
+            let ending = Ending::Interrupted {
+                time: s.start,
+                signal,
+            };
+            return Ok(stopped(ending, messages));
         }
         let mut runtimes = Vec::new();
         let initialized = self.initialize(&mut values, &mut runtimes);
@@ -411,6 +437,10 @@ impl Simulation {
         }
         loop {
             if ending != Ending::Completed {
+                break;
+            }
+            if let Some(signal) = interrupt() {
+                ending = Ending::Interrupted { time, signal };
                 break;
             }
             if s.fmpy_compat {

@@ -1,6 +1,6 @@
 //! How a run ended, and what it produced besides its rows.
 
-use crate::error::{CosimError, EXIT_OUTPUT, EXIT_RUN_FAILED};
+use crate::error::{CosimError, EXIT_INTERRUPTED, EXIT_OUTPUT, EXIT_RUN_FAILED};
 use crate::fmu::import::LogMessage;
 
 /// How a run ended.
@@ -32,6 +32,14 @@ pub enum Ending {
         time: f64,
         /// What the FMU logged.
         messages: Vec<String>,
+    },
+    /// A signal (SIGINT, SIGTERM) asked the run to stop; it stopped after the step in
+    /// progress.
+    Interrupted {
+        /// Simulated time reached (s).
+        time: f64,
+        /// The signal's name.
+        signal: String,
     },
     /// A row could not be written (a full disk); the run stopped there.
     OutputFailed {
@@ -65,6 +73,7 @@ impl Ending {
             Self::Completed => "completed",
             Self::Discarded { .. } => "discarded",
             Self::Failed { .. } => "failed",
+            Self::Interrupted { .. } => "interrupted",
             Self::OutputFailed { .. } => "output_failed",
             Self::Error { .. } => "error",
         }
@@ -75,6 +84,7 @@ impl Ending {
         match self {
             Self::Completed => 0,
             Self::Discarded { .. } | Self::Failed { .. } => EXIT_RUN_FAILED,
+            Self::Interrupted { .. } => EXIT_INTERRUPTED,
             Self::OutputFailed { .. } => EXIT_OUTPUT,
             Self::Error { exit_code, .. } => *exit_code,
         }
@@ -116,6 +126,7 @@ impl Ending {
                     format!(": {}", messages.join(" | "))
                 }
             ),
+            Self::Interrupted { time, signal } => format!("interrupted at t = {time} by {signal}"),
             Self::OutputFailed { time, message } => {
                 format!("stopped at t = {time}: results could not be written: {message}")
             }

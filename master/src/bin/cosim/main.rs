@@ -1,15 +1,16 @@
 //! `cosim`: run, check and inspect FMI 2.0 co-simulations described by SSP 1.0 files.
 //!
-//! Exit codes: 0 done, 2 usage error, 3 invalid input (FMU, system, scenario), 4 the run
-//! failed or stopped early (results up to that point are written), 5 results could not be
-//! written.
+//! Exit codes: 0 done, 2 usage error (a step that does not fit, a run over the size limits
+//! without --allow-long), 3 invalid input (FMU, system, scenario), 4 the run failed or stopped
+//! early (results up to that point are written), 5 results could not be written, 130
+//! interrupted by SIGINT or SIGTERM (results up to there written, temporary folders removed).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 use master::engine::{RunOptions, Simulation};
-use master::error::CosimError;
+use master::error::{CosimError, EXIT_INTERRUPTED};
 use master::scenario::{Algorithm, Scenario};
 use master::show;
 use master::system::ResolvedSystem;
@@ -31,6 +32,7 @@ macro_rules! warn {
 mod inspect;
 mod progress;
 mod run;
+mod signals;
 
 #[derive(Parser)]
 #[command(
@@ -167,14 +169,23 @@ fn check(setup: &Setup) -> Result<(), CosimError> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // Handled from here on, so that an interrupt ends cosim through its normal return: the
+    // temporary folders are removed as their owners drop.
+    let signals = signals::Signals::install().unwrap_or_else(|e| {
+        warn!("cosim: {e}; an interrupt will leave temporary folders behind");
+        signals::Signals::unhandled()
+    });
     let result = match cli.command {
         Command::Run {
             setup,
             out,
             fmu_logging,
             quiet,
-        } => run::run(&setup, &out, fmu_logging, quiet),
-        Command::Check { setup } => check(&setup).map(|_| ExitCode::SUCCESS),
+        } => run::run(&setup, &out, fmu_logging, quiet, &signals),
+        Command::Check { setup } => check(&setup).map(|_| match signals.received() {
+            Some(_) => ExitCode::from(EXIT_INTERRUPTED),
+            None => ExitCode::SUCCESS,
+        }),
         Command::Inspect { fmu } => inspect::inspect(&fmu).map(|_| ExitCode::SUCCESS),
     };
     match result {

@@ -15,6 +15,7 @@ use master::report::Summary;
 
 use crate::Setup;
 use crate::progress::Bar;
+use crate::signals::Signals;
 
 /// Runs the system of `setup` and writes its results into `out`.
 pub fn run(
@@ -22,6 +23,7 @@ pub fn run(
     out: &Path,
     fmu_logging: bool,
     quiet: bool,
+    signals: &Signals,
 ) -> Result<ExitCode, CosimError> {
     let sim = crate::prepare(setup, fmu_logging)?;
     say!("{}: {}", setup.system.display(), crate::describe_size(&sim));
@@ -38,7 +40,11 @@ pub fn run(
         Ok(mut sink) => {
             files.push(csv_path.display().to_string());
             let mut bar = Bar::new(!quiet && std::io::stderr().is_terminal());
-            let result = sim.run(&mut sink, &mut |t, s| bar.update(t, s.start, s.stop));
+            let result = sim.run_interruptible(
+                &mut sink,
+                &mut |t, s| bar.update(t, s.start, s.stop),
+                &|| signals.received(),
+            );
             bar.done();
             let mut outcome = result.unwrap_or_else(|e| not_run(&sim, &e));
             let rows = match sink.finish() {
