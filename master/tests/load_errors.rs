@@ -1303,14 +1303,14 @@ fn scenario_signal_on_an_output_or_a_fixed_parameter_is_refused() {
         m.contains("it has causality parameter and variability fixed"),
         "{m}"
     );
-    // A fault is a signal too.
+    // A fault is refused the same way, and called a fault.
     let m = prepare_invalid(&replace_once(
         SCENARIO,
         "target = \"heli.fault_engine_power\"",
         "target = \"heli.m\"",
     ));
     assert!(
-        m.contains("scenario signal on heli.m: it has causality parameter"),
+        m.contains("fault 1 on heli.m: it has causality parameter"),
         "{m}"
     );
 }
@@ -1696,4 +1696,69 @@ fn cli_check_and_run_refuse_a_parameter_above_its_max() {
     ]);
     assert_cli(&out, EXIT_INVALID_INPUT, &[needle]);
     assert!(!out_dir.exists(), "refused before anything is written");
+}
+
+// ---------------------------------------------------------------------------------------
+// Scenario ambiguities
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn scenario_two_set_signals_on_one_target_at_once_are_refused() {
+    let two = format!(
+        "{SCENARIO}\n[[signal]]\ntarget = \"delta_lat\"\nkind = \"step\"\nstart = 0.5\nvalue = 0.002\n"
+    );
+    let e = parse_err(&two);
+    assert!(
+        e.to_string().contains(
+            "signal 3 and signal 4 both set delta_lat from t = 0.5 s on: the later would silently win"
+        ),
+        "{e}"
+    );
+    // A fault is a set signal from its time on.
+    let fault =
+        format!("{SCENARIO}\n[[fault]]\ntarget = \"heli.eff_lat\"\ntime = 0.7\nvalue = 0.4\n");
+    let e = parse_err(&fault);
+    assert!(
+        e.to_string()
+            .contains("signal 2 and fault 2 both set heli.eff_lat from t = 0.7 s on"),
+        "{e}"
+    );
+    // Windows that do not meet, and added signals, are fine.
+    let apart = format!(
+        "{SCENARIO}\n[[signal]]\ntarget = \"delta_lon\"\nkind = \"doublet\"\nstart = 0.9\namplitude = 0.001\nduration = 0.05\n"
+    );
+    Scenario::parse(&apart, Path::new("."))
+        .expect("the 3211 ends at 0.8 s, the doublet starts at 0.9 s");
+    let added = format!(
+        "{SCENARIO}\n[[signal]]\ntarget = \"delta_lat\"\nkind = \"constant\"\nmode = \"add\"\nvalue = 0.002\n"
+    );
+    Scenario::parse(&added, Path::new(".")).expect("add onto a set signal");
+}
+
+#[test]
+fn scenario_record_with_both_signals_and_add_is_refused() {
+    let both = replace_once(
+        SCENARIO,
+        "add = [\"heli.truth.q\"]",
+        "signals = [\"heli.q\"]\nadd = [\"heli.truth.q\"]",
+    );
+    let e = parse_err(&both);
+    assert!(
+        e.to_string().contains("[record] has both signals and add"),
+        "{e}"
+    );
+}
+
+#[test]
+fn scenario_fault_on_an_unknown_variable_is_called_a_fault() {
+    let m = prepare_invalid(&replace_once(
+        SCENARIO,
+        "target = \"heli.fault_engine_power\"",
+        "target = \"heli.fault_engine_powr\"",
+    ));
+    assert!(
+        m.contains("fault 1 on heli.fault_engine_powr: heli has no variable fault_engine_powr"),
+        "{m}"
+    );
+    assert!(!m.contains("signal"), "{m}");
 }

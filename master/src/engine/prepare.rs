@@ -5,7 +5,7 @@ use super::runtime::{Read, Write};
 use super::{RunOptions, Settings, Simulation};
 use crate::error::CosimError;
 use crate::fmu::description::VarType;
-use crate::scenario::{Algorithm, Scenario};
+use crate::scenario::{Algorithm, Origin, Scenario};
 use crate::system::{Endpoint, ResolvedSystem};
 
 fn parse_start(text: Option<&str>, ty: VarType) -> f64 {
@@ -118,22 +118,24 @@ impl Simulation {
                 system_signals.push((system_slots[i], si));
                 continue;
             }
-            let (ci, vi) = target(&system, &s.target)
-                .map_err(|m| invalid(format!("scenario signal on {}: {m}", s.target)))?;
+            // "scenario signal on x" or "fault 2 on x".
+            let what = match s.origin {
+                Origin::Signal(_) => format!("scenario signal on {}", s.target),
+                Origin::Fault(_) => format!("{} on {}", s.origin, s.target),
+            };
+            let (ci, vi) =
+                target(&system, &s.target).map_err(|m| invalid(format!("{what}: {m}")))?;
             let v = &system.components[ci].fmu.description().variables[vi];
             let settable = v.causality == "input"
                 || (v.causality == "parameter" && v.variability == "tunable");
             if !settable {
                 return Err(invalid(format!(
-                    "scenario signal on {}: it has causality {} and variability {}; only inputs and tunable parameters can change during a run",
-                    s.target, v.causality, v.variability
+                    "{what}: it has causality {} and variability {}; only inputs and tunable parameters can change during a run",
+                    v.causality, v.variability
                 )));
             }
             if v.var_type == VarType::String {
-                return Err(invalid(format!(
-                    "scenario signal on {}: String variables take no signals",
-                    s.target
-                )));
+                return Err(invalid(format!("{what}: String variables take no signals")));
             }
             component_signals[ci].push((vi, si));
         }

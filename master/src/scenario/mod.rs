@@ -4,6 +4,7 @@
 //! Unknown keys are errors. Every field a signal kind does not use is refused too, so a
 //! typo (`amplitdue`) cannot silently fall back to a default.
 
+mod conflicts;
 pub mod signal;
 
 use std::collections::BTreeMap;
@@ -13,7 +14,7 @@ use serde::Deserialize;
 
 use crate::fmu::description::{VarType, Variable};
 use crate::ssp::ParameterValue;
-pub use signal::{Interpolation, Mode, Shape, Signal, Sweep};
+pub use signal::{Interpolation, Mode, Origin, Shape, Signal, Sweep};
 
 /// Why a scenario cannot be used.
 #[derive(Debug, thiserror::Error)]
@@ -477,6 +478,7 @@ impl Scenario {
                 target: spec.target.clone(),
                 mode: spec.mode.unwrap_or(Mode::Set),
                 shape: shape(spec, i, dir).map_err(invalid)?,
+                origin: Origin::Signal(i + 1),
             });
         }
         for (i, f) in raw.fault.iter().enumerate() {
@@ -495,7 +497,16 @@ impl Scenario {
                     value: f.value,
                     initial: None,
                 },
+                origin: Origin::Fault(i + 1),
             });
+        }
+        if let Some(m) = conflicts::overlapping_sets(&signals) {
+            return Err(invalid(m));
+        }
+        if raw.record.signals.is_some() && !raw.record.add.is_empty() {
+            return Err(invalid(
+                "[record] has both signals and add: signals records exactly its list, add adds to the default set of every declared connector; give one of them".into(),
+            ));
         }
         let parameters = raw
             .parameters

@@ -101,6 +101,24 @@ pub enum Shape {
     },
 }
 
+/// Where a signal was declared: the n-th `[[signal]]` or `[[fault]]` (1-based).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum Origin {
+    /// `[[signal]]` number n.
+    Signal(usize),
+    /// `[[fault]]` number n.
+    Fault(usize),
+}
+
+impl std::fmt::Display for Origin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Signal(n) => write!(f, "signal {n}"),
+            Self::Fault(n) => write!(f, "fault {n}"),
+        }
+    }
+}
+
 /// A signal on one target.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Signal {
@@ -110,6 +128,8 @@ pub struct Signal {
     pub mode: Mode,
     /// Form.
     pub shape: Shape,
+    /// Where the scenario declared it.
+    pub origin: Origin,
 }
 
 fn within(t: f64, start: f64, end: f64) -> bool {
@@ -117,6 +137,35 @@ fn within(t: f64, start: f64, end: f64) -> bool {
 }
 
 impl Shape {
+    /// The times (s) from which and until which the shape is active, [from, until); from
+    /// −∞ for a shape active from the start, until +∞ for one that never ends.
+    pub fn active(&self) -> (f64, f64) {
+        let always = f64::NEG_INFINITY;
+        let never = f64::INFINITY;
+        match *self {
+            Self::Constant { .. } => (always, never),
+            Self::Step {
+                initial: Some(_), ..
+            } => (always, never),
+            Self::Step { start, .. } => (start, never),
+            Self::Doublet {
+                start,
+                period: Some(_),
+                ..
+            } => (start, never),
+            Self::Doublet {
+                start, duration, ..
+            } => (start, start + 2.0 * duration),
+            Self::Multistep3211 {
+                start, unit_time, ..
+            } => (start, start + 7.0 * unit_time),
+            Self::SineSweep {
+                start, duration, ..
+            } => (start, start + duration),
+            Self::Table { ref times, .. } => (times.first().copied().unwrap_or(never), never),
+        }
+    }
+
     /// The value at time `t`, or `None` where the shape is inactive.
     pub fn value(&self, t: f64) -> Option<f64> {
         match *self {
@@ -363,6 +412,7 @@ mod tests {
             target: "x".into(),
             mode: Mode::Add,
             shape: Shape::Constant { value: 1.0 },
+            origin: Origin::Signal(1),
         };
         assert_eq!(add.apply(0.0, 2.0), 3.0);
         let set = Signal {
@@ -378,6 +428,7 @@ mod tests {
                 value: 9.0,
                 initial: None,
             },
+            origin: Origin::Fault(1),
         };
         assert_eq!(late.apply(1.0, 2.0), 2.0);
         assert_eq!(late.apply(5.0, 2.0), 9.0);
