@@ -1762,3 +1762,28 @@ fn scenario_fault_on_an_unknown_variable_is_called_a_fault() {
     );
     assert!(!m.contains("signal"), "{m}");
 }
+
+#[test]
+fn scenario_table_with_a_utf8_byte_order_mark_is_read() {
+    let dir = tempfile::tempdir().expect("tmp");
+    std::fs::write(
+        dir.path().join("input.csv"),
+        "\u{feff}time,delta_lat\n0,0.001\n0.5,0.002\n",
+    )
+    .expect("write");
+    let text = replace_once(
+        SCENARIO,
+        "kind = \"constant\"\nvalue = 0.001",
+        "kind = \"table\"\nfile = \"input.csv\"",
+    );
+    let s = Scenario::parse(&text, dir.path()).expect("a BOM before the header is no error");
+    let table = s
+        .signals
+        .iter()
+        .find(|s| s.target == "delta_lat")
+        .expect("the table signal");
+    assert_eq!(
+        (table.value(0.1), table.value(0.6)),
+        (Some(0.001), Some(0.002))
+    );
+}

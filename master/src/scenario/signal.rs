@@ -279,9 +279,11 @@ impl Signal {
     }
 }
 
-/// Reads `column` of a CSV with a header row and a first column `time`.
+/// Reads `column` of a CSV with a header row and a first column `time` (a UTF-8 byte order
+/// mark before the header, as spreadsheet programs write, is skipped).
 pub fn read_table(path: &Path, column: &str) -> Result<(Vec<f64>, Vec<f64>), String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     let mut lines = text
         .lines()
         .enumerate()
