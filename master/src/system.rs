@@ -120,6 +120,12 @@ impl ResolvedSystem {
         let invalid = |m: String| CosimError::Invalid(format!("{}: {m}", path.display()));
         let mut components = Vec::new();
         for c in &sys.components {
+            if let Some(why) = files.refuse_source(&c.source) {
+                return Err(invalid(format!(
+                    "component {} (line {}): {why}",
+                    c.name, c.line
+                )));
+            }
             let fmu_path = files.resolve(&c.source, search).ok_or_else(|| {
                 invalid(format!(
                     "component {} (line {}): FMU \"{}\" not found beside the system{}",
@@ -140,7 +146,8 @@ impl ResolvedSystem {
                     }
                 ))
             })?;
-            let fmu = Fmu::open(&fmu_path)?;
+            let shown_path = files.shown(&fmu_path);
+            let fmu = Fmu::open_as(&fmu_path, Path::new(&shown_path))?;
             let md = fmu.description();
             let mut connectors = Vec::new();
             for conn in &c.connectors {
@@ -150,11 +157,8 @@ impl ResolvedSystem {
                     .position(|v| v.name == conn.name)
                     .ok_or_else(|| {
                         invalid(format!(
-                            "component {} (line {}): connector {} is not a variable of {}",
-                            c.name,
-                            conn.line,
-                            conn.name,
-                            fmu_path.display()
+                            "component {} (line {}): connector {} is not a variable of {shown_path}",
+                            c.name, conn.line, conn.name,
                         ))
                     })?;
                 let v = &md.variables[index];
@@ -184,7 +188,7 @@ impl ResolvedSystem {
             }
             components.push(ComponentSpec {
                 name: c.name.clone(),
-                shown_path: files.shown(&fmu_path),
+                shown_path,
                 path: fmu_path,
                 fmu,
                 connectors,

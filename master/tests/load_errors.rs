@@ -420,7 +420,12 @@ fn fmu_binary_missing_a_symbol() {
     match &e {
         FmuError::Load(LoadError::MissingSymbol { symbol, path }) => {
             assert_eq!(symbol, "fmi2DoStep");
-            assert!(path.ends_with("binaries/linux64/faulty_source.so"), "{e}");
+            // Named inside the FMU (the unpacked copy is gone when the user reads it).
+            let shown = format!(
+                "{}!binaries/linux64/faulty_source.so",
+                faulty_fmus().1.display()
+            );
+            assert_eq!(path.display().to_string(), shown, "{e}");
         }
         other => panic!("expected MissingSymbol, got {other:?}"),
     }
@@ -1786,4 +1791,113 @@ fn scenario_table_with_a_utf8_byte_order_mark_is_read() {
         (table.value(0.1), table.value(0.6)),
         (Some(0.001), Some(0.002))
     );
+}
+
+// ---------------------------------------------------------------------------------------
+// Files inside an SSP archive
+// ---------------------------------------------------------------------------------------
+
+/// An SSP archive `dir/name` of `ssd` with `fmus` (entry name, bytes) beside it.
+fn write_ssp(dir: &Path, name: &str, ssd: &str, fmus: &[(String, Vec<u8>)]) -> PathBuf {
+    let mut entries = vec![("SystemStructure.ssd".to_owned(), ssd.as_bytes().to_vec())];
+    entries.extend_from_slice(fmus);
+    let path = dir.join(name);
+    write_zip(&path, &entries);
+    path
+}
+
+/// The message of loading `ssp`, which must be refused.
+fn load_err(ssp: &Path) -> String {
+    match ResolvedSystem::load(ssp, &[]) {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("{} was accepted", ssp.display()),
+    }
+}
+
+#[test]
+fn ssp_files_inside_the_archive_are_named_archive_bang_path() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let ssd = replace_once(SSD, "source=\"heli.fmu\"", "source=\"resources/heli.fmu\"");
+    // Not an FMU at all.
+    let ssp = write_ssp(
+        dir.path(),
+        "text.ssp",
+        &ssd,
+        &[("resources/heli.fmu".into(), b"text".to_vec())],
+    );
+    let m = load_err(&ssp);
+    let shown = format!("{}!resources/heli.fmu", ssp.display());
+    assert!(m.starts_with(&format!("{shown}: not an FMU")), "{m}");
+    assert!(!m.contains("cosim-ssp-"), "{m}");
+    // A binary that does not load: the binary is named inside the FMU inside the SSP.
+    let dir2 = tempfile::tempdir().expect("tmp");
+    let garbage = repack_heli(dir2.path(), "heli.fmu", |entries| {
+        for (n, bytes) in entries.iter_mut() {
+            if n == "binaries/linux64/heli.so" {
+                *bytes = b"not an ELF shared object".to_vec();
+            }
+        }
+    });
+    let bytes = std::fs::read(&garbage).expect("read");
+    let ssp = write_ssp(
+        dir.path(),
+        "garbage.ssp",
+        &ssd,
+        &[("resources/heli.fmu".into(), bytes)],
+    );
+    let m = load_err(&ssp);
+    assert!(
+        m.contains(&format!(
+            "{}!resources/heli.fmu!binaries/linux64/heli.so",
+            ssp.display()
+        )),
+        "{m}"
+    );
+    assert!(!m.contains("cosim-"), "{m}");
+    // A connector that is not a variable of the FMU.
+    let bad = replace_once(
+        &ssd,
+        "name=\"theta\" kind=\"output\"",
+        "name=\"thetaa\" kind=\"output\"",
+    );
+    let heli = std::fs::read(heli_fmu()).expect("heli.fmu");
+    let ssp = write_ssp(
+        dir.path(),
+        "connector.ssp",
+        &bad,
+        &[("resources/heli.fmu".into(), heli)],
+    );
+    let m = load_err(&ssp);
+    assert!(
+        m.contains(&format!(
+            "connector thetaa is not a variable of {}!resources/heli.fmu",
+            ssp.display()
+        )),
+        "{m}"
+    );
+}
+
+#[test]
+fn ssp_component_sources_outside_the_archive_are_refused() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let outside = dir.path().join("heli.fmu");
+    std::fs::copy(heli_fmu(), &outside).expect("copy");
+    let sub = dir.path().join("sub");
+    std::fs::create_dir_all(&sub).expect("sub");
+    for source in [
+        p(&outside).to_owned(),
+        "../heli.fmu".to_owned(),
+        format!("file://{}", p(&outside)),
+    ] {
+        let ssd = replace_once(SSD, "source=\"heli.fmu\"", &format!("source=\"{source}\""));
+        let ssp = write_ssp(&sub, "outside.ssp", &ssd, &[]);
+        let m = load_err(&ssp);
+        assert!(
+            m.contains(&format!(
+                "component heli (line {}): source \"{source}\" points outside the archive",
+                line_of(&ssd, "<ssd:Component name=\"heli\"")
+            )),
+            "{source}: {m}"
+        );
+    }
 }

@@ -83,6 +83,8 @@ pub enum FmuError {
 /// An unpacked, loaded FMU.
 pub struct Fmu {
     path: PathBuf,
+    /// The path as messages name it (`system.ssp!resources/x.fmu` inside an archive).
+    shown: PathBuf,
     dir: tempfile::TempDir,
     description: ModelDescription,
     library: Arc<Library>,
@@ -94,28 +96,45 @@ impl std::fmt::Debug for Fmu {
     }
 }
 
-/// Unpacks `path` into a fresh private directory.
-fn unpack(path: &Path) -> Result<tempfile::TempDir, FmuError> {
-    let file = std::fs::File::open(path).map_err(|_| FmuError::NotFound(path.to_owned()))?;
+/// Unpacks `path` (named `shown` in messages) into a fresh private directory.
+fn unpack(path: &Path, shown: &Path) -> Result<tempfile::TempDir, FmuError> {
+    let file = std::fs::File::open(path).map_err(|_| FmuError::NotFound(shown.to_owned()))?;
     let mut archive = zip::ZipArchive::new(file).map_err(|e| FmuError::NotAZip {
-        path: path.to_owned(),
+        path: shown.to_owned(),
         message: e.to_string(),
     })?;
     let dir = tempfile::Builder::new()
         .prefix("cosim-fmu-")
         .tempdir()
         .map_err(|e| FmuError::Unpack {
-            path: path.to_owned(),
+            path: shown.to_owned(),
             message: e.to_string(),
         })?;
     archive.extract(dir.path()).map_err(|e| FmuError::Unpack {
-        path: path.to_owned(),
+        path: shown.to_owned(),
         message: e.to_string(),
     })?;
     Ok(dir)
 }
 
-/// Reads and checks the model description of an unpacked FMU.
+/// `error` with the unpacked binary's path `real` replaced by `shown` (the unpacked copy
+/// is gone when the user reads the message).
+fn shown_load_error(error: LoadError, real: &Path, shown: &Path) -> LoadError {
+    let real_text = real.display().to_string();
+    let shown_text = shown.display().to_string();
+    match error {
+        LoadError::Open { message, .. } => LoadError::Open {
+            path: shown.to_owned(),
+            message: message.replace(&real_text, &shown_text),
+        },
+        LoadError::MissingSymbol { symbol, .. } => LoadError::MissingSymbol {
+            path: shown.to_owned(),
+            symbol,
+        },
+    }
+}
+
+/// Reads and checks the model description of an unpacked FMU (`path` as messages name it).
 fn read_description(path: &Path, dir: &Path) -> Result<ModelDescription, FmuError> {
     let text = std::fs::read_to_string(dir.join("modelDescription.xml"))
         .map_err(|_| FmuError::NoModelDescription(path.to_owned()))?;
@@ -162,14 +181,21 @@ fn available_binaries(dir: &Path) -> String {
 impl Fmu {
     /// Reads only the model description of the FMU at `path` (no binary is loaded).
     pub fn describe(path: &Path) -> Result<ModelDescription, FmuError> {
-        let dir = unpack(path)?;
+        let dir = unpack(path, path)?;
         read_description(path, dir.path())
     }
 
     /// Unpacks, checks and loads the FMU at `path`.
     pub fn open(path: &Path) -> Result<Self, FmuError> {
-        let dir = unpack(path)?;
-        let description = read_description(path, dir.path())?;
+        Self::open_as(path, path)
+    }
+
+    /// Unpacks, checks and loads the FMU at `path`, naming it `shown` in every message
+    /// (`system.ssp!resources/x.fmu` for an FMU unpacked from an archive), and files
+    /// inside it `shown!entry`.
+    pub fn open_as(path: &Path, shown: &Path) -> Result<Self, FmuError> {
+        let dir = unpack(path, shown)?;
+        let description = read_description(shown, dir.path())?;
         let identifier = description
             .co_simulation
             .as_ref()
@@ -179,16 +205,20 @@ impl Fmu {
             .path()
             .join("binaries/linux64")
             .join(format!("{identifier}.so"));
+        let entry = format!("binaries/linux64/{identifier}.so");
         if !binary.exists() {
             return Err(FmuError::NoBinary {
-                path: path.to_owned(),
-                expected: format!("binaries/linux64/{identifier}.so"),
+                path: shown.to_owned(),
+                expected: entry,
                 available: available_binaries(dir.path()),
             });
         }
-        let library = Library::open(&binary)?;
+        let shown_binary = PathBuf::from(format!("{}!{entry}", shown.display()));
+        let library =
+            Library::open(&binary).map_err(|e| shown_load_error(e, &binary, &shown_binary))?;
         Ok(Self {
             path: path.to_owned(),
+            shown: shown.to_owned(),
             dir,
             description,
             library,
@@ -230,7 +260,7 @@ impl Fmu {
             logging_on,
         )
         .map_err(|messages| FmuError::Instantiate {
-            path: self.path.clone(),
+            path: self.shown.clone(),
             instance: name.to_owned(),
             messages,
         })
@@ -246,7 +276,7 @@ impl Fmu {
             false,
         )
         .map_err(|messages| FmuError::Instantiate {
-            path: self.path.clone(),
+            path: self.shown.clone(),
             instance: name.to_owned(),
             messages,
         })

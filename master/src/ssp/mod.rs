@@ -127,6 +127,24 @@ impl SystemFiles {
         }
     }
 
+    /// Why a component `source` cannot be used: inside an archive, a source must be a
+    /// relative path that stays inside it (no absolute path, no `..`); `None` if it can.
+    pub fn refuse_source(&self, source: &str) -> Option<String> {
+        self._unpacked.as_ref()?;
+        let relative = source.strip_prefix("file:").unwrap_or(source);
+        let path = Path::new(relative);
+        let escapes = path.is_absolute()
+            || path
+                .components()
+                .any(|c| matches!(c, std::path::Component::ParentDir));
+        escapes.then(|| {
+            format!(
+                "source \"{source}\" points outside the archive {}; the FMUs of an SSP are entries of it (resources/x.fmu)",
+                self.origin.display()
+            )
+        })
+    }
+
     /// Resolves a component `source` URI: relative to the system, then in `search` dirs.
     pub fn resolve(&self, source: &str, search: &[PathBuf]) -> Option<PathBuf> {
         let relative = source
