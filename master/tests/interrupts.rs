@@ -84,11 +84,8 @@ fn interrupt_with(signal: &str) {
         .expect("run kill");
     assert!(sent.success(), "kill -{signal}");
     let status = wait(&mut child, 30);
-    // Both streams, in that order (a few lines each: no pipe fills up).
+    // How it ended is said on stderr (a few lines: the pipe does not fill up).
     let mut said = String::new();
-    if let Some(mut o) = child.stdout.take() {
-        let _ = std::io::Read::read_to_string(&mut o, &mut said);
-    }
     if let Some(mut e) = child.stderr.take() {
         let _ = std::io::Read::read_to_string(&mut e, &mut said);
     }

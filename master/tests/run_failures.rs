@@ -384,10 +384,12 @@ fn cli_run_failure_exits_4_with_the_reason_and_the_results() {
         Some(i32::from(EXIT_RUN_FAILED)),
         "stdout:\n{stdout}\nstderr:\n{stderr}"
     );
+    // The failure is an error message: on stderr, not among stdout's results.
     assert!(
-        stdout.contains("failed at t = 0.5: heli: fmi2SetReal returned fmi2Error: fmi2SetReal: delta_lat = NaN refused"),
-        "{stdout}"
+        stderr.contains("cosim: failed at t = 0.5: heli: fmi2SetReal returned fmi2Error: fmi2SetReal: delta_lat = NaN refused"),
+        "{stderr}"
     );
+    assert!(!stdout.contains("failed at"), "{stdout}");
     assert!(
         stderr.contains("[fmi2Error] heli (logStatusError): fmi2SetReal: delta_lat = NaN refused"),
         "{stderr}"
@@ -494,18 +496,21 @@ fn cli_discard_exits_4_with_the_results() {
         p(&out_dir),
         "--quiet",
     ]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
     assert_eq!(
         out.status.code(),
         Some(i32::from(EXIT_RUN_FAILED)),
-        "{stdout}{}",
-        String::from_utf8_lossy(&out.stderr)
+        "{stdout}{stderr}"
     );
     assert!(
-        stdout.contains("heli discarded the step and asked to terminate")
-            && stdout.contains("Euler-angle singularity"),
-        "{stdout}"
+        stderr.contains("heli discarded the step and asked to terminate")
+            && stderr.contains("Euler-angle singularity"),
+        "{stderr}"
     );
+    assert!(!stdout.contains("discarded"), "{stdout}");
     let s = summary(&out_dir);
     assert_eq!(s["ending"]["outcome"], "discarded");
     assert_eq!(s["ending"]["terminated"], true);

@@ -149,7 +149,7 @@ fn summarize(
     )
 }
 
-/// Says how the run ended.
+/// Says how the run ended: on stdout when it completed, as an error on stderr otherwise.
 fn report(sim: &Simulation, outcome: &RunOutcome, summary: &Summary) {
     if let Ending::Error { message, .. } = &outcome.ending {
         warn!("cosim: {message}");
@@ -166,5 +166,9 @@ fn report(sim: &Simulation, outcome: &RunOutcome, summary: &Summary) {
         outcome.wall_time,
         summary.real_time_factor
     );
-    say!("{line}");
+    if outcome.ending == Ending::Completed {
+        say!("{line}");
+    } else {
+        warn!("cosim: {line}");
+    }
 }
