@@ -1901,3 +1901,82 @@ fn ssp_component_sources_outside_the_archive_are_refused() {
         );
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// Binaries checked before they are loaded
+// ---------------------------------------------------------------------------------------
+
+/// heli.fmu with its binary replaced by `bytes`, as `dir/heli.fmu`, and the SSD beside it.
+fn system_with_binary(dir: &Path, bytes: Vec<u8>) -> PathBuf {
+    repack_heli(dir, "heli.fmu", |entries| {
+        for (n, b) in entries.iter_mut() {
+            if n == "binaries/linux64/heli.so" {
+                *b = bytes.clone();
+            }
+        }
+    });
+    write_ssd(dir, SSD)
+}
+
+fn heli_so() -> Vec<u8> {
+    heli_entries()
+        .iter()
+        .find(|(n, _)| n == "binaries/linux64/heli.so")
+        .map(|(_, b)| b.clone())
+        .expect("heli.fmu has a linux64 binary")
+}
+
+#[test]
+fn cli_a_truncated_binary_is_refused_before_it_is_loaded() {
+    // Cut inside the second loadable segment: dlopen maps it past the end of the file and
+    // dies of SIGBUS touching it. It must be an error (exit 3), in a child process here so
+    // that a crash cannot take the test binary with it.
+    let so = heli_so();
+    let dir = tempfile::tempdir().expect("tmp");
+    let ssd = system_with_binary(dir.path(), so[..400_000].to_vec());
+    let out = cosim(&["check", p(&ssd)]);
+    assert_cli(
+        &out,
+        EXIT_INVALID_INPUT,
+        &[
+            "heli.fmu!binaries/linux64/heli.so: not a loadable linux64 shared object: truncated",
+            "the file has 400000 bytes",
+        ],
+    );
+}
+
+#[test]
+fn binaries_of_another_kind_are_refused_with_what_they_are() {
+    let so = heli_so();
+    let cases: Vec<(Vec<u8>, &str)> = vec![
+        (b"MZ\x90\x00 a Windows DLL".to_vec(), "not an ELF file"),
+        (
+            {
+                let mut b = so.clone();
+                b[4] = 1;
+                b
+            },
+            "a 32-bit ELF file",
+        ),
+        (
+            {
+                let mut b = so.clone();
+                b[18] = 183;
+                b[19] = 0;
+                b
+            },
+            "built for aarch64 (ELF machine 183), not x86_64",
+        ),
+        (so[..40].to_vec(), "40 bytes: too short for an ELF header"),
+        (
+            so[..so.len() - 100].to_vec(),
+            "the section header table ends at byte",
+        ),
+    ];
+    for (bytes, needle) in cases {
+        let dir = tempfile::tempdir().expect("tmp");
+        let ssd = system_with_binary(dir.path(), bytes);
+        let out = cosim(&["check", p(&ssd)]);
+        assert_cli(&out, EXIT_INVALID_INPUT, &[needle]);
+    }
+}

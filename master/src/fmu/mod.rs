@@ -3,6 +3,7 @@
 //! way this can fail.
 
 pub mod description;
+mod elf;
 pub mod import;
 
 use std::path::{Path, PathBuf};
@@ -214,6 +215,10 @@ impl Fmu {
             });
         }
         let shown_binary = PathBuf::from(format!("{}!{entry}", shown.display()));
+        elf::check(&binary).map_err(|why| LoadError::Open {
+            path: shown_binary.clone(),
+            message: format!("not a loadable linux64 shared object: {why}"),
+        })?;
         let library =
             Library::open(&binary).map_err(|e| shown_load_error(e, &binary, &shown_binary))?;
         Ok(Self {
