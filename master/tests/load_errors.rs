@@ -1980,3 +1980,56 @@ fn binaries_of_another_kind_are_refused_with_what_they_are() {
         assert_cli(&out, EXIT_INVALID_INPUT, &[needle]);
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// What inspect prints
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn cli_inspect_prints_values_and_units_not_rust_debug_forms() {
+    let out = cosim(&["inspect", p(&heli_fmu())]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(
+        stdout
+            .lines()
+            .any(|l| l == "Default experiment: start 0 s, stop 60 s, step 0.02 s"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.lines().any(|l| l
+            == "Co-Simulation: modelIdentifier heli; can handle a variable step, get and set its state, serialize its state; no directional derivatives"),
+        "{stdout}"
+    );
+    // The header (the variables' own start values and texts may say true or false).
+    let header: String = stdout
+        .lines()
+        .take_while(|l| !l.starts_with("name "))
+        .collect::<Vec<_>>()
+        .join("\n");
+    for debug in ["Some(", "None", " true", " false"] {
+        assert!(!header.contains(debug), "{debug:?} in:\n{header}");
+    }
+    // The declared range is shown with the unit.
+    let trim = stdout
+        .lines()
+        .find(|l| l.starts_with("trim_speed "))
+        .expect("trim_speed");
+    assert!(trim.contains("0 .. 25"), "{trim}");
+    // Only what is declared: a stop time alone, and a tolerance.
+    let dir = tempfile::tempdir().expect("tmp");
+    let md = replace_once(
+        &heli_md(),
+        r#"<DefaultExperiment startTime="0" stopTime="60" stepSize="0.02"/>"#,
+        r#"<DefaultExperiment stopTime="60" tolerance="1e-6"/>"#,
+    );
+    let fmu = heli_with_md(dir.path(), "de.fmu", &md);
+    let out = cosim(&["inspect", p(&fmu)]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout
+            .lines()
+            .any(|l| l == "Default experiment: stop 60 s, tolerance 1e-6"),
+        "{stdout}"
+    );
+}
