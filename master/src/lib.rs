@@ -2,8 +2,9 @@
 //! scenarios, for any conformant linux64 FMUs.
 //!
 //! [`fmu`] opens FMUs (all import-side `unsafe` is in [`fmu::import`]); [`ssp`] and
-//! [`scenario`] read what to run; [`system`] resolves and checks it; [`engine`] runs it;
-//! [`record`], [`plot`] and [`report`] write what came out.
+//! [`scenario`] read what to run; [`system`] resolves and checks it; [`limits`] bounds its
+//! size; [`engine`] runs it; [`record`], [`plot`] and [`report`] write what came out, into
+//! the folder [`output`] clears first; [`show`] formats numbers for people.
 
 pub mod engine;
 pub mod error;
