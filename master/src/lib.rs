@@ -2,7 +2,7 @@
 //! scenarios, for any conformant linux64 FMUs.
 //!
 //! [`fmu`] opens FMUs (all import-side `unsafe` is in [`fmu::import`]); [`ssp`] and
-//! [`scenario`] read what to run; [`system`] resolves and checks it; [`limits`] bounds its
+//! [`scenario`] read what to run; [`system`] resolves and checks it and [`order`] orders it; [`limits`] bounds its
 //! size; [`engine`] runs it; [`record`], [`plot`] and [`report`] write what came out, into
 //! the folder [`output`] clears first; [`show`] formats numbers for people.
 
@@ -10,6 +10,7 @@ pub mod engine;
 pub mod error;
 pub mod fmu;
 pub mod limits;
+pub mod order;
 pub mod output;
 pub mod plot;
 pub mod record;

@@ -14,6 +14,7 @@
 //! addition while t < stop. Only Jacobi is defined there.
 
 mod grid;
+mod init;
 mod outcome;
 mod prepare;
 mod runtime;
@@ -21,15 +22,15 @@ mod runtime;
 use std::time::{Duration, Instant};
 
 pub use grid::{FIT_TOLERANCE, step_count};
+use init::InitFailure;
 pub use outcome::{Ending, RunOutcome};
-use prepare::target;
-use runtime::{Read, Runtime, Write, read_outputs, set_parameter, step};
+use runtime::{Read, Runtime, Write, read_outputs, step};
 
 use crate::error::CosimError;
 use crate::fmu::description::VarType;
 use crate::fmu::import::{CallError, LogMessage};
 use crate::limits::RunSize;
-use crate::scenario::{Algorithm, Scenario, Signal, Value};
+use crate::scenario::{Algorithm, Scenario, Signal};
 use crate::system::{Endpoint, ResolvedSystem};
 
 /// Run settings from the command line (each overrides the scenario and the SSD).
@@ -81,17 +82,6 @@ pub type Progress<'a> = &'a mut dyn FnMut(f64, &Settings);
 /// Asked before initialization and before each step: the name of the signal that asks the
 /// run to stop (`"SIGINT"`), or `None` to go on.
 pub type Interrupt<'a> = &'a dyn Fn() -> Option<String>;
-
-/// Why initialization stopped: an FMU call that failed (the run's ending), or anything
-/// else (an FMU that does not instantiate, initial outputs that do not settle).
-enum InitFailure {
-    Call {
-        component: usize,
-        context: Option<String>,
-        error: CallError,
-    },
-    Other(CosimError),
-}
 
 /// A system prepared to run: resolved, with its scenario checked against it.
 pub struct Simulation {
@@ -167,102 +157,6 @@ impl Simulation {
 
     fn signals(&self) -> &[Signal] {
         &self.scenario.signals
-    }
-
-    /// Instantiates and initializes every component (the standard order) into `runtimes`;
-    /// a failure names the component and the call.
-    fn initialize(
-        &self,
-        values: &mut [f64],
-        runtimes: &mut Vec<Runtime>,
-    ) -> Result<(), InitFailure> {
-        let s = &self.settings;
-        let call = |ci: usize, context: Option<String>| {
-            move |error: CallError| InitFailure::Call {
-                component: ci,
-                context,
-                error,
-            }
-        };
-        for (ci, c) in self.system.components.iter().enumerate() {
-            let mut instance = c
-                .fmu
-                .instantiate(&c.name, self.options.fmu_logging)
-                .map_err(|e| InitFailure::Other(e.into()))?;
-            // FMPy's simulate_ssp gives no stop time (and may step past it by rounding).
-            let setup =
-                instance.setup_experiment(None, s.start, (!s.fmpy_compat).then_some(s.stop));
-            let md = c.fmu.description();
-            let (writes, reads) = &self.plan[ci];
-            runtimes.push(Runtime::new(instance, writes.clone(), reads.clone()));
-            let Some(rt) = runtimes.last_mut() else {
-                continue;
-            };
-            setup.map_err(call(ci, None))?;
-            for (vi, value, origin) in &c.parameters {
-                let v = &md.variables[*vi];
-                set_parameter(
-                    &mut rt.instance,
-                    v.vr,
-                    v.var_type,
-                    &Value::from(value.clone()),
-                )
-                .map_err(call(
-                    ci,
-                    Some(format!("setting parameter {} from {origin}", v.name)),
-                ))?;
-            }
-            for (name, value) in &self.scenario.parameters {
-                let (pc, vi) = target(&self.system, name)
-                    .map_err(|m| InitFailure::Other(CosimError::Invalid(m)))?;
-                if pc == ci {
-                    let v = &md.variables[vi];
-                    set_parameter(&mut rt.instance, v.vr, v.var_type, value)
-                        .map_err(call(ci, Some(format!("setting scenario parameter {name}"))))?;
-                }
-            }
-            rt.instance
-                .enter_initialization_mode()
-                .map_err(call(ci, None))?;
-        }
-        if !s.fmpy_compat {
-            // Inputs at t0, then initial outputs propagated to a fixed point.
-            self.apply_system_signals(values, s.start);
-            let limit = 2 * runtimes.len() + 2;
-            let mut converged = false;
-            for _ in 0..limit {
-                for (ci, rt) in runtimes.iter_mut().enumerate() {
-                    self.write_inputs(rt, values, s.start, false)
-                        .map_err(call(ci, None))?;
-                }
-                let before: Vec<u64> = values.iter().map(|v| v.to_bits()).collect();
-                for (ci, rt) in runtimes.iter_mut().enumerate() {
-                    read_outputs(rt, values).map_err(call(ci, None))?;
-                }
-                self.update_system_outputs(values);
-                if values.iter().map(|v| v.to_bits()).eq(before) {
-                    converged = true;
-                    break;
-                }
-            }
-            if !converged {
-                return Err(InitFailure::Other(CosimError::Setup(format!(
-                    "the initial outputs did not settle after {limit} exchanges: an algebraic loop through components with direct feedthrough"
-                ))));
-            }
-        }
-        for (ci, rt) in runtimes.iter_mut().enumerate() {
-            rt.instance
-                .exit_initialization_mode()
-                .map_err(call(ci, None))?;
-        }
-        if !s.fmpy_compat {
-            for (ci, rt) in runtimes.iter_mut().enumerate() {
-                read_outputs(rt, values).map_err(call(ci, None))?;
-            }
-            self.update_system_outputs(values);
-        }
-        Ok(())
     }
 
     /// Sets the signalled system connectors for time `t`: each starts from 0 (what an
