@@ -120,6 +120,12 @@ impl ResolvedSystem {
         let invalid = |m: String| CosimError::Invalid(format!("{}: {m}", path.display()));
         let mut components = Vec::new();
         for c in &sys.components {
+            if let Some(why) = files.refuse_source(&c.source) {
+                return Err(invalid(format!(
+                    "component {} (line {}): {why}",
+                    c.name, c.line
+                )));
+            }
             let fmu_path = files.resolve(&c.source, search).ok_or_else(|| {
                 invalid(format!(
                     "component {} (line {}): FMU \"{}\" not found beside the system{}",
@@ -140,7 +146,8 @@ impl ResolvedSystem {
                     }
                 ))
             })?;
-            let fmu = Fmu::open(&fmu_path)?;
+            let shown_path = files.shown(&fmu_path);
+            let fmu = Fmu::open_as(&fmu_path, Path::new(&shown_path))?;
             let md = fmu.description();
             let mut connectors = Vec::new();
             for conn in &c.connectors {
@@ -150,11 +157,8 @@ impl ResolvedSystem {
                     .position(|v| v.name == conn.name)
                     .ok_or_else(|| {
                         invalid(format!(
-                            "component {} (line {}): connector {} is not a variable of {}",
-                            c.name,
-                            conn.line,
-                            conn.name,
-                            fmu_path.display()
+                            "component {} (line {}): connector {} is not a variable of {shown_path}",
+                            c.name, conn.line, conn.name,
                         ))
                     })?;
                 let v = &md.variables[index];
@@ -184,7 +188,7 @@ impl ResolvedSystem {
             }
             components.push(ComponentSpec {
                 name: c.name.clone(),
-                shown_path: files.shown(&fmu_path),
+                shown_path,
                 path: fmu_path,
                 fmu,
                 connectors,
@@ -216,7 +220,7 @@ impl ResolvedSystem {
                     p.origin, component.name, p.variable, v.causality
                 )));
             }
-            if let Some(why) = crate::scenario::Value::from(p.value.clone()).misfit(v.var_type) {
+            if let Some(why) = crate::scenario::Value::from(p.value.clone()).refusal(v) {
                 return Err(invalid(format!(
                     "{}: {}.{}: {why}",
                     p.origin, component.name, p.variable
@@ -377,76 +381,6 @@ impl ResolvedSystem {
             }
             Endpoint::System { connector } => self.connectors[connector].name.clone(),
         }
-    }
-
-    /// Whether component `c` has direct feedthrough from a connected input to a connected
-    /// output (per its ModelStructure).
-    fn feedthrough(&self, c: usize) -> bool {
-        let md = self.components[c].fmu.description();
-        let inputs: Vec<&Variable> = self
-            .links
-            .iter()
-            .filter_map(|l| match l.to {
-                Endpoint::Component {
-                    component,
-                    variable,
-                } if component == c => Some(&md.variables[variable]),
-                _ => None,
-            })
-            .collect();
-        self.links.iter().any(|l| match l.from {
-            Endpoint::Component {
-                component,
-                variable,
-            } if component == c => inputs
-                .iter()
-                .any(|i| md.feedthrough(&md.variables[variable], i)),
-            _ => false,
-        })
-    }
-
-    /// The Gauss-Seidel order: producers before consumers; a cycle is broken at a component
-    /// without direct feedthrough. A cycle of components that all feed through is an
-    /// algebraic loop and an error.
-    pub fn gauss_seidel_order(&self) -> Result<Vec<usize>, CosimError> {
-        let n = self.components.len();
-        let mut preds: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for l in &self.links {
-            if let (
-                Endpoint::Component { component: a, .. },
-                Endpoint::Component { component: b, .. },
-            ) = (l.from, l.to)
-                && a != b
-                && !preds[b].contains(&a)
-            {
-                preds[b].push(a);
-            }
-        }
-        let feeds: Vec<bool> = (0..n).map(|c| self.feedthrough(c)).collect();
-        let mut placed = vec![false; n];
-        let mut order = Vec::with_capacity(n);
-        while order.len() < n {
-            let ready = (0..n).find(|&c| !placed[c] && preds[c].iter().all(|&p| placed[p]));
-            let next = ready.or_else(|| (0..n).find(|&c| !placed[c] && !feeds[c]));
-            match next {
-                Some(c) => {
-                    placed[c] = true;
-                    order.push(c);
-                }
-                None => {
-                    let stuck: Vec<&str> = (0..n)
-                        .filter(|&c| !placed[c])
-                        .map(|c| self.components[c].name.as_str())
-                        .collect();
-                    return Err(CosimError::Invalid(format!(
-                        "{}: algebraic loop: {} form a cycle in which every component feeds its inputs straight through to its outputs; Gauss-Seidel cannot order it (use the Jacobi algorithm, which delays every connection by one step, or break the loop)",
-                        self.origin.display(),
-                        stuck.join(", ")
-                    )));
-                }
-            }
-        }
-        Ok(order)
     }
 }
 

@@ -420,7 +420,12 @@ fn fmu_binary_missing_a_symbol() {
     match &e {
         FmuError::Load(LoadError::MissingSymbol { symbol, path }) => {
             assert_eq!(symbol, "fmi2DoStep");
-            assert!(path.ends_with("binaries/linux64/faulty_source.so"), "{e}");
+            // Named inside the FMU (the unpacked copy is gone when the user reads it).
+            let shown = format!(
+                "{}!binaries/linux64/faulty_source.so",
+                faulty_fmus().1.display()
+            );
+            assert_eq!(path.display().to_string(), shown, "{e}");
         }
         other => panic!("expected MissingSymbol, got {other:?}"),
     }
@@ -1303,14 +1308,14 @@ fn scenario_signal_on_an_output_or_a_fixed_parameter_is_refused() {
         m.contains("it has causality parameter and variability fixed"),
         "{m}"
     );
-    // A fault is a signal too.
+    // A fault is refused the same way, and called a fault.
     let m = prepare_invalid(&replace_once(
         SCENARIO,
         "target = \"heli.fault_engine_power\"",
         "target = \"heli.m\"",
     ));
     assert!(
-        m.contains("scenario signal on heli.m: it has causality parameter"),
+        m.contains("fault 1 on heli.m: it has causality parameter"),
         "{m}"
     );
 }
@@ -1609,5 +1614,422 @@ fn cli_usage_errors_exit_2() {
         &out,
         EXIT_USAGE,
         &["the stop time 0 must be after the start time 0"],
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// Parameter values against the declared types and ranges
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn scenario_parameter_outside_its_declared_range_is_invalid_input() {
+    let (trim, seed) = ("\"heli.trim_speed\" = 0.0", "\"heli.seed\" = 3");
+    for (from, line, needle) in [
+        (
+            trim,
+            "\"heli.trim_speed\" = 100",
+            "scenario parameter heli.trim_speed: 100 is above its declared max 25 m/s",
+        ),
+        (
+            trim,
+            "\"heli.trim_speed\" = -1.0",
+            "scenario parameter heli.trim_speed: -1 is below its declared min 0 m/s",
+        ),
+        (
+            seed,
+            "\"heli.seed\" = -3",
+            "scenario parameter heli.seed: -3 is below its declared min 0",
+        ),
+        (
+            seed,
+            "\"heli.seed\" = 2.5",
+            "scenario parameter heli.seed: 2.5 is not a value for an Integer variable",
+        ),
+        (
+            seed,
+            "\"heli.gyro_on\" = 2",
+            "scenario parameter heli.gyro_on: 2 is not a value for a Boolean variable",
+        ),
+    ] {
+        let text = replace_once(SCENARIO, from, line);
+        let m = prepare_invalid(&text);
+        assert!(m.contains(needle), "{line}: {m}");
+    }
+    // The bounds themselves are fine.
+    let text = replace_once(
+        SCENARIO,
+        "\"heli.trim_speed\" = 0.0",
+        "\"heli.trim_speed\" = 25",
+    );
+    let scenario = Scenario::parse(&text, Path::new(".")).expect("parses");
+    let system = ResolvedSystem::load(&heli_ssp(), &[]).expect("heli.ssp");
+    Simulation::prepare(system, scenario, RunOptions::default()).expect("25 m/s is allowed");
+}
+
+#[test]
+fn ssd_parameter_outside_its_declared_range_is_invalid_input() {
+    let text = replace_once(SSD, "<ssv:Real value=\"0\"/>", "<ssv:Real value=\"100\"/>");
+    let m = invalid(&text);
+    assert!(
+        m.contains("heli.trim_speed: 100 is above its declared max 25 m/s"),
+        "{m}"
+    );
+}
+
+#[test]
+fn cli_check_and_run_refuse_a_parameter_above_its_max() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let scenario = dir.path().join("fast.toml");
+    std::fs::write(&scenario, "[parameters]\n\"heli.trim_speed\" = 100\n").expect("write");
+    let ssp = p(&heli_ssp()).to_owned();
+    let needle = "scenario parameter heli.trim_speed: 100 is above its declared max 25 m/s";
+    let out = cosim(&["check", &ssp, "--scenario", p(&scenario)]);
+    assert_cli(&out, EXIT_INVALID_INPUT, &[needle]);
+    assert!(
+        !String::from_utf8_lossy(&out.stdout).contains("consistent"),
+        "check must not call it consistent"
+    );
+    let out_dir = dir.path().join("out");
+    let out = cosim(&[
+        "run",
+        &ssp,
+        "--scenario",
+        p(&scenario),
+        "--out",
+        p(&out_dir),
+        "--quiet",
+    ]);
+    assert_cli(&out, EXIT_INVALID_INPUT, &[needle]);
+    assert!(!out_dir.exists(), "refused before anything is written");
+}
+
+// ---------------------------------------------------------------------------------------
+// Scenario ambiguities
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn scenario_two_set_signals_on_one_target_at_once_are_refused() {
+    let two = format!(
+        "{SCENARIO}\n[[signal]]\ntarget = \"delta_lat\"\nkind = \"step\"\nstart = 0.5\nvalue = 0.002\n"
+    );
+    let e = parse_err(&two);
+    assert!(
+        e.to_string().contains(
+            "signal 3 and signal 4 both set delta_lat from t = 0.5 s on: the later would silently win"
+        ),
+        "{e}"
+    );
+    // A fault is a set signal from its time on.
+    let fault =
+        format!("{SCENARIO}\n[[fault]]\ntarget = \"heli.eff_lat\"\ntime = 0.7\nvalue = 0.4\n");
+    let e = parse_err(&fault);
+    assert!(
+        e.to_string()
+            .contains("signal 2 and fault 2 both set heli.eff_lat from t = 0.7 s on"),
+        "{e}"
+    );
+    // Windows that do not meet, and added signals, are fine.
+    let apart = format!(
+        "{SCENARIO}\n[[signal]]\ntarget = \"delta_lon\"\nkind = \"doublet\"\nstart = 0.9\namplitude = 0.001\nduration = 0.05\n"
+    );
+    Scenario::parse(&apart, Path::new("."))
+        .expect("the 3211 ends at 0.8 s, the doublet starts at 0.9 s");
+    let added = format!(
+        "{SCENARIO}\n[[signal]]\ntarget = \"delta_lat\"\nkind = \"constant\"\nmode = \"add\"\nvalue = 0.002\n"
+    );
+    Scenario::parse(&added, Path::new(".")).expect("add onto a set signal");
+}
+
+#[test]
+fn scenario_record_with_both_signals_and_add_is_refused() {
+    let both = replace_once(
+        SCENARIO,
+        "add = [\"heli.truth.q\"]",
+        "signals = [\"heli.q\"]\nadd = [\"heli.truth.q\"]",
+    );
+    let e = parse_err(&both);
+    assert!(
+        e.to_string().contains("[record] has both signals and add"),
+        "{e}"
+    );
+}
+
+#[test]
+fn scenario_fault_on_an_unknown_variable_is_called_a_fault() {
+    let m = prepare_invalid(&replace_once(
+        SCENARIO,
+        "target = \"heli.fault_engine_power\"",
+        "target = \"heli.fault_engine_powr\"",
+    ));
+    assert!(
+        m.contains("fault 1 on heli.fault_engine_powr: heli has no variable fault_engine_powr"),
+        "{m}"
+    );
+    assert!(!m.contains("signal"), "{m}");
+}
+
+#[test]
+fn scenario_table_with_a_utf8_byte_order_mark_is_read() {
+    let dir = tempfile::tempdir().expect("tmp");
+    std::fs::write(
+        dir.path().join("input.csv"),
+        "\u{feff}time,delta_lat\n0,0.001\n0.5,0.002\n",
+    )
+    .expect("write");
+    let text = replace_once(
+        SCENARIO,
+        "kind = \"constant\"\nvalue = 0.001",
+        "kind = \"table\"\nfile = \"input.csv\"",
+    );
+    let s = Scenario::parse(&text, dir.path()).expect("a BOM before the header is no error");
+    let table = s
+        .signals
+        .iter()
+        .find(|s| s.target == "delta_lat")
+        .expect("the table signal");
+    assert_eq!(
+        (table.value(0.1), table.value(0.6)),
+        (Some(0.001), Some(0.002))
+    );
+}
+
+// ---------------------------------------------------------------------------------------
+// Files inside an SSP archive
+// ---------------------------------------------------------------------------------------
+
+/// An SSP archive `dir/name` of `ssd` with `fmus` (entry name, bytes) beside it.
+fn write_ssp(dir: &Path, name: &str, ssd: &str, fmus: &[(String, Vec<u8>)]) -> PathBuf {
+    let mut entries = vec![("SystemStructure.ssd".to_owned(), ssd.as_bytes().to_vec())];
+    entries.extend_from_slice(fmus);
+    let path = dir.join(name);
+    write_zip(&path, &entries);
+    path
+}
+
+/// The message of loading `ssp`, which must be refused.
+fn load_err(ssp: &Path) -> String {
+    match ResolvedSystem::load(ssp, &[]) {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("{} was accepted", ssp.display()),
+    }
+}
+
+#[test]
+fn ssp_files_inside_the_archive_are_named_archive_bang_path() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let ssd = replace_once(SSD, "source=\"heli.fmu\"", "source=\"resources/heli.fmu\"");
+    // Not an FMU at all.
+    let ssp = write_ssp(
+        dir.path(),
+        "text.ssp",
+        &ssd,
+        &[("resources/heli.fmu".into(), b"text".to_vec())],
+    );
+    let m = load_err(&ssp);
+    let shown = format!("{}!resources/heli.fmu", ssp.display());
+    assert!(m.starts_with(&format!("{shown}: not an FMU")), "{m}");
+    assert!(!m.contains("cosim-ssp-"), "{m}");
+    // A binary that does not load: the binary is named inside the FMU inside the SSP.
+    let dir2 = tempfile::tempdir().expect("tmp");
+    let garbage = repack_heli(dir2.path(), "heli.fmu", |entries| {
+        for (n, bytes) in entries.iter_mut() {
+            if n == "binaries/linux64/heli.so" {
+                *bytes = b"not an ELF shared object".to_vec();
+            }
+        }
+    });
+    let bytes = std::fs::read(&garbage).expect("read");
+    let ssp = write_ssp(
+        dir.path(),
+        "garbage.ssp",
+        &ssd,
+        &[("resources/heli.fmu".into(), bytes)],
+    );
+    let m = load_err(&ssp);
+    assert!(
+        m.contains(&format!(
+            "{}!resources/heli.fmu!binaries/linux64/heli.so",
+            ssp.display()
+        )),
+        "{m}"
+    );
+    assert!(!m.contains("cosim-"), "{m}");
+    // A connector that is not a variable of the FMU.
+    let bad = replace_once(
+        &ssd,
+        "name=\"theta\" kind=\"output\"",
+        "name=\"thetaa\" kind=\"output\"",
+    );
+    let heli = std::fs::read(heli_fmu()).expect("heli.fmu");
+    let ssp = write_ssp(
+        dir.path(),
+        "connector.ssp",
+        &bad,
+        &[("resources/heli.fmu".into(), heli)],
+    );
+    let m = load_err(&ssp);
+    assert!(
+        m.contains(&format!(
+            "connector thetaa is not a variable of {}!resources/heli.fmu",
+            ssp.display()
+        )),
+        "{m}"
+    );
+}
+
+#[test]
+fn ssp_component_sources_outside_the_archive_are_refused() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let outside = dir.path().join("heli.fmu");
+    std::fs::copy(heli_fmu(), &outside).expect("copy");
+    let sub = dir.path().join("sub");
+    std::fs::create_dir_all(&sub).expect("sub");
+    for source in [
+        p(&outside).to_owned(),
+        "../heli.fmu".to_owned(),
+        format!("file://{}", p(&outside)),
+    ] {
+        let ssd = replace_once(SSD, "source=\"heli.fmu\"", &format!("source=\"{source}\""));
+        let ssp = write_ssp(&sub, "outside.ssp", &ssd, &[]);
+        let m = load_err(&ssp);
+        assert!(
+            m.contains(&format!(
+                "component heli (line {}): source \"{source}\" points outside the archive",
+                line_of(&ssd, "<ssd:Component name=\"heli\"")
+            )),
+            "{source}: {m}"
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Binaries checked before they are loaded
+// ---------------------------------------------------------------------------------------
+
+/// heli.fmu with its binary replaced by `bytes`, as `dir/heli.fmu`, and the SSD beside it.
+fn system_with_binary(dir: &Path, bytes: Vec<u8>) -> PathBuf {
+    repack_heli(dir, "heli.fmu", |entries| {
+        for (n, b) in entries.iter_mut() {
+            if n == "binaries/linux64/heli.so" {
+                *b = bytes.clone();
+            }
+        }
+    });
+    write_ssd(dir, SSD)
+}
+
+fn heli_so() -> Vec<u8> {
+    heli_entries()
+        .iter()
+        .find(|(n, _)| n == "binaries/linux64/heli.so")
+        .map(|(_, b)| b.clone())
+        .expect("heli.fmu has a linux64 binary")
+}
+
+#[test]
+fn cli_a_truncated_binary_is_refused_before_it_is_loaded() {
+    // Cut inside the second loadable segment: dlopen maps it past the end of the file and
+    // dies of SIGBUS touching it. It must be an error (exit 3), in a child process here so
+    // that a crash cannot take the test binary with it.
+    let so = heli_so();
+    let dir = tempfile::tempdir().expect("tmp");
+    let ssd = system_with_binary(dir.path(), so[..400_000].to_vec());
+    let out = cosim(&["check", p(&ssd)]);
+    assert_cli(
+        &out,
+        EXIT_INVALID_INPUT,
+        &[
+            "heli.fmu!binaries/linux64/heli.so: not a loadable linux64 shared object: truncated",
+            "the file has 400000 bytes",
+        ],
+    );
+}
+
+#[test]
+fn binaries_of_another_kind_are_refused_with_what_they_are() {
+    let so = heli_so();
+    let cases: Vec<(Vec<u8>, &str)> = vec![
+        (b"MZ\x90\x00 a Windows DLL".to_vec(), "not an ELF file"),
+        (
+            {
+                let mut b = so.clone();
+                b[4] = 1;
+                b
+            },
+            "a 32-bit ELF file",
+        ),
+        (
+            {
+                let mut b = so.clone();
+                b[18] = 183;
+                b[19] = 0;
+                b
+            },
+            "built for aarch64 (ELF machine 183), not x86_64",
+        ),
+        (so[..40].to_vec(), "40 bytes: too short for an ELF header"),
+        (
+            so[..so.len() - 100].to_vec(),
+            "the section header table ends at byte",
+        ),
+    ];
+    for (bytes, needle) in cases {
+        let dir = tempfile::tempdir().expect("tmp");
+        let ssd = system_with_binary(dir.path(), bytes);
+        let out = cosim(&["check", p(&ssd)]);
+        assert_cli(&out, EXIT_INVALID_INPUT, &[needle]);
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// What inspect prints
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn cli_inspect_prints_values_and_units_not_rust_debug_forms() {
+    let out = cosim(&["inspect", p(&heli_fmu())]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(
+        stdout
+            .lines()
+            .any(|l| l == "Default experiment: start 0 s, stop 60 s, step 0.02 s"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.lines().any(|l| l
+            == "Co-Simulation: modelIdentifier heli; can handle a variable step, get and set its state, serialize its state; no directional derivatives"),
+        "{stdout}"
+    );
+    // The header (the variables' own start values and texts may say true or false).
+    let header: String = stdout
+        .lines()
+        .take_while(|l| !l.starts_with("name "))
+        .collect::<Vec<_>>()
+        .join("\n");
+    for debug in ["Some(", "None", " true", " false"] {
+        assert!(!header.contains(debug), "{debug:?} in:\n{header}");
+    }
+    // The declared range is shown with the unit.
+    let trim = stdout
+        .lines()
+        .find(|l| l.starts_with("trim_speed "))
+        .expect("trim_speed");
+    assert!(trim.contains("0 .. 25"), "{trim}");
+    // Only what is declared: a stop time alone, and a tolerance.
+    let dir = tempfile::tempdir().expect("tmp");
+    let md = replace_once(
+        &heli_md(),
+        r#"<DefaultExperiment startTime="0" stopTime="60" stepSize="0.02"/>"#,
+        r#"<DefaultExperiment stopTime="60" tolerance="1e-6"/>"#,
+    );
+    let fmu = heli_with_md(dir.path(), "de.fmu", &md);
+    let out = cosim(&["inspect", p(&fmu)]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout
+            .lines()
+            .any(|l| l == "Default experiment: stop 60 s, tolerance 1e-6"),
+        "{stdout}"
     );
 }

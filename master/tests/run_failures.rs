@@ -384,10 +384,12 @@ fn cli_run_failure_exits_4_with_the_reason_and_the_results() {
         Some(i32::from(EXIT_RUN_FAILED)),
         "stdout:\n{stdout}\nstderr:\n{stderr}"
     );
+    // The failure is an error message: on stderr, not among stdout's results.
     assert!(
-        stdout.contains("failed at t = 0.5: heli: fmi2SetReal returned fmi2Error: fmi2SetReal: delta_lat = NaN refused"),
-        "{stdout}"
+        stderr.contains("cosim: failed at t = 0.5: heli: fmi2SetReal returned fmi2Error: fmi2SetReal: delta_lat = NaN refused"),
+        "{stderr}"
     );
+    assert!(!stdout.contains("failed at"), "{stdout}");
     assert!(
         stderr.contains("[fmi2Error] heli (logStatusError): fmi2SetReal: delta_lat = NaN refused"),
         "{stderr}"
@@ -494,18 +496,21 @@ fn cli_discard_exits_4_with_the_results() {
         p(&out_dir),
         "--quiet",
     ]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
     assert_eq!(
         out.status.code(),
         Some(i32::from(EXIT_RUN_FAILED)),
-        "{stdout}{}",
-        String::from_utf8_lossy(&out.stderr)
+        "{stdout}{stderr}"
     );
     assert!(
-        stdout.contains("heli discarded the step and asked to terminate")
-            && stdout.contains("Euler-angle singularity"),
-        "{stdout}"
+        stderr.contains("heli discarded the step and asked to terminate")
+            && stderr.contains("Euler-angle singularity"),
+        "{stderr}"
     );
+    assert!(!stdout.contains("discarded"), "{stdout}");
     let s = summary(&out_dir);
     assert_eq!(s["ending"]["outcome"], "discarded");
     assert_eq!(s["ending"]["terminated"], true);
@@ -524,34 +529,51 @@ fn cli_discard_exits_4_with_the_results() {
 
 #[test]
 fn a_failing_initialization_names_the_fmu_and_exits_4() {
-    // heli refuses a trim speed above its maximum of 25 m/s before initialization.
+    // heli refuses a trim speed above its maximum of 25 m/s before initialization. The
+    // master refuses it itself from the declared max (prepare), so the model description is
+    // stripped of that max: only heli's fmi2SetReal can refuse it then.
     let scenario = "[parameters]\n\"heli.trim_speed\" = 30.0\n";
     let dir = tempfile::tempdir().expect("tmp");
+    let system = support::heli_system_with_edited_md(dir.path(), |md| {
+        md.replace(
+            r#"<Real unit="m/s" min="0" max="25" start="0"/>"#,
+            r#"<Real unit="m/s" min="0" start="0"/>"#,
+        )
+    });
     let sim = Simulation::prepare(
-        ResolvedSystem::load(&heli_ssp(), &[]).expect("heli.ssp"),
+        ResolvedSystem::load(&system, &[]).expect("the system"),
         Scenario::parse(scenario, Path::new(".")).expect("parses"),
         RunOptions::default(),
     )
     .expect("consistent");
     let mut sink = CsvSink::create(&dir.path().join("r.csv"), &[]).expect("csv");
-    match sim.run(&mut sink, &mut |_, _| {}) {
-        Err(e @ CosimError::Setup(_)) => {
-            assert_eq!(e.exit_code(), EXIT_RUN_FAILED);
-            let m = e.to_string();
-            assert!(
-                m.starts_with(
-                    "heli (scenario parameter heli.trim_speed): fmi2SetReal returned fmi2Error"
-                ) && m.contains("above max = 25"),
-                "{m}"
+    let outcome = sim
+        .run(&mut sink, &mut |_, _| {})
+        .expect("an FMU failure is an ending, not an error");
+    match &outcome.ending {
+        Ending::Failed {
+            component,
+            call,
+            status,
+            time,
+            messages,
+        } => {
+            assert_eq!(
+                (component.as_str(), call.as_str(), status.as_str(), *time),
+                ("heli", "fmi2SetReal", "fmi2Error", 0.0)
             );
+            assert_eq!(messages[0], "setting scenario parameter heli.trim_speed");
+            assert!(messages[1].contains("above max = 25"), "{messages:?}");
         }
         other => panic!("expected a set-up failure, got {other:?}"),
     }
+    assert_eq!(outcome.ending.exit_code(), EXIT_RUN_FAILED);
+    assert_eq!(outcome.steps, 0);
     let path = dir.path().join("trim.toml");
     std::fs::write(&path, scenario).expect("write");
     let out = cosim(&[
         "run",
-        p(&heli_ssp()),
+        p(&system),
         "--scenario",
         p(&path),
         "--out",
@@ -560,6 +582,17 @@ fn a_failing_initialization_names_the_fmu_and_exits_4() {
     ]);
     assert_eq!(out.status.code(), Some(i32::from(EXIT_RUN_FAILED)));
     assert!(String::from_utf8_lossy(&out.stderr).contains("trim_speed = 30 refused"));
+    // With heli's own model description the master refuses 30 before anything runs.
+    let e = Simulation::prepare(
+        ResolvedSystem::load(&heli_ssp(), &[]).expect("heli.ssp"),
+        Scenario::parse(scenario, Path::new(".")).expect("parses"),
+        RunOptions::default(),
+    )
+    .expect_err("30 m/s is above the declared max");
+    assert!(
+        matches!(e, CosimError::Invalid(_)) && e.to_string().contains("above its declared max 25"),
+        "{e}"
+    );
 }
 
 /// A scenario parameter the FMU cannot take (an output, a wrong type) is invalid input found

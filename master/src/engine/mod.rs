@@ -13,20 +13,24 @@
 //! the step that produced them, no row is written at t0, and time advances by repeated
 //! addition while t < stop. Only Jacobi is defined there.
 
+mod grid;
+mod init;
 mod outcome;
 mod prepare;
 mod runtime;
 
 use std::time::{Duration, Instant};
 
+pub use grid::{FIT_TOLERANCE, step_count};
+use init::InitFailure;
 pub use outcome::{Ending, RunOutcome};
-use prepare::target;
-use runtime::{Read, Runtime, Write, read_outputs, set_parameter, step};
+use runtime::{Read, Runtime, Write, read_outputs, step};
 
 use crate::error::CosimError;
 use crate::fmu::description::VarType;
-use crate::fmu::import::CallError;
-use crate::scenario::{Algorithm, Scenario, Signal, Value};
+use crate::fmu::import::{CallError, LogMessage};
+use crate::limits::RunSize;
+use crate::scenario::{Algorithm, Scenario, Signal};
 use crate::system::{Endpoint, ResolvedSystem};
 
 /// Run settings from the command line (each overrides the scenario and the SSD).
@@ -53,6 +57,9 @@ pub struct Settings {
     pub stop: f64,
     /// Communication step (s).
     pub step: f64,
+    /// Number of steps from start to stop ((stop − start)/step, whole within
+    /// [`FIT_TOLERANCE`]).
+    pub steps: u64,
     /// Algorithm.
     pub algorithm: Algorithm,
     /// Whether FMPy's conventions are reproduced.
@@ -71,6 +78,10 @@ pub trait RowSink {
 
 /// Called with the simulated time after each step (progress display).
 pub type Progress<'a> = &'a mut dyn FnMut(f64, &Settings);
+
+/// Asked before initialization and before each step: the name of the signal that asks the
+/// run to stop (`"SIGINT"`), or `None` to go on.
+pub type Interrupt<'a> = &'a dyn Fn() -> Option<String>;
 
 /// A system prepared to run: resolved, with its scenario checked against it.
 pub struct Simulation {
@@ -113,6 +124,21 @@ impl Simulation {
         &self.scenario
     }
 
+    /// The size of the run: steps, rows and columns of the CSV and its estimated bytes.
+    pub fn size(&self) -> RunSize {
+        let names = self.recorded_names();
+        // "time" and a comma before each name, and the line end.
+        let header: usize = 5 + names.iter().map(|n| n.len() + 1).sum::<usize>();
+        let steps = self.settings.steps;
+        // Standard: a row at t0 and after each step; FMPy: after each step only.
+        let rows = if self.settings.fmpy_compat {
+            steps
+        } else {
+            steps.saturating_add(1)
+        };
+        RunSize::estimate(steps, rows, names.len() as u64 + 1, header as u64)
+    }
+
     /// The names of the recorded columns.
     pub fn recorded_names(&self) -> Vec<String> {
         self.recorded
@@ -131,85 +157,6 @@ impl Simulation {
 
     fn signals(&self) -> &[Signal] {
         &self.scenario.signals
-    }
-
-    /// Instantiates and initializes every component (the standard order), returning the
-    /// runtimes; a failure names the component and the call.
-    fn initialize(&self, values: &mut [f64]) -> Result<Vec<Runtime>, CosimError> {
-        let s = &self.settings;
-        let setup = |name: &str, e: CallError| CosimError::Setup(format!("{name}: {e}"));
-        let mut runtimes = Vec::new();
-        for (ci, c) in self.system.components.iter().enumerate() {
-            let mut instance = c.fmu.instantiate(&c.name, self.options.fmu_logging)?;
-            // FMPy's simulate_ssp gives no stop time (and may step past it by rounding).
-            instance
-                .setup_experiment(None, s.start, (!s.fmpy_compat).then_some(s.stop))
-                .map_err(|e| setup(&c.name, e))?;
-            let md = c.fmu.description();
-            for (vi, value, origin) in &c.parameters {
-                let v = &md.variables[*vi];
-                set_parameter(&mut instance, v.vr, v.var_type, &Value::from(value.clone()))
-                    .map_err(|e| {
-                        CosimError::Setup(format!(
-                            "{} (parameter {} from {origin}): {e}",
-                            c.name, v.name
-                        ))
-                    })?;
-            }
-            for (name, value) in &self.scenario.parameters {
-                let (pc, vi) = target(&self.system, name).map_err(CosimError::Invalid)?;
-                if pc == ci {
-                    let v = &md.variables[vi];
-                    set_parameter(&mut instance, v.vr, v.var_type, value).map_err(|e| {
-                        CosimError::Setup(format!("{} (scenario parameter {name}): {e}", c.name))
-                    })?;
-                }
-            }
-            instance
-                .enter_initialization_mode()
-                .map_err(|e| setup(&c.name, e))?;
-            let (writes, reads) = &self.plan[ci];
-            runtimes.push(Runtime::new(instance, writes.clone(), reads.clone()));
-        }
-        if !s.fmpy_compat {
-            // Inputs at t0, then initial outputs propagated to a fixed point.
-            self.apply_system_signals(values, s.start);
-            let limit = 2 * runtimes.len() + 2;
-            let mut converged = false;
-            for _ in 0..limit {
-                for (ci, rt) in runtimes.iter_mut().enumerate() {
-                    self.write_inputs(rt, values, s.start, false)
-                        .map_err(|e| setup(&self.system.components[ci].name, e))?;
-                }
-                let before: Vec<u64> = values.iter().map(|v| v.to_bits()).collect();
-                for (ci, rt) in runtimes.iter_mut().enumerate() {
-                    read_outputs(rt, values)
-                        .map_err(|e| setup(&self.system.components[ci].name, e))?;
-                }
-                self.update_system_outputs(values);
-                if values.iter().map(|v| v.to_bits()).eq(before) {
-                    converged = true;
-                    break;
-                }
-            }
-            if !converged {
-                return Err(CosimError::Setup(format!(
-                    "the initial outputs did not settle after {limit} exchanges: an algebraic loop through components with direct feedthrough"
-                )));
-            }
-        }
-        for (ci, rt) in runtimes.iter_mut().enumerate() {
-            rt.instance
-                .exit_initialization_mode()
-                .map_err(|e| setup(&self.system.components[ci].name, e))?;
-        }
-        if !s.fmpy_compat {
-            for (ci, rt) in runtimes.iter_mut().enumerate() {
-                read_outputs(rt, values).map_err(|e| setup(&self.system.components[ci].name, e))?;
-            }
-            self.update_system_outputs(values);
-        }
-        Ok(runtimes)
     }
 
     /// Sets the signalled system connectors for time `t`: each starts from 0 (what an
@@ -279,16 +226,80 @@ impl Simulation {
         Ok(())
     }
 
-    /// Runs the prepared system, sending rows to `sink` (the header first).
+    /// Runs the prepared system, sending rows to `sink` (the header first); see
+    /// [`Simulation::run_interruptible`].
     pub fn run(
         &self,
         sink: &mut dyn RowSink,
         progress: Progress<'_>,
     ) -> Result<RunOutcome, CosimError> {
+        self.run_interruptible(sink, progress, &|| None)
+    }
+
+    /// Runs the prepared system, sending rows to `sink` (the header first) and stopping
+    /// after the step in progress when `interrupt` names a signal. An FMU failure (in
+    /// initialization too), an interrupt and a row that cannot be written end the run with
+    /// their [`Ending`]; `Err` only when it cannot start for another reason (an FMU that
+    /// does not instantiate, initial outputs that do not settle).
+    pub fn run_interruptible(
+        &self,
+        sink: &mut dyn RowSink,
+        progress: Progress<'_>,
+        interrupt: Interrupt<'_>,
+    ) -> Result<RunOutcome, CosimError> {
         let s = self.settings.clone();
         let mut values = vec![0.0; self.slots.len()];
-        sink.header(&self.recorded_names())?;
-        let mut runtimes = self.initialize(&mut values)?;
+        let mut messages = Vec::new();
+        let stopped = |ending: Ending, messages: Vec<LogMessage>| RunOutcome {
+            ending,
+            steps: 0,
+            final_time: s.start,
+            wall_time: 0.0,
+            fmu_time: Vec::new(),
+            messages,
+        };
+        if let Err(e) = sink.header(&self.recorded_names()) {
+            return Ok(stopped(
+                Ending::OutputFailed {
+                    time: s.start,
+                    message: e.to_string(),
+                },
+                messages,
+            ));
+        }
+        if let Some(signal) = interrupt() {
+            let ending = Ending::Interrupted {
+                time: s.start,
+                signal,
+            };
+            return Ok(stopped(ending, messages));
+        }
+        let mut runtimes = Vec::new();
+        let initialized = self.initialize(&mut values, &mut runtimes);
+        if let Err(failure) = initialized {
+            // fmi2Terminate is not allowed before initialization ended: the instances are
+            // only freed (when `runtimes` drops).
+            for rt in &runtimes {
+                messages.extend(rt.instance.take_messages());
+            }
+            return match failure {
+                InitFailure::Other(e) => Err(e),
+                InitFailure::Call {
+                    component,
+                    context,
+                    error,
+                } => Ok(stopped(
+                    Ending::Failed {
+                        component: self.system.components[component].name.clone(),
+                        call: error.call.to_owned(),
+                        status: error.status.to_owned(),
+                        time: s.start,
+                        messages: context.into_iter().chain(error.messages).collect(),
+                    },
+                    messages,
+                )),
+            };
+        }
         // Time in the FMUs is reported against the stepping loop's wall time: the loop's only.
         for rt in &mut runtimes {
             rt.time = Duration::ZERO;
@@ -301,18 +312,31 @@ impl Simulation {
         };
         if !s.fmpy_compat {
             record(&values, &mut row);
-            sink.row(s.start, &row)?;
         }
         let order = self.order();
         let started = Instant::now();
         let mut steps: u64 = 0;
         let mut time = s.start;
-        // Standard: t_n = t0 + n h, as many whole steps as fit (rounding of (stop-t0)/h
-        // within 1e-9 counts as whole). FMPy: time += h while time < stop.
-        let whole = ((s.stop - s.start) / s.step * (1.0 + 1e-12)).floor() as u64;
+        // Standard: t_n = t0 + n h for the whole number of steps prepare found.
+        // FMPy: time += h while time < stop.
+        let whole = s.steps;
         let mut ending = Ending::Completed;
-        let mut messages = Vec::new();
+        if !s.fmpy_compat
+            && let Err(e) = sink.row(s.start, &row)
+        {
+            ending = Ending::OutputFailed {
+                time: s.start,
+                message: e.to_string(),
+            };
+        }
         loop {
+            if ending != Ending::Completed {
+                break;
+            }
+            if let Some(signal) = interrupt() {
+                ending = Ending::Interrupted { time, signal };
+                break;
+            }
             if s.fmpy_compat {
                 if time >= s.stop {
                     break;
@@ -408,17 +432,41 @@ impl Simulation {
                     values[to] = values[from];
                 }
                 record(&values, &mut row);
-                sink.row(time, &row)?;
+                let written = sink.row(time, &row);
                 time += s.step;
+                if let Err(e) = written {
+                    ending = Ending::OutputFailed {
+                        time,
+                        message: e.to_string(),
+                    };
+                }
             } else {
                 self.update_system_outputs(&mut values);
                 time = s.start + steps as f64 * s.step;
                 record(&values, &mut row);
-                sink.row(time, &row)?;
+                if let Err(e) = sink.row(time, &row) {
+                    ending = Ending::OutputFailed {
+                        time,
+                        message: e.to_string(),
+                    };
+                }
             }
             progress(time, &s);
         }
         let wall_time = started.elapsed().as_secs_f64();
+        if ending == Ending::Completed && time < s.stop - FIT_TOLERANCE * (s.stop - s.start) {
+            // Not reachable with the grid prepare checked; never call such a run complete.
+            ending = Ending::Failed {
+                component: String::new(),
+                call: "the stepping loop".into(),
+                status: "stopped short".into(),
+                time,
+                messages: vec![format!(
+                    "the run ended at t = {time} s before its stop time {} s",
+                    s.stop
+                )],
+            };
+        }
         for rt in runtimes.iter_mut() {
             let _ = rt.instance.terminate();
             messages.extend(rt.instance.take_messages());
