@@ -11,5 +11,6 @@ pub mod estimation;
 pub mod loop_metrics;
 pub mod loop_sweep;
 pub mod paths;
+pub mod sim_margins;
 
 pub use error::{EvalError, run_main};

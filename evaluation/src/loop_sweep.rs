@@ -55,6 +55,14 @@ pub fn duration(omega: f64) -> f64 {
 /// loop break of `axis`, the controller on a priori derivatives without adaptation (the
 /// linear controller the linearization describes).
 pub fn scenario(speed: f64, axis: Axis, omega: f64) -> String {
+    let linear = [("use_estimates", "false"), ("adaptation", "false")];
+    scenario_with(speed, axis, omega, &linear)
+}
+
+/// The scenario of one sweep point with the controller's `parameters` (`nnrfc.<name>`
+/// values) set; none: the controller as shipped, estimates and adaptation on, the estimator
+/// running.
+pub fn scenario_with(speed: f64, axis: Axis, omega: f64, parameters: &[(&str, &str)]) -> String {
     let target = match axis {
         Axis::Roll => "excitation_lat",
         Axis::Pitch => "excitation_lon",
@@ -64,12 +72,15 @@ pub fn scenario(speed: f64, axis: Axis, omega: f64) -> String {
         s,
         "description = \"loop-break sweep, {} at {omega} rad/s, {speed} m/s\"\n\
          [experiment]\nstart = 0.0\nstop = {stop:?}\nstep = 0.02\nalgorithm = \"jacobi\"\n\
-         [parameters]\n\"heli.trim_speed\" = {speed:?}\n\"nnrfc.trim_speed\" = {speed:?}\n\
-         \"nnrfc.use_estimates\" = false\n\"nnrfc.adaptation\" = false\n\
+         [parameters]\n\"heli.trim_speed\" = {speed:?}\n\"nnrfc.trim_speed\" = {speed:?}\n{controller}\
          [[signal]]\ntarget = \"{target}\"\nkind = \"sine_sweep\"\nstart = 0.0\n\
          amplitude = {AMPLITUDE:?}\nduration = {stop:?}\nf0 = {f:?}\nf1 = {f:?}\n\
          [record]\nsignals = [\"{target}\", \"nnrfc.delta_lon\", \"nnrfc.delta_lat\"]\n",
         axis.name(),
+        controller = parameters
+            .iter()
+            .map(|(k, v)| format!("\"nnrfc.{k}\" = {v}\n"))
+            .collect::<String>(),
         stop = duration(omega),
         f = omega / (2.0 * PI),
     );

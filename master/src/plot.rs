@@ -62,6 +62,34 @@ pub fn file_name(plot: &Plot) -> String {
     })
 }
 
+/// `values` with the samples where `valid` is 0 replaced by NaN (drawn as gaps).
+pub fn masked(values: &[f64], valid: Option<&[f64]>) -> Vec<f64> {
+    match valid {
+        Some(ok) => values
+            .iter()
+            .zip(ok)
+            .map(|(v, ok)| if *ok != 0.0 { *v } else { f64::NAN })
+            .collect(),
+        None => values.to_vec(),
+    }
+}
+
+/// The runs of consecutive finite points: a line is drawn through each, never across a gap.
+fn segments(times: &[f64], values: &[f64]) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    for (t, v) in times.iter().zip(values) {
+        if v.is_finite() {
+            if let Some(last) = out.last_mut() {
+                last.push((*t, *v));
+            }
+        } else if out.last().is_some_and(|s| !s.is_empty()) {
+            out.push(Vec::new());
+        }
+    }
+    out.retain(|s| !s.is_empty());
+    out
+}
+
 fn draw_err(path: &Path, e: impl std::fmt::Display) -> CosimError {
     CosimError::Output(format!("{}: {e}", path.display()))
 }
@@ -110,18 +138,16 @@ pub fn draw(
         .map_err(|e| draw_err(path, e))?;
     for (k, (name, values)) in series.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
-        let points = times
-            .iter()
-            .copied()
-            .zip(values.iter().copied())
-            .filter(|(_, v)| v.is_finite());
-        chart
-            .draw_series(LineSeries::new(points, colour.stroke_width(2)))
-            .map_err(|e| draw_err(path, e))?
-            .label(*name)
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-            });
+        for (n, points) in segments(times, values).into_iter().enumerate() {
+            let drawn = chart
+                .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+                .map_err(|e| draw_err(path, e))?;
+            if n == 0 {
+                drawn.label(*name).legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+                });
+            }
+        }
     }
     chart
         .configure_series_labels()
@@ -139,4 +165,24 @@ fn tick_label(v: &f64) -> String {
     let shown = format!("{v:.6}");
     let shown = shown.trim_end_matches('0').trim_end_matches('.').to_owned();
     if shown == "-0" { "0".to_owned() } else { shown }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn invalid_samples_become_gaps_and_no_line_crosses_a_gap() {
+        let v = [1.0, 2.0, 3.0, 4.0, 5.0];
+        let ok = [1.0, 0.0, 0.0, 1.0, 1.0];
+        let m = masked(&v, Some(&ok));
+        assert_eq!(m[0], 1.0);
+        assert!(m[1].is_nan() && m[2].is_nan());
+        assert_eq!(masked(&v, None), v.to_vec());
+        let t = [0.0, 1.0, 2.0, 3.0, 4.0];
+        assert_eq!(
+            segments(&t, &m),
+            vec![vec![(0.0, 1.0)], vec![(3.0, 4.0), (4.0, 5.0)]]
+        );
+    }
 }

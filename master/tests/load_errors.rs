@@ -1741,6 +1741,30 @@ fn scenario_two_set_signals_on_one_target_at_once_are_refused() {
 }
 
 #[test]
+fn a_fault_and_its_recovery_on_one_target_are_a_sequence_in_time_order() {
+    // Written recovery first: still applied in time order, the later value winning.
+    let text = "[experiment]\nstop = 1.0\nstep = 0.02\n[[fault]]\ntarget = \"heli.eff_lon\"\ntime = 0.6\nvalue = 1.0\n[[fault]]\ntarget = \"heli.eff_lon\"\ntime = 0.3\nvalue = 0.5\n";
+    let s = Scenario::parse(text, Path::new(".")).expect("a fault and its recovery");
+    let value_at = |t: f64| {
+        s.signals
+            .iter()
+            .filter(|sig| sig.target == "heli.eff_lon")
+            .fold(1.0, |v, sig| sig.apply(t, v))
+    };
+    assert_eq!(value_at(0.1), 1.0);
+    assert_eq!(value_at(0.4), 0.5);
+    assert_eq!(value_at(0.8), 1.0);
+    // Two faults on one target at one time conflict.
+    let same = "[[fault]]\ntarget = \"heli.eff_lon\"\ntime = 0.3\nvalue = 1.0\n[[fault]]\ntarget = \"heli.eff_lon\"\ntime = 0.3\nvalue = 0.5\n";
+    let e = parse_err(same);
+    assert!(
+        e.to_string()
+            .contains("fault 1 and fault 2 both set heli.eff_lon"),
+        "{e}"
+    );
+}
+
+#[test]
 fn scenario_record_with_both_signals_and_add_is_refused() {
     let both = replace_once(
         SCENARIO,

@@ -520,6 +520,7 @@ fn plot_flight(
                 flight.name
             )),
             y_label: Some(DERIVATIVES[k].unit.to_owned()),
+            valid: Default::default(),
         };
         let path = dir.join(master::plot::file_name(&plot));
         master::plot::draw(&path, &plot, &times, &refs).map_err(|e| e.to_string())?;

@@ -258,13 +258,19 @@ impl Simulation {
             }
         }
         for p in &scenario.plots {
-            for s in &p.signals {
+            for s in p.signals.iter().chain(p.valid.values()) {
                 if !recorded.iter().any(|&r| slots[r] == *s) {
                     return Err(invalid(format!(
                         "plot \"{}\": {s} is not recorded (add it to [record] add)",
                         p.title
                     )));
                 }
+            }
+            if let Some(s) = p.valid.keys().find(|k| !p.signals.contains(k)) {
+                return Err(invalid(format!(
+                    "plot \"{}\": valid names {s}, which the plot does not draw",
+                    p.title
+                )));
             }
         }
         let _ = origin;

@@ -1,8 +1,9 @@
 //! Signals that would silently override each other: two in set mode on one target that are
 //! active at the same time (the later in the file would win). Faults count as set signals
-//! from their time on.
+//! from their time on; faults on one target at different times are a sequence (a fault and
+//! its recovery), applied in time order, and conflict only when they share a time.
 
-use super::signal::{EDGE_TOLERANCE, Mode, Signal};
+use super::signal::{EDGE_TOLERANCE, Mode, Origin, Shape, Signal};
 use crate::show::number;
 
 /// The first pair of set-mode signals on one target whose activity overlaps, as a message
@@ -11,7 +12,7 @@ pub fn overlapping_sets(signals: &[Signal]) -> Option<String> {
     let sets: Vec<&Signal> = signals.iter().filter(|s| s.mode == Mode::Set).collect();
     for (i, a) in sets.iter().enumerate() {
         for b in &sets[i + 1..] {
-            if a.target != b.target {
+            if a.target != b.target || sequential_faults(a, b) {
                 continue;
             }
             let ((a0, a1), (b0, b1)) = (a.shape.active(), b.shape.active());
@@ -36,10 +37,22 @@ pub fn overlapping_sets(signals: &[Signal]) -> Option<String> {
     None
 }
 
+/// Two faults on one target at different times: the later replaces the earlier.
+fn sequential_faults(a: &Signal, b: &Signal) -> bool {
+    match (&a.origin, &b.origin, &a.shape, &b.shape) {
+        (
+            Origin::Fault(_),
+            Origin::Fault(_),
+            Shape::Step { start: ta, .. },
+            Shape::Step { start: tb, .. },
+        ) => (ta - tb).abs() > EDGE_TOLERANCE,
+        _ => false,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::signal::{Origin, Shape};
 
     fn set(n: usize, shape: Shape) -> Signal {
         Signal {
@@ -69,6 +82,20 @@ mod tests {
             m.starts_with("signal 1 and signal 2 both set x from t = 0.5 s to 1 s"),
             "{m}"
         );
+        let fault = |n, start| Signal {
+            origin: Origin::Fault(n),
+            ..set(
+                n,
+                Shape::Step {
+                    start,
+                    value: 0.5,
+                    initial: None,
+                },
+            )
+        };
+        // A fault and its recovery on one target are a sequence; two at one time conflict.
+        assert_eq!(overlapping_sets(&[fault(1, 20.0), fault(2, 30.0)]), None);
+        assert!(overlapping_sets(&[fault(1, 20.0), fault(2, 20.0)]).is_some());
         let always = set(3, Shape::Constant { value: 1.0 });
         let m = overlapping_sets(&[always.clone(), always]).expect("overlap");
         assert!(m.contains("throughout the run"), "{m}");

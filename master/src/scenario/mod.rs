@@ -135,6 +135,10 @@ pub struct Plot {
     pub file: Option<String>,
     /// Label of the value axis.
     pub y_label: Option<String>,
+    /// Validity of a plotted signal: signal name → a recorded Boolean signal (an estimate's
+    /// `.ok`, say); samples where it is false are drawn as gaps, not as values.
+    #[serde(default)]
+    pub valid: BTreeMap<String, String>,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -481,7 +485,10 @@ impl Scenario {
                 origin: Origin::Signal(i + 1),
             });
         }
-        for (i, f) in raw.fault.iter().enumerate() {
+        // Faults in time order (stable): a later fault on a target replaces an earlier one.
+        let mut faults: Vec<(usize, _)> = raw.fault.iter().enumerate().collect();
+        faults.sort_by(|a, b| a.1.time.total_cmp(&b.1.time));
+        for (i, f) in faults {
             if !(f.time.is_finite() && f.value.is_finite()) {
                 return Err(invalid(format!(
                     "fault {} ({}): time and value must be finite",

@@ -30,9 +30,10 @@ pub fn run(
     let plots = sim.scenario().plots.clone();
     let planned: Vec<String> = plots.iter().map(plot::file_name).collect();
     output::prepare_dir(out, &planned)?;
+    // Every plotted signal and every signal a plot masks its lines with.
     let keep: Vec<String> = plots
         .iter()
-        .flat_map(|p| p.signals.iter().cloned())
+        .flat_map(|p| p.signals.iter().chain(p.valid.values()).cloned())
         .collect();
     let csv_path = out.join(output::RESULTS);
     let mut files = Vec::new();
@@ -66,11 +67,17 @@ pub fn run(
     if let Some(sink) = sink.as_ref().filter(|s| !s.times.is_empty()) {
         for p in &plots {
             let path = out.join(plot::file_name(p));
-            let series: Vec<(&str, &[f64])> = p
+            let masked: Vec<(&str, Vec<f64>)> = p
                 .signals
                 .iter()
-                .filter_map(|s| sink.column(s).map(|c| (s.as_str(), c)))
+                .filter_map(|s| {
+                    let values = sink.column(s)?;
+                    let valid = p.valid.get(s).and_then(|v| sink.column(v));
+                    Some((s.as_str(), plot::masked(values, valid)))
+                })
                 .collect();
+            let series: Vec<(&str, &[f64])> =
+                masked.iter().map(|(n, v)| (*n, v.as_slice())).collect();
             match plot::draw(&path, p, &sink.times, &series) {
                 Ok(()) => files.push(path.display().to_string()),
                 Err(e) => warn!("cosim: plot skipped: {e}"),
