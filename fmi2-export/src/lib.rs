@@ -13,6 +13,7 @@ pub mod instance;
 pub mod logger;
 pub mod machine;
 pub mod model;
+pub mod settings;
 pub mod slots;
 pub mod state_blob;
 pub mod state_fuzz;

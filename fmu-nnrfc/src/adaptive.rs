@@ -87,6 +87,19 @@ fn companion(d: &DesiredDynamics) -> Matrix3<f64> {
 /// quarter).
 pub const RATE_ERROR_WEIGHT: [f64; N_OUTPUTS] = [1.0, 0.5];
 
+/// The learning law's settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Learning {
+    /// Learning rate Γ (1).
+    pub rate: f64,
+    /// e-modification gain κ (1).
+    pub e_modification: f64,
+    /// Projection bound on each weight vector's norm (rad/s³).
+    pub bound: f64,
+    /// Weight ε of the rate and acceleration errors, [roll, pitch] (1).
+    pub rate_error_weight: [f64; N_OUTPUTS],
+}
+
 /// P b for ė = A e + b (·), A the companion matrix of `d`, b = e3, where Aᵀ P + P A = −Q,
 /// Q = diag(k0², (ε k1)², (ε k2)²): errors weighted in jerk units, which makes P b's first
 /// entry k0/2 whatever ε, so a constant inversion error is learnt at the rate Γ/2 (1/s)
@@ -139,9 +152,7 @@ impl AdaptiveElement {
     pub fn new(
         roll: &DesiredDynamics,
         pitch: &DesiredDynamics,
-        learning_rate: f64,
-        e_modification: f64,
-        bound: f64,
+        learning: &Learning,
     ) -> Result<Self, AdaptiveError> {
         let pb = |axis, d: &DesiredDynamics, eps| {
             lyapunov_pb(d, eps).ok_or(AdaptiveError::Unstable { axis, dynamics: *d })
@@ -154,12 +165,12 @@ impl AdaptiveElement {
             centres,
             weights: [[0.0; UNITS]; N_OUTPUTS],
             pb: [
-                pb("roll", roll, RATE_ERROR_WEIGHT[0])?,
-                pb("pitch", pitch, RATE_ERROR_WEIGHT[1])?,
+                pb("roll", roll, learning.rate_error_weight[0])?,
+                pb("pitch", pitch, learning.rate_error_weight[1])?,
             ],
-            learning_rate,
-            e_modification,
-            bound,
+            learning_rate: learning.rate,
+            e_modification: learning.e_modification,
+            bound: learning.bound,
         })
     }
 
@@ -235,6 +246,15 @@ fn scaled(x: &[f64; N_INPUTS]) -> [f64; N_INPUTS] {
 mod tests {
     use super::*;
 
+    fn learning(rate: f64, e_modification: f64, bound: f64) -> Learning {
+        Learning {
+            rate,
+            e_modification,
+            bound,
+            rate_error_weight: RATE_ERROR_WEIGHT,
+        }
+    }
+
     const D: DesiredDynamics = DesiredDynamics {
         pole: 3.0,
         zeta: 0.4,
@@ -273,12 +293,12 @@ mod tests {
             zeta: 0.4,
             omega: 16.0,
         };
-        assert!(AdaptiveElement::new(&d, &D, 1.0, 0.1, 10.0).is_err());
+        assert!(AdaptiveElement::new(&d, &D, &learning(1.0, 0.1, 10.0)).is_err());
     }
 
     #[test]
     fn the_jacobian_is_the_output_differentiated() {
-        let mut n = AdaptiveElement::new(&D, &D, 50.0, 0.0, 1e9).expect("stable");
+        let mut n = AdaptiveElement::new(&D, &D, &learning(50.0, 0.0, 1e9)).expect("stable");
         let x = [0.05, -0.02, 0.3, -0.1, 0.004, -0.006, 0.01, -0.02];
         for _ in 0..20 {
             n.update(&x, &[[0.1, 0.2, 0.3], [-0.2, 0.1, 0.05]], 0.02);
@@ -303,7 +323,7 @@ mod tests {
 
     #[test]
     fn the_weights_stay_within_the_bound() {
-        let mut n = AdaptiveElement::new(&D, &D, 1e4, 0.0, 7.0).expect("stable");
+        let mut n = AdaptiveElement::new(&D, &D, &learning(1e4, 0.0, 7.0)).expect("stable");
         for _ in 0..1000 {
             n.update(&[0.0; N_INPUTS], &[[10.0, 10.0, 10.0]; 2], 0.02);
         }
@@ -314,7 +334,7 @@ mod tests {
     fn the_update_reduces_a_constant_inversion_error() {
         // ẽ''' = −K ẽ + ν_ad − Δ with Δ constant: the weights learn Δ through the bias unit.
         let [k0, k1, k2] = D.gains();
-        let mut n = AdaptiveElement::new(&D, &D, 2.0, 0.0, 1e9).expect("stable");
+        let mut n = AdaptiveElement::new(&D, &D, &learning(2.0, 0.0, 1e9)).expect("stable");
         let delta = 40.0;
         let mut e = [0.0; 3];
         let x = [0.0; N_INPUTS];

@@ -1,5 +1,7 @@
 //! The controller's settings, their defaults (and why), and their checks.
 
+use fmi2_export::setting;
+use fmi2_export::settings::{Access, Setting};
 use serde::{Deserialize, Serialize};
 
 /// A third-order characteristic polynomial (s + a)(s² + 2ζωs + ω²): the error dynamics the
@@ -25,6 +27,9 @@ pub struct AxisDesign {
     pub zeta: f64,
     /// ω of the complex pair as a fraction of √L_b1 (roll) or √M_a1 (pitch) (1).
     pub omega_ratio: f64,
+    /// Weight ε of the rate and acceleration errors in the learning law's training signal
+    /// (1): Q = diag(k0², (ε k1)², (ε k2)²).
+    pub rate_error_weight: f64,
 }
 
 impl AxisDesign {
@@ -36,15 +41,6 @@ impl AxisDesign {
             omega: self.omega_ratio * spring.abs().sqrt(),
         }
     }
-
-    fn check(&self, what: &'static str) -> Result<(), ConfigError> {
-        DesiredDynamics {
-            pole: self.pole,
-            zeta: self.zeta,
-            omega: self.omega_ratio,
-        }
-        .check(what)
-    }
 }
 
 impl DesiredDynamics {
@@ -52,24 +48,6 @@ impl DesiredDynamics {
     pub fn gains(&self) -> [f64; 3] {
         let (a, z, w) = (self.pole, self.zeta, self.omega);
         [a * w * w, w * w + 2.0 * z * w * a, a + 2.0 * z * w]
-    }
-
-    fn check(&self, what: &'static str) -> Result<(), ConfigError> {
-        for (name, v, lo, hi) in [
-            ("pole", self.pole, 0.01, 200.0),
-            ("zeta", self.zeta, 0.01, 5.0),
-            ("omega", self.omega, 0.01, 200.0),
-        ] {
-            if !(lo..=hi).contains(&v) {
-                return Err(ConfigError::OutOfRange {
-                    name: format!("{what}.{name}"),
-                    value: v,
-                    min: lo,
-                    max: hi,
-                });
-            }
-        }
-        Ok(())
     }
 }
 
@@ -105,6 +83,10 @@ pub struct Config {
     /// The flapping terms A_a1, B_b1 (−1/τ_e, rotor properties no fault here changes) are
     /// accepted only within this tighter factor of a priori (1).
     pub rotor_ratio: f64,
+    /// Bandwidth of the first-order low-pass between the network and the pseudo-control
+    /// (rad/s; 0: none): what the adaptive element may change in the loop above it is
+    /// rolled off, as the filter of L1 adaptive designs does.
+    pub adaptive_bandwidth: f64,
 }
 
 impl Default for Config {
@@ -122,11 +104,13 @@ impl Default for Config {
                 pole: 3.0,
                 zeta: 0.4,
                 omega_ratio: 0.8,
+                rate_error_weight: crate::adaptive::RATE_ERROR_WEIGHT[0],
             },
             pitch: AxisDesign {
                 pole: 3.0,
                 zeta: 0.3,
                 omega_ratio: 1.0,
+                rate_error_weight: crate::adaptive::RATE_ERROR_WEIGHT[1],
             },
             reference: DesiredDynamics {
                 pole: 6.0,
@@ -140,6 +124,7 @@ impl Default for Config {
             estimate_tau: 0.5,
             estimate_ratio: 4.0,
             rotor_ratio: 1.3,
+            adaptive_bandwidth: 0.0,
         }
     }
 }
@@ -161,29 +146,205 @@ pub enum ConfigError {
     },
 }
 
+/// Every setting, in the order that gives their value references (append new ones at the
+/// end): name, bounds, unit, description and the field, read and written through one
+/// accessor. [`Config::check`] and the FMU's parameters both come from it.
+pub const SETTINGS: &[Setting<Config>] = &[
+    setting!(
+        Config,
+        "trim_speed",
+        trim_speed,
+        0.0..=25.0,
+        "m/s",
+        "forward speed of the flight condition the a priori model is trimmed at"
+    ),
+    setting!(
+        Config,
+        "use_estimates",
+        use_estimates,
+        "use the estimator's derivatives while valid (false: a priori only)"
+    ),
+    setting!(
+        Config,
+        "adaptation",
+        adaptation,
+        "run the neural-network adaptive element (false: plain dynamic inversion)"
+    ),
+    setting!(
+        Config,
+        "roll.pole",
+        roll.pole,
+        0.01..=200.0,
+        "rad/s",
+        "roll error dynamics: real pole"
+    ),
+    setting!(
+        Config,
+        "roll.zeta",
+        roll.zeta,
+        0.01..=5.0,
+        "1",
+        "roll error dynamics: damping of the complex pair"
+    ),
+    setting!(
+        Config,
+        "roll.omega_ratio",
+        roll.omega_ratio,
+        0.01..=200.0,
+        "1",
+        "roll error dynamics: frequency of the complex pair over sqrt(L_b1)"
+    ),
+    setting!(
+        Config,
+        "pitch.pole",
+        pitch.pole,
+        0.01..=200.0,
+        "rad/s",
+        "pitch error dynamics: real pole"
+    ),
+    setting!(
+        Config,
+        "pitch.zeta",
+        pitch.zeta,
+        0.01..=5.0,
+        "1",
+        "pitch error dynamics: damping of the complex pair"
+    ),
+    setting!(
+        Config,
+        "pitch.omega_ratio",
+        pitch.omega_ratio,
+        0.01..=200.0,
+        "1",
+        "pitch error dynamics: frequency of the complex pair over sqrt(M_a1)"
+    ),
+    setting!(
+        Config,
+        "reference.pole",
+        reference.pole,
+        0.01..=200.0,
+        "rad/s",
+        "attitude command filter: real pole"
+    ),
+    setting!(
+        Config,
+        "reference.zeta",
+        reference.zeta,
+        0.01..=5.0,
+        "1",
+        "attitude command filter: damping of the complex pair"
+    ),
+    setting!(
+        Config,
+        "reference.omega",
+        reference.omega,
+        0.01..=200.0,
+        "rad/s",
+        "attitude command filter: frequency of the complex pair"
+    ),
+    setting!(
+        Config,
+        "cyclic_limit",
+        cyclic_limit,
+        1e-3..=0.3,
+        "rad",
+        "cyclic authority the controller uses, each way (hedged beyond)"
+    ),
+    setting!(
+        Config,
+        "learning_rate",
+        learning_rate,
+        0.0..=1e6,
+        "1",
+        "adaptive element learning rate: a constant inversion error is learnt at half this rate (1/s)"
+    ),
+    setting!(
+        Config,
+        "e_modification",
+        e_modification,
+        0.0..=1e3,
+        "1",
+        "e-modification gain of the weight update"
+    ),
+    setting!(
+        Config,
+        "weight_bound",
+        weight_bound,
+        0.0..=1e9,
+        "rad/s3",
+        "projection bound on each output's weight norm"
+    ),
+    setting!(
+        Config,
+        "estimate_tau",
+        estimate_tau,
+        0.0..=100.0,
+        "s",
+        "time constant with which the model moves to an accepted estimate"
+    ),
+    setting!(
+        Config,
+        "estimate_ratio",
+        estimate_ratio,
+        1.0..=100.0,
+        "1",
+        "an estimate is accepted only within this factor of its a priori value, same sign"
+    ),
+    setting!(
+        Config,
+        "measured_acceleration",
+        measured_acceleration,
+        "track the sensed p_dot, q_dot (false: the model's L_b1 b1, M_a1 a1, as the thesis's model)"
+    ),
+    setting!(
+        Config,
+        "rotor_ratio",
+        rotor_ratio,
+        1.0..=100.0,
+        "1",
+        "the flapping terms A_a1, B_b1 (rotor properties) are accepted only within this factor of a priori"
+    ),
+    setting!(
+        Config,
+        "roll.rate_error_weight",
+        roll.rate_error_weight,
+        0.0..=10.0,
+        "1",
+        "roll: weight of the rate and acceleration errors in the adaptive element's training signal (Q = diag(k0^2, (w k1)^2, (w k2)^2))"
+    ),
+    setting!(
+        Config,
+        "pitch.rate_error_weight",
+        pitch.rate_error_weight,
+        0.0..=10.0,
+        "1",
+        "pitch: weight of the rate and acceleration errors in the adaptive element's training signal"
+    ),
+    setting!(
+        Config,
+        "adaptive_bandwidth",
+        adaptive_bandwidth,
+        0.0..=1000.0,
+        "rad/s",
+        "bandwidth of the first-order low-pass between the adaptive element and the pseudo-control (0: none)"
+    ),
+];
+
 impl Config {
-    /// Checks every setting; the first out of range is the error.
+    /// Checks every setting against [`SETTINGS`]; the first out of range (or not finite) is
+    /// the error.
     pub fn check(&self) -> Result<(), ConfigError> {
-        self.roll.check("roll")?;
-        self.pitch.check("pitch")?;
-        self.reference.check("reference")?;
-        for (name, v, lo, hi) in [
-            ("trim_speed", self.trim_speed, 0.0, 25.0),
-            ("cyclic_limit", self.cyclic_limit, 1e-3, 0.3),
-            ("learning_rate", self.learning_rate, 0.0, 1e6),
-            ("e_modification", self.e_modification, 0.0, 1e3),
-            ("weight_bound", self.weight_bound, 0.0, 1e9),
-            ("estimate_tau", self.estimate_tau, 0.0, 100.0),
-            ("estimate_ratio", self.estimate_ratio, 1.0, 100.0),
-            ("rotor_ratio", self.rotor_ratio, 1.0, 100.0),
-        ] {
-            if !(lo..=hi).contains(&v) {
-                return Err(ConfigError::OutOfRange {
-                    name: name.to_string(),
-                    value: v,
-                    min: lo,
-                    max: hi,
-                });
+        for s in SETTINGS {
+            if let Access::Real { get, min, max, .. } = s.access {
+                let v = get(self);
+                if !(min..=max).contains(&v) {
+                    return Err(ConfigError::OutOfRange {
+                        name: s.name.to_string(),
+                        value: v,
+                        min,
+                        max,
+                    });
+                }
             }
         }
         Ok(())

@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::adaptive::{AdaptiveElement, AdaptiveError, N_INPUTS};
+use crate::adaptive::{AdaptiveElement, AdaptiveError, Learning, N_INPUTS};
 use crate::apriori::{AprioriError, AprioriModel};
 use crate::axis::{AxisCommand, AxisModel, AxisState, invert, state_gains};
 use crate::config::{Config, ConfigError};
@@ -164,6 +164,9 @@ pub struct Controller {
     /// The cyclic [δ_lon, δ_lat] applied over the last step (a network input).
     applied: [f64; 2],
     held_steps: u64,
+    /// The network's output through the low-pass of `adaptive_bandwidth` (when it is set):
+    /// the correction the law applies (rad/s³).
+    nu_ad_filtered: [f64; 2],
 }
 
 impl Controller {
@@ -185,9 +188,15 @@ impl Controller {
         let network = AdaptiveElement::new(
             &config.roll.dynamics(d.l_b1),
             &config.pitch.dynamics(d.m_a1),
-            config.learning_rate,
-            config.e_modification,
-            config.weight_bound,
+            &Learning {
+                rate: config.learning_rate,
+                e_modification: config.e_modification,
+                bound: config.weight_bound,
+                rate_error_weight: [
+                    config.roll.rate_error_weight,
+                    config.pitch.rate_error_weight,
+                ],
+            },
         )?;
         let reference = [
             ReferenceModel::new(&config.reference),
@@ -206,6 +215,7 @@ impl Controller {
             },
             applied: [0.0; 2],
             held_steps: 0,
+            nu_ad_filtered: [0.0; 2],
             apriori,
             config,
         })
@@ -321,10 +331,12 @@ impl Controller {
             },
         ];
         let commands = [c.phi_ref, c.theta_ref];
-        let nu_ad = if self.config.adaptation {
-            self.network.output(&x)
-        } else {
+        let nu_ad = if !self.config.adaptation {
             [0.0; 2]
+        } else if self.config.adaptive_bandwidth > 0.0 {
+            self.nu_ad_filtered
+        } else {
+            self.network.output(&x)
         };
         let models = self.axis_models();
         let gains = self.axis_gains(&models);
@@ -404,6 +416,15 @@ impl Controller {
         if self.config.adaptation {
             let errors = ev.axes.map(|a| a.error);
             self.network.update(&ev.network_inputs, &errors, h);
+            let w = self.config.adaptive_bandwidth;
+            if w > 0.0 {
+                // The exact discretization of ν_f' = w (ν − ν_f) over the held step.
+                let a = 1.0 - (-w * h).exp();
+                let target = self.network.output(&ev.network_inputs);
+                for (f, t) in self.nu_ad_filtered.iter_mut().zip(target) {
+                    *f += a * (t - *f);
+                }
+            }
         }
         let cfg = &self.config;
         for (k, (g, e)) in self.gates.iter_mut().zip(estimates).enumerate() {
@@ -435,7 +456,8 @@ impl Controller {
         let ev = self.evaluate(m, &self.valid_commands(c));
         let models = self.axis_models();
         let gains = self.axis_gains(&models);
-        let dnn = if self.config.adaptation {
+        // Filtered, the correction is a state: it does not move with the present inputs.
+        let dnn = if self.config.adaptation && self.config.adaptive_bandwidth <= 0.0 {
             self.network.jacobian(&ev.network_inputs)
         } else {
             [[0.0; N_INPUTS]; 2]

@@ -194,6 +194,15 @@
     <ScalarVariable name="rotor_ratio" valueReference="119" description="the flapping terms A_a1, B_b1 (rotor properties) are accepted only within this factor of a priori" causality="parameter" variability="fixed">
       <Real unit="1" min="1" max="100" start="1.3"/>
     </ScalarVariable>
+    <ScalarVariable name="roll.rate_error_weight" valueReference="120" description="roll: weight of the rate and acceleration errors in the adaptive element's training signal (Q = diag(k0^2, (w k1)^2, (w k2)^2))" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch.rate_error_weight" valueReference="121" description="pitch: weight of the rate and acceleration errors in the adaptive element's training signal" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="adaptive_bandwidth" valueReference="122" description="bandwidth of the first-order low-pass between the adaptive element and the pseudo-control (0: none)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="trim.phi" valueReference="150" description="roll angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
@@ -303,21 +312,18 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 8 10 11"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 9 12"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 8 10 11"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 9 12"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 8 10"/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
@@ -328,11 +334,11 @@
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
@@ -365,6 +371,9 @@
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
     </InitialUnknowns>
   </ModelStructure>
 

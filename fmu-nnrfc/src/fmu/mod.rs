@@ -18,10 +18,11 @@ use fmi2_export::{
 use serde::{Deserialize, Serialize};
 
 use crate::config::Config;
+use crate::config::SETTINGS;
 use crate::controller::{Commands, Controller, Measurements, Outputs};
 use crate::derivatives::N_DERIVATIVES;
 use crate::gate::Estimate;
-use variables::{INPUTS, Out, Param, Slot, VARIABLES};
+use variables::{INPUTS, Out, Slot, VARIABLES};
 
 /// The GUID of `modelDescription/nnrfc/modelDescription.xml`.
 pub const GUID: &str = "{b3d5e7a2-6c41-4f08-9e2d-7a1c5b3f8e60}";
@@ -70,62 +71,13 @@ impl NnrfcFmu {
             .map(|c| c.outputs(&self.measurements(), &self.commands()))
     }
 
-    fn param_real(&self, p: Param) -> f64 {
-        let c = &self.config;
-        match p {
-            Param::TrimSpeed => c.trim_speed,
-            Param::RollPole => c.roll.pole,
-            Param::RollZeta => c.roll.zeta,
-            Param::RollOmegaRatio => c.roll.omega_ratio,
-            Param::PitchPole => c.pitch.pole,
-            Param::PitchZeta => c.pitch.zeta,
-            Param::PitchOmegaRatio => c.pitch.omega_ratio,
-            Param::ReferencePole => c.reference.pole,
-            Param::ReferenceZeta => c.reference.zeta,
-            Param::ReferenceOmega => c.reference.omega,
-            Param::CyclicLimit => c.cyclic_limit,
-            Param::LearningRate => c.learning_rate,
-            Param::EModification => c.e_modification,
-            Param::WeightBound => c.weight_bound,
-            Param::EstimateTau => c.estimate_tau,
-            Param::EstimateRatio => c.estimate_ratio,
-            Param::RotorRatio => c.rotor_ratio,
-            Param::UseEstimates | Param::Adaptation | Param::MeasuredAcceleration => 0.0,
-        }
-    }
-
-    fn set_param_real(&mut self, p: Param, v: f64) {
-        let c = &mut self.config;
-        let slot = match p {
-            Param::TrimSpeed => &mut c.trim_speed,
-            Param::RollPole => &mut c.roll.pole,
-            Param::RollZeta => &mut c.roll.zeta,
-            Param::RollOmegaRatio => &mut c.roll.omega_ratio,
-            Param::PitchPole => &mut c.pitch.pole,
-            Param::PitchZeta => &mut c.pitch.zeta,
-            Param::PitchOmegaRatio => &mut c.pitch.omega_ratio,
-            Param::ReferencePole => &mut c.reference.pole,
-            Param::ReferenceZeta => &mut c.reference.zeta,
-            Param::ReferenceOmega => &mut c.reference.omega,
-            Param::CyclicLimit => &mut c.cyclic_limit,
-            Param::LearningRate => &mut c.learning_rate,
-            Param::EModification => &mut c.e_modification,
-            Param::WeightBound => &mut c.weight_bound,
-            Param::EstimateTau => &mut c.estimate_tau,
-            Param::EstimateRatio => &mut c.estimate_ratio,
-            Param::RotorRatio => &mut c.rotor_ratio,
-            Param::UseEstimates | Param::Adaptation | Param::MeasuredAcceleration => return,
-        };
-        *slot = v;
-    }
-
     fn read_real(&self, slot: Slot) -> f64 {
         let ctl = self.controller.as_ref();
         let o = |f: fn(&Outputs) -> f64| self.outputs().as_ref().map_or(0.0, f);
         match slot {
             Slot::Input(i) => self.inputs[i],
             Slot::Estimate(k) => self.estimates[k],
-            Slot::Param(p) => self.param_real(p),
+            Slot::Setting(i) => SETTINGS[i].real(&self.config).unwrap_or(0.0),
             Slot::Trim(i) => ctl.map_or(0.0, |c| {
                 let t = c.apriori().trim;
                 [t.phi, t.theta, t.a1, t.b1][i]
@@ -255,7 +207,9 @@ impl Fmi2Model for NnrfcFmu {
             match VARIABLES.slot(VarType::Real, *vr) {
                 Some(Slot::Input(i)) => self.inputs[i] = v,
                 Some(Slot::Estimate(k)) => self.estimates[k] = v,
-                Some(Slot::Param(p)) => self.set_param_real(p, v),
+                Some(Slot::Setting(i)) => {
+                    SETTINGS[i].set_real(&mut self.config, v);
+                }
                 // Outputs and calculated parameters are refused by the export layer.
                 _ => {}
             }
@@ -281,9 +235,7 @@ impl Fmi2Model for NnrfcFmu {
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             *value = match VARIABLES.slot(VarType::Boolean, *vr) {
                 Some(Slot::EstimateOk(k)) => self.estimate_ok[k],
-                Some(Slot::Param(Param::UseEstimates)) => self.config.use_estimates,
-                Some(Slot::Param(Param::Adaptation)) => self.config.adaptation,
-                Some(Slot::Param(Param::MeasuredAcceleration)) => self.config.measured_acceleration,
+                Some(Slot::Setting(i)) => SETTINGS[i].boolean(&self.config).unwrap_or(false),
                 Some(Slot::Output(Out::SaturatedRoll)) => out.is_some_and(|o| o.saturated[0]),
                 Some(Slot::Output(Out::SaturatedPitch)) => out.is_some_and(|o| o.saturated[1]),
                 Some(Slot::FromEstimate(k)) => ctl.is_some_and(|c| c.accepted()[k]),
@@ -297,10 +249,8 @@ impl Fmi2Model for NnrfcFmu {
         for (vr, &v) in vrs.iter().zip(values) {
             match VARIABLES.slot(VarType::Boolean, *vr) {
                 Some(Slot::EstimateOk(k)) => self.estimate_ok[k] = v,
-                Some(Slot::Param(Param::UseEstimates)) => self.config.use_estimates = v,
-                Some(Slot::Param(Param::Adaptation)) => self.config.adaptation = v,
-                Some(Slot::Param(Param::MeasuredAcceleration)) => {
-                    self.config.measured_acceleration = v
+                Some(Slot::Setting(i)) => {
+                    SETTINGS[i].set_boolean(&mut self.config, v);
                 }
                 _ => {}
             }

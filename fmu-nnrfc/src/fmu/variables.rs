@@ -7,7 +7,7 @@ use fmi2_export::{
     static_name,
 };
 
-use crate::config::Config;
+use crate::config::{Config, SETTINGS};
 use crate::derivatives::{N_DERIVATIVES, NAMES, UNITS};
 
 /// Where a variable's value lives.
@@ -19,8 +19,8 @@ pub enum Slot {
     Estimate(usize),
     /// Its `.ok` flag.
     EstimateOk(usize),
-    /// A setting.
-    Param(Param),
+    /// A setting (index into [`SETTINGS`]).
+    Setting(usize),
     /// The trim the controller works about: φ, θ, a1, b1.
     Trim(usize),
     /// An a priori derivative (index into [`NAMES`]).
@@ -31,32 +31,6 @@ pub enum Slot {
     Model(usize),
     /// Whether that derivative's latest estimate was taken.
     FromEstimate(usize),
-}
-
-/// The settings.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[allow(missing_docs)] // each is the FMU parameter of the same name
-pub enum Param {
-    TrimSpeed,
-    UseEstimates,
-    Adaptation,
-    RollPole,
-    RollZeta,
-    RollOmegaRatio,
-    PitchPole,
-    PitchZeta,
-    PitchOmegaRatio,
-    ReferencePole,
-    ReferenceZeta,
-    ReferenceOmega,
-    CyclicLimit,
-    LearningRate,
-    EModification,
-    WeightBound,
-    EstimateTau,
-    EstimateRatio,
-    MeasuredAcceleration,
-    RotorRatio,
 }
 
 /// The computed outputs.
@@ -174,140 +148,6 @@ pub mod vr {
 /// The table and the slot of each variable.
 pub type NnrfcVariables = SlottedVariables<Slot>;
 
-fn real_param(name: &'static str, vr: u32, start: f64, min: f64, max: f64) -> VariableSpec {
-    VariableSpec::parameter(name, vr, Start::Real(start)).bounds(min, max)
-}
-
-fn bool_param(name: &'static str, vr: u32, start: bool) -> VariableSpec {
-    VariableSpec::parameter(name, vr, Start::Boolean(start))
-}
-
-fn params() -> Vec<(VariableSpec, Param)> {
-    use Param::*;
-    let c = Config::default();
-    let p = vr::PARAMS;
-    vec![
-        (
-            real_param("trim_speed", p, c.trim_speed, 0.0, 25.0)
-                .unit("m/s")
-                .describe("forward speed of the flight condition the a priori model is trimmed at"),
-            TrimSpeed,
-        ),
-        (
-            bool_param("use_estimates", p + 1, c.use_estimates)
-                .describe("use the estimator's derivatives while valid (false: a priori only)"),
-            UseEstimates,
-        ),
-        (
-            bool_param("adaptation", p + 2, c.adaptation)
-                .describe("run the neural-network adaptive element (false: plain dynamic inversion)"),
-            Adaptation,
-        ),
-        (
-            real_param("roll.pole", p + 3, c.roll.pole, 0.01, 200.0)
-                .unit("rad/s")
-                .describe("roll error dynamics: real pole"),
-            RollPole,
-        ),
-        (
-            real_param("roll.zeta", p + 4, c.roll.zeta, 0.01, 5.0)
-                .unit("1")
-                .describe("roll error dynamics: damping of the complex pair"),
-            RollZeta,
-        ),
-        (
-            real_param("roll.omega_ratio", p + 5, c.roll.omega_ratio, 0.01, 200.0)
-                .unit("1")
-                .describe("roll error dynamics: frequency of the complex pair over sqrt(L_b1)"),
-            RollOmegaRatio,
-        ),
-        (
-            real_param("pitch.pole", p + 6, c.pitch.pole, 0.01, 200.0)
-                .unit("rad/s")
-                .describe("pitch error dynamics: real pole"),
-            PitchPole,
-        ),
-        (
-            real_param("pitch.zeta", p + 7, c.pitch.zeta, 0.01, 5.0)
-                .unit("1")
-                .describe("pitch error dynamics: damping of the complex pair"),
-            PitchZeta,
-        ),
-        (
-            real_param("pitch.omega_ratio", p + 8, c.pitch.omega_ratio, 0.01, 200.0)
-                .unit("1")
-                .describe("pitch error dynamics: frequency of the complex pair over sqrt(M_a1)"),
-            PitchOmegaRatio,
-        ),
-        (
-            real_param("reference.pole", p + 9, c.reference.pole, 0.01, 200.0)
-                .unit("rad/s")
-                .describe("attitude command filter: real pole"),
-            ReferencePole,
-        ),
-        (
-            real_param("reference.zeta", p + 10, c.reference.zeta, 0.01, 5.0)
-                .unit("1")
-                .describe("attitude command filter: damping of the complex pair"),
-            ReferenceZeta,
-        ),
-        (
-            real_param("reference.omega", p + 11, c.reference.omega, 0.01, 200.0)
-                .unit("rad/s")
-                .describe("attitude command filter: frequency of the complex pair"),
-            ReferenceOmega,
-        ),
-        (
-            real_param("cyclic_limit", p + 12, c.cyclic_limit, 1e-3, 0.3)
-                .unit("rad")
-                .describe("cyclic authority the controller uses, each way (hedged beyond)"),
-            CyclicLimit,
-        ),
-        (
-            real_param("learning_rate", p + 13, c.learning_rate, 0.0, 1e6)
-                .unit("1")
-                .describe("adaptive element learning rate: a constant inversion error is learnt at half this rate (1/s)"),
-            LearningRate,
-        ),
-        (
-            real_param("e_modification", p + 14, c.e_modification, 0.0, 1e3)
-                .unit("1")
-                .describe("e-modification gain of the weight update"),
-            EModification,
-        ),
-        (
-            real_param("weight_bound", p + 15, c.weight_bound, 0.0, 1e9)
-                .unit("rad/s3")
-                .describe("projection bound on each output's weight norm"),
-            WeightBound,
-        ),
-        (
-            real_param("estimate_tau", p + 16, c.estimate_tau, 0.0, 100.0)
-                .unit("s")
-                .describe("time constant with which the model moves to an accepted estimate"),
-            EstimateTau,
-        ),
-        (
-            real_param("estimate_ratio", p + 17, c.estimate_ratio, 1.0, 100.0)
-                .unit("1")
-                .describe("an estimate is accepted only within this factor of its a priori value, same sign"),
-            EstimateRatio,
-        ),
-        (
-            bool_param("measured_acceleration", p + 18, c.measured_acceleration).describe(
-                "track the sensed p_dot, q_dot (false: the model's L_b1 b1, M_a1 a1, as the thesis's model)",
-            ),
-            MeasuredAcceleration,
-        ),
-        (
-            real_param("rotor_ratio", p + 19, c.rotor_ratio, 1.0, 100.0)
-                .unit("1")
-                .describe("the flapping terms A_a1, B_b1 (rotor properties) are accepted only within this factor of a priori"),
-            RotorRatio,
-        ),
-    ]
-}
-
 fn build() -> NnrfcVariables {
     use Causality::*;
     use Variability::*;
@@ -346,8 +186,12 @@ fn build() -> NnrfcVariables {
             Slot::EstimateOk(k),
         );
     }
-    for (spec, param) in params() {
-        b.push(spec, Slot::Param(param));
+    let defaults = Config::default();
+    for (i, setting) in SETTINGS.iter().enumerate() {
+        b.push(
+            setting.spec(vr::PARAMS + i as u32, &defaults),
+            Slot::Setting(i),
+        );
     }
     let trim = [
         (
