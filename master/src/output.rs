@@ -100,3 +100,26 @@ mod tests {
         );
     }
 }
+
+/// Writes a serialized FMU state as `<component>@<time>.fmustate` in `dir` (listed in the
+/// summary's files, so the next run in `dir` clears it); returns the path.
+pub fn write_snapshot(
+    dir: &Path,
+    component: &str,
+    time: f64,
+    bytes: &[u8],
+) -> Result<PathBuf, CosimError> {
+    let name: String = component
+        .chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '_' || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let path = dir.join(format!("{name}@{}.fmustate", crate::show::number(time)));
+    std::fs::write(&path, bytes).map_err(|e| output_error(&path, e))?;
+    Ok(path)
+}

@@ -2057,3 +2057,17 @@ fn cli_inspect_prints_values_and_units_not_rust_debug_forms() {
         "{stdout}"
     );
 }
+
+#[test]
+fn snapshots_of_an_unknown_component_or_at_no_time_are_refused() {
+    let m = prepare_invalid("[snapshots]\ntimes = [1.0]\ncomponents = [\"helli\"]\n");
+    assert!(
+        m.contains("[snapshots] component helli: the system has heli"),
+        "{m}"
+    );
+    let e = parse_err("[snapshots]\ntimes = [nan]\n");
+    assert!(
+        e.to_string().contains("[snapshots] time NaN is not finite"),
+        "{e}"
+    );
+}

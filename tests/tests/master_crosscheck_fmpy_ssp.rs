@@ -110,7 +110,8 @@ fn doublet(connector: &'static str, start: f64, duration: f64, amplitude: f64) -
     }
 }
 
-/// An explicit `constant 0` (set) before the signals of each connector.
+/// An explicit `constant 0` (set) before the signals of each connector, which are then added
+/// onto it (two set signals at once on one target are refused).
 fn zero(connector: &'static str) -> Sig {
     Sig {
         connector,
@@ -284,7 +285,7 @@ fn heli_ssp_3211_equals_simulate_ssp_with_explicit_zero_and_stop_on_the_grid() {
     let mut signals = Vec::new();
     for s in heli_3211s() {
         signals.push(zero(s.connector));
-        signals.push(s);
+        signals.push(Sig { mode: "add", ..s });
     }
     let stop = running_time(500, 0.02);
     let (fmpy, _) = compare(&heli_ssp(), &signals, stop, 0.02, dir.path());
@@ -345,7 +346,7 @@ fn heli_pd_doublets_equal_simulate_ssp_with_explicit_zero_and_stop_on_the_grid()
     let mut signals = Vec::new();
     for s in heli_pd_doublets() {
         signals.push(zero(s.connector));
-        signals.push(s);
+        signals.push(Sig { mode: "add", ..s });
     }
     let (fmpy, _) = compare(&ssp, &signals, running_time(500, 0.02), 0.02, dir.path());
     check_closed_loop(&fmpy);

@@ -23,7 +23,7 @@ use std::time::{Duration, Instant};
 
 pub use grid::{FIT_TOLERANCE, step_count};
 use init::InitFailure;
-pub use outcome::{Ending, RunOutcome};
+pub use outcome::{Ending, RunOutcome, Snapshot};
 use runtime::{Read, Runtime, Write, read_outputs, step};
 
 use crate::error::CosimError;
@@ -257,6 +257,7 @@ impl Simulation {
             wall_time: 0.0,
             fmu_time: Vec::new(),
             messages,
+            snapshots: Vec::new(),
         };
         if let Err(e) = sink.header(&self.recorded_names()) {
             return Ok(stopped(
@@ -314,6 +315,8 @@ impl Simulation {
             record(&values, &mut row);
         }
         let order = self.order();
+        let mut snapshots = Vec::new();
+        let mut due = self.snapshot_times();
         let started = Instant::now();
         let mut steps: u64 = 0;
         let mut time = s.start;
@@ -451,6 +454,13 @@ impl Simulation {
                     };
                 }
             }
+            while due
+                .first()
+                .is_some_and(|&at| time >= at - FIT_TOLERANCE * s.step)
+            {
+                due.remove(0);
+                self.take_snapshots(&mut runtimes, time, &mut snapshots);
+            }
             progress(time, &s);
         }
         let wall_time = started.elapsed().as_secs_f64();
@@ -483,7 +493,44 @@ impl Simulation {
             wall_time,
             fmu_time,
             messages,
+            snapshots,
         })
+    }
+
+    /// The scenario's snapshot times within the run, ascending (a time at or before the
+    /// start is taken after the first step).
+    fn snapshot_times(&self) -> Vec<f64> {
+        let mut t: Vec<f64> = self.scenario.snapshots.times.clone();
+        t.sort_by(f64::total_cmp);
+        t.dedup();
+        t
+    }
+
+    /// Serializes the state of each component the scenario names (default: each that can)
+    /// at `time`; a component that cannot is recorded with the reason.
+    fn take_snapshots(&self, runtimes: &mut [Runtime], time: f64, out: &mut Vec<Snapshot>) {
+        let wanted = &self.scenario.snapshots.components;
+        for (rt, c) in runtimes.iter_mut().zip(&self.system.components) {
+            let cs = c.fmu.description().co_simulation.as_ref();
+            let can = cs.is_some_and(|cs| cs.can_get_and_set_state && cs.can_serialize_state);
+            let named = wanted.iter().any(|w| *w == c.name);
+            if !(named || (wanted.is_empty() && can)) {
+                continue;
+            }
+            let state = if can {
+                rt.instance.serialize_state().map_err(|e| e.to_string())
+            } else {
+                Err(format!(
+                    "{} does not declare canGetAndSetFMUstate and canSerializeFMUstate",
+                    c.name
+                ))
+            };
+            out.push(Snapshot {
+                component: c.name.clone(),
+                time,
+                state,
+            });
+        }
     }
 
     fn discarded(&self, rt: &mut Runtime, ci: usize, t: f64, messages: Vec<String>) -> Ending {

@@ -150,4 +150,18 @@ pub struct RunOutcome {
     pub fmu_time: Vec<(String, f64)>,
     /// Every message the FMUs logged (instance, status, category, text).
     pub messages: Vec<LogMessage>,
+    /// The FMU states the scenario's `[snapshots]` asked for, in the order taken.
+    #[serde(skip)]
+    pub snapshots: Vec<Snapshot>,
+}
+
+/// One saved FMU state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    /// The component.
+    pub component: String,
+    /// The communication point it was taken at (s).
+    pub time: f64,
+    /// `fmi2SerializeFMUstate`'s bytes, or why there are none.
+    pub state: Result<Vec<u8>, String>,
 }

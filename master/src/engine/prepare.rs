@@ -257,6 +257,21 @@ impl Simulation {
                 recorded.push(slot);
             }
         }
+        for name in &scenario.snapshots.components {
+            let Some(c) = system.components.iter().find(|c| c.name == *name) else {
+                let known: Vec<&str> = system.components.iter().map(|c| c.name.as_str()).collect();
+                return Err(invalid(format!(
+                    "[snapshots] component {name}: the system has {}",
+                    known.join(", ")
+                )));
+            };
+            let cs = c.fmu.description().co_simulation.as_ref();
+            if !cs.is_some_and(|cs| cs.can_get_and_set_state && cs.can_serialize_state) {
+                return Err(invalid(format!(
+                    "[snapshots] component {name}: its FMU does not declare canGetAndSetFMUstate and canSerializeFMUstate"
+                )));
+            }
+        }
         for p in &scenario.plots {
             for s in p.signals.iter().chain(p.valid.values()) {
                 if !recorded.iter().any(|&r| slots[r] == *s) {

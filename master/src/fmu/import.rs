@@ -91,6 +91,10 @@ struct Api {
     do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_uint,
     get_real_status: unsafe extern "C" fn(Component, c_uint, *mut f64) -> c_uint,
     get_boolean_status: unsafe extern "C" fn(Component, c_uint, *mut c_int) -> c_uint,
+    get_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_uint,
+    free_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_uint,
+    serialized_fmu_state_size: unsafe extern "C" fn(Component, *mut c_void, *mut usize) -> c_uint,
+    serialize_fmu_state: unsafe extern "C" fn(Component, *mut c_void, *mut c_char, usize) -> c_uint,
 }
 
 /// The 34 functions of FMI 2.0 Co-Simulation (common and CS): all but the Model Exchange
@@ -169,6 +173,10 @@ impl Library {
                 do_step: symbol(&lib, path, "fmi2DoStep")?,
                 get_real_status: symbol(&lib, path, "fmi2GetRealStatus")?,
                 get_boolean_status: symbol(&lib, path, "fmi2GetBooleanStatus")?,
+                get_fmu_state: symbol(&lib, path, "fmi2GetFMUstate")?,
+                free_fmu_state: symbol(&lib, path, "fmi2FreeFMUstate")?,
+                serialized_fmu_state_size: symbol(&lib, path, "fmi2SerializedFMUstateSize")?,
+                serialize_fmu_state: symbol(&lib, path, "fmi2SerializeFMUstate")?,
             }
         };
         Ok(Arc::new(Self {
@@ -567,6 +575,39 @@ impl Instance {
             (self.library.api.get_boolean_status)(self.component, TERMINATED, &mut value)
         };
         self.check("fmi2GetBooleanStatus", raw).map(|_| value != 0)
+    }
+
+    /// The instance's state as bytes: `fmi2GetFMUstate`, `fmi2SerializedFMUstateSize`,
+    /// `fmi2SerializeFMUstate`, then `fmi2FreeFMUstate` (the FMU must declare
+    /// `canGetAndSetFMUstate` and `canSerializeFMUstate`).
+    pub fn serialize_state(&mut self) -> Result<Vec<u8>, CallError> {
+        let mut state: *mut c_void = std::ptr::null_mut();
+        // SAFETY: live component; `state` is a valid out-pointer the FMU fills.
+        let raw = unsafe { (self.library.api.get_fmu_state)(self.component, &mut state) };
+        self.check("fmi2GetFMUstate", raw)?;
+        let mut size: usize = 0;
+        // SAFETY: `state` came from fmi2GetFMUstate of this component; `size` is valid.
+        let raw = unsafe {
+            (self.library.api.serialized_fmu_state_size)(self.component, state, &mut size)
+        };
+        let result = self.check("fmi2SerializedFMUstateSize", raw).and_then(|_| {
+            let mut bytes = vec![0u8; size];
+            // SAFETY: `bytes` holds `size` bytes, the size the FMU asked for.
+            let raw = unsafe {
+                (self.library.api.serialize_fmu_state)(
+                    self.component,
+                    state,
+                    bytes.as_mut_ptr() as *mut c_char,
+                    size,
+                )
+            };
+            self.check("fmi2SerializeFMUstate", raw).map(|_| bytes)
+        });
+        // SAFETY: `state` came from fmi2GetFMUstate and is freed once.
+        let raw = unsafe { (self.library.api.free_fmu_state)(self.component, &mut state) };
+        let bytes = result?;
+        self.check("fmi2FreeFMUstate", raw)?;
+        Ok(bytes)
     }
 
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.

@@ -123,6 +123,20 @@ pub struct Record {
     pub add: Vec<String>,
 }
 
+/// `[snapshots]`: FMU states saved during the run (`fmi2GetFMUstate` and
+/// `fmi2SerializeFMUstate`), for analysis at a point of a flight (a linearization with the
+/// adaptive element's weights of that moment, say) or to start another tool there.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Snapshots {
+    /// When (s): at the first communication point at or after each.
+    #[serde(default)]
+    pub times: Vec<f64>,
+    /// Of which components (default: every one that declares `canSerializeFMUstate`).
+    #[serde(default)]
+    pub components: Vec<String>,
+}
+
 /// `[[plot]]`: one PNG of named signals against time.
 #[derive(Debug, Clone, PartialEq, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
@@ -157,6 +171,8 @@ struct ScenarioFile {
     record: Record,
     #[serde(default)]
     plot: Vec<Plot>,
+    #[serde(default)]
+    snapshots: Snapshots,
 }
 
 /// A parameter override value.
@@ -241,6 +257,8 @@ pub struct Scenario {
     pub record: Record,
     /// What to plot.
     pub plots: Vec<Plot>,
+    /// FMU states to save during the run.
+    pub snapshots: Snapshots,
 }
 
 fn need(spec: &SignalSpec, i: usize, field: &str, v: Option<f64>) -> Result<f64, String> {
@@ -510,6 +528,9 @@ impl Scenario {
         if let Some(m) = conflicts::overlapping_sets(&signals) {
             return Err(invalid(m));
         }
+        if let Some(t) = raw.snapshots.times.iter().find(|t| !t.is_finite()) {
+            return Err(invalid(format!("[snapshots] time {t} is not finite")));
+        }
         if raw.record.signals.is_some() && !raw.record.add.is_empty() {
             return Err(invalid(
                 "[record] has both signals and add: signals records exactly its list, add adds to the default set of every declared connector; give one of them".into(),
@@ -534,6 +555,7 @@ impl Scenario {
             signals,
             record: raw.record,
             plots: raw.plot,
+            snapshots: raw.snapshots,
         })
     }
 }

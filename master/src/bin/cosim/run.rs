@@ -84,6 +84,18 @@ pub fn run(
             }
         }
     }
+    for snap in &outcome.snapshots {
+        match &snap.state {
+            Ok(bytes) => match output::write_snapshot(out, &snap.component, snap.time, bytes) {
+                Ok(path) => files.push(path.display().to_string()),
+                Err(e) => warn!("cosim: snapshot skipped: {e}"),
+            },
+            Err(why) => warn!(
+                "cosim: no snapshot of {} at t = {} s: {why}",
+                snap.component, snap.time
+            ),
+        }
+    }
     files.push(out.join(output::SUMMARY).display().to_string());
     let summary = summarize(setup, &sim, &outcome, rows, files.clone());
     let written = output::write_summary(out, &summary);
@@ -111,6 +123,7 @@ pub fn run(
 /// The outcome of a run that could not start (or go on) because of `error`.
 fn not_run(sim: &Simulation, error: &CosimError) -> RunOutcome {
     RunOutcome {
+        snapshots: Vec::new(),
         ending: Ending::from_error(error),
         steps: 0,
         final_time: sim.settings().start,
