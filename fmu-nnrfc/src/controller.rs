@@ -243,6 +243,26 @@ impl Controller {
             .map(|g| g.verdict() == Verdict::Accepted)
     }
 
+    /// The network's own output at the present measurements, before any low-pass
+    /// ([roll, pitch], rad/s³; zero without adaptation): what the learning law drives.
+    pub fn network_output(&self, m: &Measurements) -> [f64; 2] {
+        if !self.config.adaptation || !m.plausible() {
+            return [0.0; 2];
+        }
+        let t = self.apriori.trim;
+        let x = [
+            m.phi - t.phi,
+            m.theta - t.theta,
+            m.p,
+            m.q,
+            m.a1 - t.a1,
+            m.b1 - t.b1,
+            self.applied[1],
+            self.applied[0],
+        ];
+        self.network.output(&x)
+    }
+
     /// Norm of the adaptive element's weights, roll and pitch (rad/s³).
     pub fn weight_norms(&self) -> [f64; 2] {
         self.network.weight_norms()

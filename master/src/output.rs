@@ -69,6 +69,29 @@ pub fn write_summary(dir: &Path, summary: &Summary) -> Result<PathBuf, CosimErro
     Ok(path)
 }
 
+/// Writes a serialized FMU state as `<component>@<time>.fmustate` in `dir` (listed in the
+/// summary's files, so the next run in `dir` clears it); returns the path.
+pub fn write_snapshot(
+    dir: &Path,
+    component: &str,
+    time: f64,
+    bytes: &[u8],
+) -> Result<PathBuf, CosimError> {
+    let name: String = component
+        .chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '_' || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let path = dir.join(format!("{name}@{}.fmustate", crate::show::number(time)));
+    std::fs::write(&path, bytes).map_err(|e| output_error(&path, e))?;
+    Ok(path)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -99,27 +122,4 @@ mod tests {
             "outside the folder"
         );
     }
-}
-
-/// Writes a serialized FMU state as `<component>@<time>.fmustate` in `dir` (listed in the
-/// summary's files, so the next run in `dir` clears it); returns the path.
-pub fn write_snapshot(
-    dir: &Path,
-    component: &str,
-    time: f64,
-    bytes: &[u8],
-) -> Result<PathBuf, CosimError> {
-    let name: String = component
-        .chars()
-        .map(|c| {
-            if c.is_alphanumeric() || c == '_' || c == '-' {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    let path = dir.join(format!("{name}@{}.fmustate", crate::show::number(time)));
-    std::fs::write(&path, bytes).map_err(|e| output_error(&path, e))?;
-    Ok(path)
 }

@@ -272,6 +272,12 @@
     <ScalarVariable name="held_steps" valueReference="212" description="steps with NaN or infinite measurements (outputs held)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <ScalarVariable name="nu_ad_network.roll" valueReference="213" description="the adaptive network's own roll output before the adaptive_bandwidth low-pass (equal to nu_ad.roll without it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s3"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu_ad_network.pitch" valueReference="214" description="the adaptive network's own pitch output before the adaptive_bandwidth low-pass" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s3"/>
+    </ScalarVariable>
     <ScalarVariable name="model.L_b1" valueReference="220" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
@@ -325,8 +331,8 @@
       <Unknown index="68" dependencies="1 2 3 4 5 6 7 9"/>
       <Unknown index="69" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6"/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
@@ -337,6 +343,8 @@
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="48"/>
@@ -374,6 +382,8 @@
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
     </InitialUnknowns>
   </ModelStructure>
 

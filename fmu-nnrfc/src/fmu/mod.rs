@@ -88,6 +88,12 @@ impl NnrfcFmu {
             Slot::Output(Out::DeltaLat) => o(|o| o.delta_lat),
             Slot::Output(Out::NuAdRoll) => o(|o| o.nu_ad[0]),
             Slot::Output(Out::NuAdPitch) => o(|o| o.nu_ad[1]),
+            Slot::Output(Out::NetworkRoll) => {
+                ctl.map_or(0.0, |c| c.network_output(&self.measurements())[0])
+            }
+            Slot::Output(Out::NetworkPitch) => {
+                ctl.map_or(0.0, |c| c.network_output(&self.measurements())[1])
+            }
             Slot::Output(Out::HedgeRoll) => o(|o| o.hedge[0]),
             Slot::Output(Out::HedgePitch) => o(|o| o.hedge[1]),
             Slot::Output(Out::PhiRm) => o(|o| o.reference[0]),

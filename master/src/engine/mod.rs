@@ -513,7 +513,7 @@ impl Simulation {
         for (rt, c) in runtimes.iter_mut().zip(&self.system.components) {
             let cs = c.fmu.description().co_simulation.as_ref();
             let can = cs.is_some_and(|cs| cs.can_get_and_set_state && cs.can_serialize_state);
-            let named = wanted.iter().any(|w| *w == c.name);
+            let named = wanted.contains(&c.name);
             if !(named || (wanted.is_empty() && can)) {
                 continue;
             }
