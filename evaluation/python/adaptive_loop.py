@@ -114,11 +114,11 @@ def analyse(plant, controller):
     for axis, i in (("pitch", 0), ("roll", 1)):
         other = 1 - i
         keep_other = np.zeros((2, 2)); keep_other[other, other] = 1.0
-        c_other = ct.series(controller, ct.ss(keep_other))
+        c_other = ct.series(controller, ct.ss([], [], [], keep_other))
         go = ct.feedback(delayed, c_other, sign=1)
         pick = np.zeros((1, 2)); pick[0, i] = 1.0
         loop = -ct.series(ct.ss(go.A, go.B[:, [i]], go.C, go.D[:, [i]]),
-                          ct.series(controller, ct.ss(pick)))
+                          ct.series(controller, ct.ss([], [], [], pick)))
         gm, pm, _, wpc, wgc, _ = ct.stability_margins(loop)
         omega = np.logspace(-2, 3, 2000)
         disk = ct.disk_margins(loop, omega)

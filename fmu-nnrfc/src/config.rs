@@ -83,6 +83,9 @@ pub struct Config {
     /// The flapping terms A_a1, B_b1 (−1/τ_e, rotor properties no fault here changes) are
     /// accepted only within this tighter factor of a priori (1).
     pub rotor_ratio: f64,
+    /// The fastest the loop gain may rise through a derivative in use falling (a
+    /// logarithmic rate, 1/s: ln 2 lets it double in no less than a second; 0: no limit).
+    pub gain_rise_rate: f64,
     /// Bandwidth of the first-order low-pass between the network and the pseudo-control
     /// (rad/s; 0: none): what the adaptive element may change in the loop above it is
     /// rolled off, as the filter of L1 adaptive designs does.
@@ -125,6 +128,7 @@ impl Default for Config {
             estimate_ratio: 4.0,
             rotor_ratio: 1.3,
             adaptive_bandwidth: 0.0,
+            gain_rise_rate: 0.0,
         }
     }
 }
@@ -327,6 +331,14 @@ pub const SETTINGS: &[Setting<Config>] = &[
         0.0..=1000.0,
         "rad/s",
         "bandwidth of the first-order low-pass between the adaptive element and the pseudo-control (0: none)"
+    ),
+    setting!(
+        Config,
+        "gain_rise_rate",
+        gain_rise_rate,
+        0.0..=1000.0,
+        "1/s",
+        "the fastest the loop gain may rise through a derivative in use falling in magnitude (logarithmic rate: ln 2 = doubling in one second; 0: no limit)"
     ),
 ];
 

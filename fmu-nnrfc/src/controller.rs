@@ -454,7 +454,7 @@ impl Controller {
             } else {
                 cfg.estimate_ratio
             };
-            g.update(e, ratio, cfg.estimate_tau, h);
+            g.update(e, ratio, cfg.estimate_tau, cfg.gain_rise_rate, h);
         }
         self.hedge = ev.outputs.hedge;
         self.last_commands = c;

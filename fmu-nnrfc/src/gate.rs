@@ -1,7 +1,9 @@
 //! Which derivative the inversion uses: the estimator's value while it is valid (`.ok`,
 //! finite, the a priori sign, within a factor of the a priori value), else the last value
 //! accepted, else the a priori one; approached through a first-order lag so that a new
-//! estimate never steps the loop gain.
+//! estimate never steps the loop gain, and never falling in magnitude faster than a set rate:
+//! the inversion divides by these values, so a falling one raises the loop gain, and an
+//! estimate that undershoots for a second must not raise it faster than the margins allow.
 
 use serde::{Deserialize, Serialize};
 
@@ -60,8 +62,17 @@ impl Gate {
     }
 
     /// Judges `estimate` and moves the value toward the target over `h` seconds with time
-    /// constant `tau` (s); `ratio` is the largest factor from the a priori value accepted.
-    pub fn update(&mut self, estimate: Option<Estimate>, ratio: f64, tau: f64, h: f64) {
+    /// constant `tau` (s), its magnitude falling at most at `fall_rate` (1/s, a logarithmic
+    /// rate: ln 2 halves it in no less than a second; 0 or infinite: no limit); `ratio` is
+    /// the largest factor from the a priori value accepted.
+    pub fn update(
+        &mut self,
+        estimate: Option<Estimate>,
+        ratio: f64,
+        tau: f64,
+        fall_rate: f64,
+        h: f64,
+    ) {
         self.verdict = match estimate {
             None => Verdict::Disabled,
             Some(e) if !e.ok => Verdict::NotOk,
@@ -81,7 +92,18 @@ impl Gate {
         } else {
             1.0
         };
-        self.value += k * (self.target - self.value);
+        let next = self.value + k * (self.target - self.value);
+        self.value = if fall_rate > 0.0 && fall_rate.is_finite() {
+            // Same sign as before (the gate keeps the a priori sign): limit the shrink.
+            let floor = self.value.abs() * (-fall_rate * h).exp();
+            if next.abs() < floor {
+                floor.copysign(self.value)
+            } else {
+                next
+            }
+        } else {
+            next
+        };
     }
 }
 
@@ -96,28 +118,42 @@ mod tests {
     #[test]
     fn only_valid_plausible_estimates_move_the_value() {
         let mut g = Gate::new(35.0);
-        g.update(est(20.0, false), 4.0, 0.0, 0.02);
+        g.update(est(20.0, false), 4.0, 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotOk));
-        g.update(est(f64::NAN, true), 4.0, 0.0, 0.02);
+        g.update(est(f64::NAN, true), 4.0, 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotFinite));
-        g.update(est(-20.0, true), 4.0, 0.0, 0.02);
+        g.update(est(-20.0, true), 4.0, 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::Implausible));
-        g.update(est(200.0, true), 4.0, 0.0, 0.02);
+        g.update(est(200.0, true), 4.0, 0.0, 0.0, 0.02);
         assert_eq!(g.verdict(), Verdict::Implausible);
-        g.update(est(17.5, true), 4.0, 0.0, 0.02);
+        g.update(est(17.5, true), 4.0, 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (17.5, Verdict::Accepted));
         // The last good value is kept when the estimator stops.
-        g.update(est(0.0, false), 4.0, 0.0, 0.02);
+        g.update(est(0.0, false), 4.0, 0.0, 0.0, 0.02);
         assert_eq!(g.value(), 17.5);
-        g.update(None, 4.0, 0.0, 0.02);
+        g.update(None, 4.0, 0.0, 0.0, 0.02);
         assert_eq!(g.value(), 17.5);
+    }
+
+    #[test]
+    fn a_falling_value_halves_no_faster_than_the_rate_allows() {
+        let mut g = Gate::new(35.0);
+        let rate = std::f64::consts::LN_2;
+        // An estimate of a quarter, taken at once (tau 0): 50 steps = 1 s only halve it.
+        for _ in 0..50 {
+            g.update(est(8.75, true), 4.0, 0.0, rate, 0.02);
+        }
+        assert!((g.value() - 17.5).abs() < 1e-9, "{}", g.value());
+        // Rising (a lower loop gain) is not limited.
+        g.update(est(35.0, true), 4.0, 0.0, rate, 0.02);
+        assert_eq!(g.value(), 35.0);
     }
 
     #[test]
     fn the_value_lags_with_the_time_constant() {
         let mut g = Gate::new(10.0);
         for _ in 0..25 {
-            g.update(est(20.0, true), 4.0, 0.5, 0.02);
+            g.update(est(20.0, true), 4.0, 0.5, 0.0, 0.02);
         }
         let expected = 20.0 - 10.0 * (-1.0f64).exp();
         assert!((g.value() - expected).abs() < 1e-9, "{}", g.value());

@@ -203,6 +203,9 @@
     <ScalarVariable name="adaptive_bandwidth" valueReference="122" description="bandwidth of the first-order low-pass between the adaptive element and the pseudo-control (0: none)" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0" max="1e3" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="gain_rise_rate" valueReference="123" description="the fastest the loop gain may rise through a derivative in use falling in magnitude (logarithmic rate: ln 2 = doubling in one second; 0: no limit)" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="trim.phi" valueReference="150" description="roll angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
     </ScalarVariable>
@@ -318,22 +321,21 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 8 10 11"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 9 12"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 8 10 11"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 9 12"/>
       <Unknown index="61" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="64" dependencies=""/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 8 10"/>
+      <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="73" dependencies=""/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6"/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
@@ -345,9 +347,9 @@
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
@@ -384,6 +386,7 @@
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
+      <Unknown index="85"/>
     </InitialUnknowns>
   </ModelStructure>
 
