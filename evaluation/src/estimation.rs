@@ -1,4 +1,4 @@
-//! The estimator's accuracy evaluation (issue 4): identification flights of the plant
+//! The estimator's accuracy evaluation: identification flights of the plant
 //! library (one 3211 multistep per control, thesis 4.6 and appendix C), fed sample by sample
 //! to the estimator library in every setting, and each derivative scored on the flight that
 //! excites it against the plant's own reference derivatives (`ref.*`).
@@ -154,15 +154,50 @@ pub fn simulate(
 ) -> Result<FlightData, EvalError> {
     let flight = FLIGHTS[flight_index];
     let seed = BASE_SEED + 10 * speed_index as u64 + flight_index as u64;
+    let controls = |t: f64| {
+        let mut c = [0.0; 5];
+        c[flight.control] = multistep_3211(t, START, UNIT_TIME, flight.amplitude);
+        c
+    };
+    fly_plant(
+        SPEEDS[speed_index],
+        case,
+        seed,
+        flight.gyro,
+        STEPS,
+        controls,
+    )
+}
+
+/// Flies `steps` steps at `speed` (m/s) in `case` with the control perturbations
+/// `controls(t)` (lon, lat, col, ped, thr), the heading-lock gyro on.
+pub fn simulate_schedule(
+    speed: f64,
+    case: Case,
+    seed: u64,
+    steps: usize,
+    controls: impl Fn(f64) -> [f64; 5],
+) -> Result<FlightData, EvalError> {
+    fly_plant(speed, case, seed, true, steps, controls)
+}
+
+fn fly_plant(
+    speed: f64,
+    case: Case,
+    seed: u64,
+    gyro_on: bool,
+    steps: usize,
+    controls: impl Fn(f64) -> [f64; 5],
+) -> Result<FlightData, EvalError> {
     let config = PlantConfig {
-        trim_speed: SPEEDS[speed_index],
+        trim_speed: speed,
         turbulence_w20: if case == Case::Noisy { 7.6 } else { 0.0 },
         sensor_noise: if case == Case::Noisy { 0.05 } else { 0.0 },
         seed,
         ..PlantConfig::default()
     };
     let gyro = YawGyro {
-        on: flight.gyro,
+        on: gyro_on,
         ..YawGyro::default()
     };
     let mut plant = Plant::new(Params::default(), gyro, config, Faults::default())
@@ -178,11 +213,10 @@ pub fn simulate(
     for (r, d) in references.iter_mut().zip(DERIVATIVES.iter()) {
         *r = find(d.name)?;
     }
-    let mut samples = Vec::with_capacity(STEPS);
-    for k in 0..STEPS {
+    let mut samples = Vec::with_capacity(steps);
+    for k in 0..steps {
         let t = k as f64 * STEP;
-        let mut c = [0.0; 5];
-        c[flight.control] = multistep_3211(t, START, UNIT_TIME, flight.amplitude);
+        let c = controls(t);
         let s = &plant.outputs().sensed;
         // Sensed order: u v w phi theta psi p q r a1 b1 ax ay az p_dot q_dot r_dot a1_dot b1_dot.
         let inputs = [

@@ -12,5 +12,6 @@ pub mod loop_metrics;
 pub mod loop_sweep;
 pub mod paths;
 pub mod sim_margins;
+pub mod trust;
 
 pub use error::{EvalError, run_main};

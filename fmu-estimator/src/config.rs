@@ -43,6 +43,9 @@ pub struct Variant {
     /// Shorten the window to a third when the stored network stops predicting the newest
     /// samples (a change in the dynamics), and let it grow back one sample per step.
     pub variable_window: bool,
+    /// Publish the equation-error least-squares slopes of the window instead of the
+    /// networks' derivatives (the flight-test peer; no network is trained).
+    pub equation_error_estimates: bool,
 }
 
 impl Variant {
@@ -59,6 +62,7 @@ impl Variant {
         prefilter_hz: None,
         online_spread: false,
         variable_window: false,
+        equation_error_estimates: false,
     };
 }
 
@@ -84,16 +88,21 @@ pub enum Mode {
     /// Adaptive, with a variable window (the thesis's third recommendation): a third of the
     /// window after a detected change in the dynamics, growing back one sample per step.
     Variable,
+    /// The flight-test peer: equation-error least squares on the same window and the same
+    /// prefiltered, servo-modelled regressors, with coloured-residual standard errors
+    /// (no network).
+    EquationError,
 }
 
 /// Every mode, in order.
-pub const MODES: [Mode; 6] = [
+pub const MODES: [Mode; 7] = [
     Mode::Thesis,
     Mode::Scaled,
     Mode::Linear,
     Mode::Filtered,
     Mode::Adaptive,
     Mode::Variable,
+    Mode::EquationError,
 ];
 
 /// Fraction of the largest spread seen below which an input's derivatives are held.
@@ -113,6 +122,7 @@ impl Mode {
             Self::Filtered => "filtered",
             Self::Adaptive => "adaptive",
             Self::Variable => "variable",
+            Self::EquationError => "equation_error",
         }
     }
 
@@ -153,6 +163,10 @@ impl Mode {
             Self::Variable => Variant {
                 variable_window: true,
                 ..adaptive
+            },
+            Self::EquationError => Variant {
+                equation_error_estimates: true,
+                ..filtered
             },
         }
     }

@@ -7,6 +7,7 @@
 
 use crate::actuators::ServoFilters;
 use crate::config::{Config, ConfigError, DropRule};
+use crate::equation_error::{EquationError, Fit};
 use crate::extract::{Method, delta_values, modified_delta_values};
 use crate::prefilter::Prefilter;
 use crate::rbf::{Network, SQRT_LN2, Scaling, Trainer, Training};
@@ -30,13 +31,57 @@ const MIN_SPAN: usize = 10;
 pub struct DerivativeOutput {
     /// Estimate (SI).
     pub value: f64,
-    /// 95% confidence half-width.
+    /// Half-width of the 95% interval on the true derivative: the equation-error fit's
+    /// coloured-residual standard error on the present window times Student's t at its
+    /// effective degrees of freedom, plus the distance of `value` from that fit
+    /// ([`crate::equation_error`]); infinite without a fit.
     pub ci95: f64,
-    /// Whether `value` is an estimate (fresh or held) and the newest sample was usable.
+    /// Whether `value` can be trusted now: an estimate exists, the newest sample was
+    /// usable, the derivative's input moved in the window (its spread at least
+    /// [`EXCITED`] of a typical manoeuvre's) and the interval is at most [`OK_FRACTION`]
+    /// of the value.
     pub ok: bool,
     /// Whether an estimate was ever made.
     pub estimated: bool,
 }
+
+/// The interval may be at most this fraction of the value for an estimate to be `.ok`.
+pub const OK_FRACTION: f64 = 0.25;
+
+/// How long (s) every other condition of `.ok` must have held without a break: an estimate
+/// that qualifies for a moment (a window edge passing a manoeuvre) is not yet one to act on.
+pub const OK_PERSISTENCE: f64 = 0.5;
+
+/// A derivative explains less than this share of its channel in the window (its slope times
+/// its regressor's RMS over the channel's RMS): the window cannot tell it from the other
+/// terms' errors, and it is not `.ok` however narrow its interval.
+pub const SIGNIFICANT: f64 = 0.05;
+
+/// The largest variance inflation factor of a derivative's regressor for it to be `.ok`:
+/// beyond it the window cannot separate that input's effect from the others' (Klein and
+/// Morelli, *Aircraft System Identification*, 2006, sec. 5.4, where 10 marks severe
+/// collinearity in noisy data; noise-free windows stay accurate up to about 100, and the
+/// in-turn flights show no false `.ok` below it).
+pub const MAX_INFLATION: f64 = 100.0;
+
+/// The model-structure allowance of every interval, as a fraction of the value: a window's
+/// local slope and the reduced model's linearization at trim (what the plant publishes)
+/// differ by up to this much in noise-free flight, where the statistical part of the
+/// interval is nearly nothing (rotor speed, servo and inflow dynamics the parametrized
+/// model leaves out, the nonlinearity over a manoeuvre's range). Measured on the in-turn
+/// flights of `evaluation::trust`: the 90th percentile of that difference in ideal air
+/// is 2.5% over the judged derivatives at 0, 10 and 20 m/s.
+pub const MODEL_ALLOWANCE: f64 = 0.03;
+
+/// The spread over the window (standard deviation of the absolute values) below which an
+/// input has not moved, per input: velocities 0.05 m/s, rates 0.01 rad/s, attitude 0.002
+/// rad, flapping and cyclic 2.5e-4 rad, collective, pedal and throttle 1e-3 (a 3211 of the
+/// identification flights moves each by about ten times this; hover in calm air with the
+/// loop closed moves the cyclic by a tenth of it).
+pub const EXCITED: [f64; N_INPUTS] = [
+    0.05, 0.05, 0.05, 0.01, 0.01, 0.01, 0.002, 0.002, 2.5e-4, 2.5e-4, 2.5e-4, 2.5e-4, 1e-3, 1e-3,
+    1e-3,
+];
 
 /// What one step did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -75,6 +120,8 @@ pub struct Estimator {
     peak_spread: [f64; N_INPUTS],
     /// Samples used for training (the whole window unless the window is variable).
     span: usize,
+    /// How long each derivative has met the conditions of `.ok` without a break (s).
+    qualified_for: [f64; N_DERIVATIVES],
     #[serde(skip, default = "Workspace::empty")]
     work: Workspace,
 }
@@ -95,6 +142,11 @@ struct Workspace {
     scaling: Scaling,
     trainer: Trainer,
     values: Vec<f64>,
+    /// Equation-error fits of the present window, per channel (the intervals).
+    equation_error: EquationError,
+    fits: [Option<Fit>; N_CHANNELS],
+    /// Spread of each input's absolute values over the training span.
+    excitation: [f64; N_INPUTS],
 }
 
 impl Workspace {
@@ -109,6 +161,9 @@ impl Workspace {
             scaling: Scaling::identity(N_INPUTS),
             trainer: Trainer::new(window, N_INPUTS),
             values: Vec::with_capacity(window),
+            equation_error: EquationError::new(window),
+            fits: [None; N_CHANNELS],
+            excitation: [0.0; N_INPUTS],
         }
     }
 
@@ -156,6 +211,7 @@ impl Estimator {
             retrains: 0,
             peak_spread: [0.0; N_INPUTS],
             span: config.window,
+            qualified_for: [0.0; N_DERIVATIVES],
             work: Workspace::new(config.window),
             config,
         })
@@ -191,6 +247,13 @@ impl Estimator {
             n.net
                 .check(N_INPUTS, c.window)
                 .map_err(|e| format!("channel {channel}: {e}"))?;
+        }
+        if !self
+            .qualified_for
+            .iter()
+            .all(|t| t.is_finite() && *t >= 0.0)
+        {
+            return Err("negative or non-finite qualification times".into());
         }
         if self.span == 0 || self.span > c.window {
             return Err(format!(
@@ -294,12 +357,10 @@ impl Estimator {
             }
         }
         let mut retrained = 0;
-        if self.work.active.is_empty() {
-            return StepReport::default();
-        }
         let mut loaded = false;
+        let train = !self.work.active.is_empty() && !self.config.variant.equation_error_estimates;
         for c in 0..N_CHANNELS {
-            if !self.config.channels[c] || self.keeps_network(c) {
+            if !train || !self.config.channels[c] || self.keeps_network(c) {
                 continue;
             }
             if !loaded {
@@ -312,7 +373,7 @@ impl Estimator {
                     &w.scaling,
                     self.config.variant.linear_tail,
                 ) {
-                    return StepReport::default();
+                    break;
                 }
                 loaded = true;
             }
@@ -322,9 +383,87 @@ impl Estimator {
                 self.extract(c);
             }
         }
+        self.fit_equation_error();
+        self.judge(h);
         StepReport {
             retrained,
             refused: false,
+        }
+    }
+
+    /// The equation-error fit of every identified channel on the present window, and the
+    /// spread of each input's absolute values over it.
+    fn fit_equation_error(&mut self) {
+        let n = self.span.min(self.window.len());
+        let first = self.window.len() - n;
+        for i in 0..N_INPUTS {
+            let (mut s, mut ss) = (0.0, 0.0);
+            for k in first..first + n {
+                let v = self.window.sample(k)[i];
+                s += v;
+                ss += v * v;
+            }
+            let mean = s / n as f64;
+            self.work.excitation[i] = (ss / n as f64 - mean * mean).max(0.0).sqrt();
+        }
+        let intercept = self.config.method == Method::Delta;
+        let w = &mut self.work;
+        for c in 0..N_CHANNELS {
+            w.fits[c] = if self.config.channels[c] && !w.active.is_empty() {
+                w.equation_error.fit(
+                    &w.x,
+                    w.rows,
+                    &w.active,
+                    &w.y[c * w.rows..(c + 1) * w.rows],
+                    intercept,
+                )
+            } else {
+                None
+            };
+        }
+    }
+
+    /// Every derivative's interval and `.ok` on the present window.
+    fn judge(&mut self, h: f64) {
+        let peer = self.config.variant.equation_error_estimates;
+        for (k, spec) in DERIVATIVES.iter().enumerate() {
+            let fit = self.work.fits[spec.channel].as_ref();
+            let slope = fit.and_then(|f| f.slope[spec.input]);
+            let o = &mut self.outputs[k];
+            let Some(slope) = slope.filter(|s| s.is_finite()) else {
+                o.ci95 = f64::INFINITY;
+                o.ok = false;
+                self.qualified_for[k] = 0.0;
+                continue;
+            };
+            let (se, q, share, inflation) =
+                fit.map_or((f64::INFINITY, f64::INFINITY, 0.0, f64::INFINITY), |f| {
+                    (
+                        f.standard_error[spec.input],
+                        f.quantile[spec.input],
+                        f.contribution[spec.input],
+                        f.inflation[spec.input],
+                    )
+                });
+            if peer {
+                o.value = slope;
+                o.estimated = true;
+            }
+            o.ci95 = q * se + (o.value - slope).abs() + MODEL_ALLOWANCE * o.value.abs();
+            let excited = self.work.excitation[spec.input] >= EXCITED[spec.input];
+            let qualifies = o.ok
+                && o.estimated
+                && excited
+                && share >= SIGNIFICANT
+                && inflation <= MAX_INFLATION
+                && o.value.is_finite()
+                && o.ci95 <= OK_FRACTION * o.value.abs();
+            self.qualified_for[k] = if qualifies {
+                self.qualified_for[k] + h
+            } else {
+                0.0
+            };
+            o.ok = qualifies && self.qualified_for[k] >= OK_PERSISTENCE - 1e-9;
         }
     }
 

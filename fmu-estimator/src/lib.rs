@@ -6,6 +6,7 @@
 
 pub mod actuators;
 pub mod config;
+pub mod equation_error;
 pub mod estimator;
 pub mod extract;
 pub mod fmu;

@@ -3,7 +3,7 @@
 //! allocator of this crate's test binaries).
 
 use fmu_estimator::signals::{N_CHANNELS, N_INPUTS};
-use fmu_estimator::{Config, Estimator, MODES, Method};
+use fmu_estimator::{Config, Estimator, MODES, Method, Mode};
 
 fn sample(k: usize) -> ([f64; N_INPUTS], [f64; N_CHANNELS]) {
     let t = k as f64 * 0.02;
@@ -44,7 +44,11 @@ fn no_step_allocates_after_the_estimator_is_made() {
                 }
             });
             let allocated = info.count_total;
-            assert!(retrained > 0, "{mode:?} {method:?} never trained");
+            // The equation-error peer trains no network; every other mode must have.
+            assert!(
+                retrained > 0 || mode == Mode::EquationError,
+                "{mode:?} {method:?} never trained"
+            );
             assert_eq!(
                 allocated, 0,
                 "{mode:?} {method:?}: {allocated} allocations in 300 steps"

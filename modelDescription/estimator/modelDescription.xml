@@ -133,8 +133,8 @@
     <ScalarVariable name="b1_dot" valueReference="23" description="lateral flapping rate (sensed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="100" description="0 thesis (appendix C), 1 scaled, 2 linear, 3 filtered, 4 adaptive, 5 variable window" causality="parameter" variability="fixed">
-      <Integer min="0" max="5" start="4"/>
+    <ScalarVariable name="mode" valueReference="100" description="0 thesis (appendix C), 1 scaled, 2 linear, 3 filtered, 4 adaptive, 5 variable window, 6 equation-error least squares (the flight-test peer)" causality="parameter" variability="fixed">
+      <Integer min="0" max="6" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="method" valueReference="101" description="0 Delta Method (absolute values), 1 Modified Delta Method (differences)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
@@ -190,175 +190,175 @@
     <ScalarVariable name="enable.b1_dot" valueReference="127" description="whether this channel is identified" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="X_u" valueReference="200" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="X_u" valueReference="200" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="X_theta" valueReference="201" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="X_theta" valueReference="201" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="X_a1" valueReference="202" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="X_a1" valueReference="202" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="Y_v" valueReference="203" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Y_v" valueReference="203" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="Y_phi" valueReference="204" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Y_phi" valueReference="204" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="Y_b1" valueReference="205" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Y_b1" valueReference="205" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="Z_w" valueReference="206" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Z_w" valueReference="206" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="Z_col" valueReference="207" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Z_col" valueReference="207" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="L_v" valueReference="208" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="L_v" valueReference="208" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/(m.s)"/>
     </ScalarVariable>
-    <ScalarVariable name="L_b1" valueReference="209" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="L_b1" valueReference="209" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="M_a1" valueReference="210" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="M_a1" valueReference="210" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="M_col" valueReference="211" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="M_col" valueReference="211" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="N_r" valueReference="212" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="N_r" valueReference="212" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="N_ped" valueReference="213" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="N_ped" valueReference="213" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="N_thr" valueReference="214" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="N_thr" valueReference="214" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="A_a1" valueReference="215" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="A_a1" valueReference="215" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="A_lon" valueReference="216" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="A_lon" valueReference="216" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="B_b1" valueReference="217" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="B_b1" valueReference="217" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="B_lat" valueReference="218" description="estimate (held between updates; 0 before the first)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="B_lat" valueReference="218" description="estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="X_u.ci95" valueReference="300" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="X_u.ci95" valueReference="300" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="X_theta.ci95" valueReference="301" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="X_theta.ci95" valueReference="301" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="X_a1.ci95" valueReference="302" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="X_a1.ci95" valueReference="302" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="Y_v.ci95" valueReference="303" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Y_v.ci95" valueReference="303" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="Y_phi.ci95" valueReference="304" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Y_phi.ci95" valueReference="304" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="Y_b1.ci95" valueReference="305" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Y_b1.ci95" valueReference="305" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="Z_w.ci95" valueReference="306" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Z_w.ci95" valueReference="306" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="Z_col.ci95" valueReference="307" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Z_col.ci95" valueReference="307" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="L_v.ci95" valueReference="308" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="L_v.ci95" valueReference="308" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/(m.s)"/>
     </ScalarVariable>
-    <ScalarVariable name="L_b1.ci95" valueReference="309" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="L_b1.ci95" valueReference="309" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="M_a1.ci95" valueReference="310" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="M_a1.ci95" valueReference="310" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="M_col.ci95" valueReference="311" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="M_col.ci95" valueReference="311" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="N_r.ci95" valueReference="312" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="N_r.ci95" valueReference="312" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="N_ped.ci95" valueReference="313" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="N_ped.ci95" valueReference="313" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="N_thr.ci95" valueReference="314" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="N_thr.ci95" valueReference="314" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="A_a1.ci95" valueReference="315" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="A_a1.ci95" valueReference="315" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="A_lon.ci95" valueReference="316" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="A_lon.ci95" valueReference="316" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="B_b1.ci95" valueReference="317" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="B_b1.ci95" valueReference="317" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="B_lat.ci95" valueReference="318" description="95% confidence half-width of the estimate (1.96 sigma / sqrt(n))" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="B_lat.ci95" valueReference="318" description="half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="X_u.ok" valueReference="400" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="X_u.ok" valueReference="400" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="X_theta.ok" valueReference="401" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="X_theta.ok" valueReference="401" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="X_a1.ok" valueReference="402" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="X_a1.ok" valueReference="402" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="Y_v.ok" valueReference="403" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Y_v.ok" valueReference="403" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="Y_phi.ok" valueReference="404" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Y_phi.ok" valueReference="404" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="Y_b1.ok" valueReference="405" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Y_b1.ok" valueReference="405" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="Z_w.ok" valueReference="406" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Z_w.ok" valueReference="406" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="Z_col.ok" valueReference="407" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="Z_col.ok" valueReference="407" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="L_v.ok" valueReference="408" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="L_v.ok" valueReference="408" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="L_b1.ok" valueReference="409" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="L_b1.ok" valueReference="409" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="M_a1.ok" valueReference="410" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="M_a1.ok" valueReference="410" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="M_col.ok" valueReference="411" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="M_col.ok" valueReference="411" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="N_r.ok" valueReference="412" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="N_r.ok" valueReference="412" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="N_ped.ok" valueReference="413" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="N_ped.ok" valueReference="413" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="N_thr.ok" valueReference="414" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="N_thr.ok" valueReference="414" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="A_a1.ok" valueReference="415" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="A_a1.ok" valueReference="415" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="A_lon.ok" valueReference="416" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="A_lon.ok" valueReference="416" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="B_b1.ok" valueReference="417" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="B_b1.ok" valueReference="417" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="B_lat.ok" valueReference="418" description="an estimate exists and the newest sample was usable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="B_lat.ok" valueReference="418" description="the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="net_size.ax" valueReference="500" description="neurons of this channel's network (0 without one)" causality="output" variability="discrete" initial="calculated">

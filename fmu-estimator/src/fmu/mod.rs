@@ -70,7 +70,7 @@ impl Settings {
         let mode = usize::try_from(self.mode)
             .ok()
             .and_then(|m| MODES.get(m).copied())
-            .ok_or_else(|| format!("mode = {} is not one of 0 to 5", self.mode))?;
+            .ok_or_else(|| format!("mode = {} is not one of 0 to 6", self.mode))?;
         let method = match self.method {
             0 => Method::Delta,
             1 => Method::ModifiedDelta,

@@ -147,8 +147,8 @@ fn build() -> EstimatorVariables {
     let p = vr::PARAMS;
     let params = [
         (
-            integer("mode", p, 4, 0.0, 5.0).describe(
-                "0 thesis (appendix C), 1 scaled, 2 linear, 3 filtered, 4 adaptive, 5 variable window",
+            integer("mode", p, 4, 0.0, 6.0).describe(
+                "0 thesis (appendix C), 1 scaled, 2 linear, 3 filtered, 4 adaptive, 5 variable window, 6 equation-error least squares (the flight-test peer)",
             ),
             Param::Mode,
         ),
@@ -236,7 +236,7 @@ fn build() -> EstimatorVariables {
         b.push(
             output(d.name, vr::VALUE + k as u32)
                 .unit(d.unit)
-                .describe("estimate (held between updates; 0 before the first)"),
+                .describe("estimated derivative (SI; held between updates; 0 before the first): trust it only while .ok"),
             Slot::Value(k),
         );
     }
@@ -244,7 +244,7 @@ fn build() -> EstimatorVariables {
         b.push(
             output(static_name(format!("{}.ci95", d.name)), vr::CI95 + k as u32)
                 .unit(d.unit)
-                .describe("95% confidence half-width of the estimate (1.96 sigma / sqrt(n))"),
+                .describe("half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it"),
             Slot::Ci95(k),
         );
     }
@@ -252,7 +252,7 @@ fn build() -> EstimatorVariables {
         b.push(
             output(static_name(format!("{}.ok", d.name)), vr::OK + k as u32)
                 .of_type(VarType::Boolean)
-                .describe("an estimate exists and the newest sample was usable"),
+                .describe("the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok"),
             Slot::Ok(k),
         );
     }
