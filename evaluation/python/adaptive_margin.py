@@ -40,7 +40,7 @@ def update_gains(nnrfc, speed, y0):
     s = ls.controller_at_trim(nnrfc, speed, y0, "gain")
     inputs = [nnrfc.vr[k] for k in ls.MEASURED]
     model = {k: s.getReal([nnrfc.vr["model." + k]])[0] for k in ls.DERIVATIVES}
-    learning_rate = s.getReal([nnrfc.vr["learning_rate"]])[0]
+    learning_rate = {a: s.getReal([nnrfc.vr[a + ".learning_rate"]])[0] for a in ("roll", "pitch")}
     start = s.getFMUstate()
     gains = {}
     for axis, (_, names, *_rest, out) in AXES.items():
@@ -82,10 +82,10 @@ def margins(heli_path, nnrfc_path, speeds):
                 loop = gain * to_errors * ct.tf([1.0 / (model[spring] * model[control])], [1, 0])
                 gm, _, _, wpc, _, _ = ct.stability_margins(loop)
                 results.append({
-                    "speed": speed, "axis": axis, "learning_rate": learning_rate,
+                    "speed": speed, "axis": axis, "learning_rate": learning_rate[axis],
                     "update_gains": gains[axis].tolist(),
                     "learning_rate_margin": float(gm),
-                    "critical_learning_rate": float(gm * learning_rate),
+                    "critical_learning_rate": float(gm * learning_rate[axis]),
                     "oscillation_rad_s": float(wpc),
                 })
     finally:

@@ -352,9 +352,15 @@ impl Trainer {
             max_regressors: training.max_neurons + 1 + self.tail,
             collinearity: training.collinearity,
         };
-        let sel = self
-            .ols
-            .select(&self.candidates, self.rows, columns, 1, d, stop, None)?;
+        let sel = self.ols.select(
+            &self.candidates,
+            self.rows,
+            columns,
+            1 + self.tail,
+            d,
+            stop,
+            None,
+        )?;
         self.write(net, inputs, scaling, b);
         Some(TrainingReport {
             mse: sel.mse,
@@ -415,7 +421,7 @@ impl Trainer {
                 &self.halves[si].1,
                 ne,
                 columns,
-                1,
+                1 + self.tail,
                 &self.half_d[..ne],
                 stop,
                 Some(&holdout),
@@ -438,7 +444,7 @@ impl Trainer {
         };
         let sel = self
             .ols
-            .select(&self.candidates, rows, full, 1, d, stop, None)?;
+            .select(&self.candidates, rows, full, 1 + self.tail, d, stop, None)?;
         self.write(net, inputs, scaling, b);
         Some(TrainingReport {
             mse: sel.mse,

@@ -33,7 +33,8 @@ pub struct AdaptiveElement {
     weights: [[f64; UNITS]; N_OUTPUTS],
     /// P b of each axis (the last column of P).
     pb: [[f64; 3]; N_OUTPUTS],
-    learning_rate: f64,
+    /// Learning rate Γ of each output [roll, pitch] (1).
+    learning_rate: [f64; N_OUTPUTS],
     e_modification: f64,
     bound: f64,
 }
@@ -90,8 +91,8 @@ pub const RATE_ERROR_WEIGHT: [f64; N_OUTPUTS] = [1.0, 0.5];
 /// The learning law's settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Learning {
-    /// Learning rate Γ (1).
-    pub rate: f64,
+    /// Learning rate Γ of each output, [roll, pitch] (1).
+    pub rate: [f64; N_OUTPUTS],
     /// e-modification gain κ (1).
     pub e_modification: f64,
     /// Projection bound on each weight vector's norm (rad/s³).
@@ -217,7 +218,7 @@ impl AdaptiveElement {
             let r: f64 = e.iter().zip(&self.pb[o]).map(|(a, b)| a * b).sum();
             let norm_e = e.iter().map(|v| v * v).sum::<f64>().sqrt();
             for (wi, si) in w.iter_mut().zip(&s) {
-                *wi -= h * self.learning_rate * (si * r + self.e_modification * norm_e * *wi);
+                *wi -= h * self.learning_rate[o] * (si * r + self.e_modification * norm_e * *wi);
             }
             let norm_w = w.iter().map(|v| v * v).sum::<f64>().sqrt();
             if norm_w > self.bound {
@@ -248,7 +249,7 @@ mod tests {
 
     fn learning(rate: f64, e_modification: f64, bound: f64) -> Learning {
         Learning {
-            rate,
+            rate: [rate; N_OUTPUTS],
             e_modification,
             bound,
             rate_error_weight: RATE_ERROR_WEIGHT,

@@ -30,6 +30,9 @@ pub struct AxisDesign {
     /// Weight ε of the rate and acceleration errors in the learning law's training signal
     /// (1): Q = diag(k0², (ε k1)², (ε k2)²).
     pub rate_error_weight: f64,
+    /// Learning rate Γ of this axis's adaptive output: a constant inversion error is learnt
+    /// at Γ/2 (1/s).
+    pub learning_rate: f64,
 }
 
 impl AxisDesign {
@@ -70,16 +73,20 @@ pub struct Config {
     pub reference: DesiredDynamics,
     /// Cyclic authority the controller uses, each way (rad).
     pub cyclic_limit: f64,
-    /// Learning rate Γ of the adaptive element: a constant inversion error is learnt at Γ/2 (1/s).
-    pub learning_rate: f64,
     /// e-modification gain κ (1).
     pub e_modification: f64,
     /// Largest norm of each output's weight vector (projection bound, rad/s³).
     pub weight_bound: f64,
     /// Time constant with which the model moves to a newly accepted estimate (s).
     pub estimate_tau: f64,
-    /// An estimate is accepted only within this factor of its a priori value, same sign (1).
+    /// An estimate is accepted only up to this factor above its a priori value, same sign (1).
     pub estimate_ratio: f64,
+    /// ... and down to this fraction of it (1): the inversion divides by these values, so an
+    /// estimate below a priori raises the loop gain; 0.45 takes the largest effectiveness
+    /// loss flown here (half) with room for the estimate's error, and refuses a value that
+    /// would raise the gain beyond the gain margins (the roll loop's 8.5 dB, the pitch
+    /// loop's 6.6 dB).
+    pub estimate_floor: f64,
     /// The flapping terms A_a1, B_b1 (−1/τ_e, rotor properties no fault here changes) are
     /// accepted only within this tighter factor of a priori (1).
     pub rotor_ratio: f64,
@@ -108,12 +115,14 @@ impl Default for Config {
                 zeta: 0.4,
                 omega_ratio: 0.8,
                 rate_error_weight: crate::adaptive::RATE_ERROR_WEIGHT[0],
+                learning_rate: 4.0,
             },
             pitch: AxisDesign {
                 pole: 3.0,
-                zeta: 0.3,
+                zeta: 0.4,
                 omega_ratio: 1.0,
                 rate_error_weight: crate::adaptive::RATE_ERROR_WEIGHT[1],
+                learning_rate: 3.5,
             },
             reference: DesiredDynamics {
                 pole: 6.0,
@@ -121,11 +130,11 @@ impl Default for Config {
                 omega: 4.0,
             },
             cyclic_limit: 0.1,
-            learning_rate: 4.0,
             e_modification: 0.1,
             weight_bound: 500.0,
             estimate_tau: 0.5,
             estimate_ratio: 4.0,
+            estimate_floor: 0.45,
             rotor_ratio: 1.3,
             adaptive_bandwidth: 0.0,
             gain_rise_rate: 0.0,
@@ -256,14 +265,6 @@ pub const SETTINGS: &[Setting<Config>] = &[
     ),
     setting!(
         Config,
-        "learning_rate",
-        learning_rate,
-        0.0..=1e6,
-        "1",
-        "adaptive element learning rate: a constant inversion error is learnt at half this rate (1/s)"
-    ),
-    setting!(
-        Config,
         "e_modification",
         e_modification,
         0.0..=1e3,
@@ -326,6 +327,22 @@ pub const SETTINGS: &[Setting<Config>] = &[
     ),
     setting!(
         Config,
+        "roll.learning_rate",
+        roll.learning_rate,
+        0.0..=1e6,
+        "1",
+        "roll adaptive output's learning rate: a constant inversion error is learnt at half this rate (1/s)"
+    ),
+    setting!(
+        Config,
+        "pitch.learning_rate",
+        pitch.learning_rate,
+        0.0..=1e6,
+        "1",
+        "pitch adaptive output's learning rate: a constant inversion error is learnt at half this rate (1/s)"
+    ),
+    setting!(
+        Config,
         "adaptive_bandwidth",
         adaptive_bandwidth,
         0.0..=1000.0,
@@ -339,6 +356,14 @@ pub const SETTINGS: &[Setting<Config>] = &[
         0.0..=1000.0,
         "1/s",
         "the fastest the loop gain may rise through a derivative in use falling in magnitude (logarithmic rate: ln 2 = doubling in one second; 0: no limit)"
+    ),
+    setting!(
+        Config,
+        "estimate_floor",
+        estimate_floor,
+        0.01..=1.0,
+        "1",
+        "an estimate is accepted only down to this fraction of its a priori value (the inversion divides by it: a low estimate raises the loop gain)"
     ),
 ];
 

@@ -189,7 +189,7 @@ impl Controller {
             &config.roll.dynamics(d.l_b1),
             &config.pitch.dynamics(d.m_a1),
             &Learning {
-                rate: config.learning_rate,
+                rate: [config.roll.learning_rate, config.pitch.learning_rate],
                 e_modification: config.e_modification,
                 bound: config.weight_bound,
                 rate_error_weight: [
@@ -449,12 +449,12 @@ impl Controller {
         let cfg = &self.config;
         for (k, (g, e)) in self.gates.iter_mut().zip(estimates).enumerate() {
             let e = if cfg.use_estimates { *e } else { None };
-            let ratio = if FLAPPING_TERMS.contains(&k) {
-                cfg.rotor_ratio
+            let range = if FLAPPING_TERMS.contains(&k) {
+                (1.0 / cfg.rotor_ratio, cfg.rotor_ratio)
             } else {
-                cfg.estimate_ratio
+                (cfg.estimate_floor, cfg.estimate_ratio)
             };
-            g.update(e, ratio, cfg.estimate_tau, cfg.gain_rise_rate, h);
+            g.update(e, range, cfg.estimate_tau, cfg.gain_rise_rate, h);
         }
         self.hedge = ev.outputs.hedge;
         self.last_commands = c;

@@ -63,12 +63,12 @@ impl Gate {
 
     /// Judges `estimate` and moves the value toward the target over `h` seconds with time
     /// constant `tau` (s), its magnitude falling at most at `fall_rate` (1/s, a logarithmic
-    /// rate: ln 2 halves it in no less than a second; 0 or infinite: no limit); `ratio` is
-    /// the largest factor from the a priori value accepted.
+    /// rate: ln 2 halves it in no less than a second; 0 or infinite: no limit); an estimate
+    /// is accepted between `range.0` and `range.1` times the a priori value.
     pub fn update(
         &mut self,
         estimate: Option<Estimate>,
-        ratio: f64,
+        range: (f64, f64),
         tau: f64,
         fall_rate: f64,
         h: f64,
@@ -79,7 +79,7 @@ impl Gate {
             Some(e) if !e.value.is_finite() => Verdict::NotFinite,
             Some(e) => {
                 let q = e.value / self.apriori;
-                if q > 0.0 && q <= ratio && q >= 1.0 / ratio {
+                if q > 0.0 && q <= range.1 && q >= range.0 {
                     self.target = e.value;
                     Verdict::Accepted
                 } else {
@@ -118,20 +118,20 @@ mod tests {
     #[test]
     fn only_valid_plausible_estimates_move_the_value() {
         let mut g = Gate::new(35.0);
-        g.update(est(20.0, false), 4.0, 0.0, 0.0, 0.02);
+        g.update(est(20.0, false), (0.25, 4.0), 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotOk));
-        g.update(est(f64::NAN, true), 4.0, 0.0, 0.0, 0.02);
+        g.update(est(f64::NAN, true), (0.25, 4.0), 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotFinite));
-        g.update(est(-20.0, true), 4.0, 0.0, 0.0, 0.02);
+        g.update(est(-20.0, true), (0.25, 4.0), 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::Implausible));
-        g.update(est(200.0, true), 4.0, 0.0, 0.0, 0.02);
+        g.update(est(200.0, true), (0.25, 4.0), 0.0, 0.0, 0.02);
         assert_eq!(g.verdict(), Verdict::Implausible);
-        g.update(est(17.5, true), 4.0, 0.0, 0.0, 0.02);
+        g.update(est(17.5, true), (0.25, 4.0), 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (17.5, Verdict::Accepted));
         // The last good value is kept when the estimator stops.
-        g.update(est(0.0, false), 4.0, 0.0, 0.0, 0.02);
+        g.update(est(0.0, false), (0.25, 4.0), 0.0, 0.0, 0.02);
         assert_eq!(g.value(), 17.5);
-        g.update(None, 4.0, 0.0, 0.0, 0.02);
+        g.update(None, (0.25, 4.0), 0.0, 0.0, 0.02);
         assert_eq!(g.value(), 17.5);
     }
 
@@ -141,11 +141,11 @@ mod tests {
         let rate = std::f64::consts::LN_2;
         // An estimate of a quarter, taken at once (tau 0): 50 steps = 1 s only halve it.
         for _ in 0..50 {
-            g.update(est(8.75, true), 4.0, 0.0, rate, 0.02);
+            g.update(est(8.75, true), (0.25, 4.0), 0.0, rate, 0.02);
         }
         assert!((g.value() - 17.5).abs() < 1e-9, "{}", g.value());
         // Rising (a lower loop gain) is not limited.
-        g.update(est(35.0, true), 4.0, 0.0, rate, 0.02);
+        g.update(est(35.0, true), (0.25, 4.0), 0.0, rate, 0.02);
         assert_eq!(g.value(), 35.0);
     }
 
@@ -153,7 +153,7 @@ mod tests {
     fn the_value_lags_with_the_time_constant() {
         let mut g = Gate::new(10.0);
         for _ in 0..25 {
-            g.update(est(20.0, true), 4.0, 0.5, 0.0, 0.02);
+            g.update(est(20.0, true), (0.25, 4.0), 0.5, 0.0, 0.02);
         }
         let expected = 20.0 - 10.0 * (-1.0f64).exp();
         assert!((g.value() - expected).abs() < 1e-9, "{}", g.value());

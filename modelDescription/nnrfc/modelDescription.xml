@@ -156,7 +156,7 @@
       <Real unit="rad/s" min="0.01" max="200" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.zeta" valueReference="107" description="pitch error dynamics: damping of the complex pair" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.01" max="5" start="0.3"/>
+      <Real unit="1" min="0.01" max="5" start="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.omega_ratio" valueReference="108" description="pitch error dynamics: frequency of the complex pair over sqrt(M_a1)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="200" start="1"/>
@@ -173,38 +173,44 @@
     <ScalarVariable name="cyclic_limit" valueReference="112" description="cyclic authority the controller uses, each way (hedged beyond)" causality="parameter" variability="fixed">
       <Real unit="rad" min="1e-3" max="0.3" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="learning_rate" valueReference="113" description="adaptive element learning rate: a constant inversion error is learnt at half this rate (1/s)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0" max="1e6" start="4"/>
-    </ScalarVariable>
-    <ScalarVariable name="e_modification" valueReference="114" description="e-modification gain of the weight update" causality="parameter" variability="fixed">
+    <ScalarVariable name="e_modification" valueReference="113" description="e-modification gain of the weight update" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1e3" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="weight_bound" valueReference="115" description="projection bound on each output's weight norm" causality="parameter" variability="fixed">
+    <ScalarVariable name="weight_bound" valueReference="114" description="projection bound on each output's weight norm" causality="parameter" variability="fixed">
       <Real unit="rad/s3" min="0" max="1e9" start="500"/>
     </ScalarVariable>
-    <ScalarVariable name="estimate_tau" valueReference="116" description="time constant with which the model moves to an accepted estimate" causality="parameter" variability="fixed">
+    <ScalarVariable name="estimate_tau" valueReference="115" description="time constant with which the model moves to an accepted estimate" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="estimate_ratio" valueReference="117" description="an estimate is accepted only within this factor of its a priori value, same sign" causality="parameter" variability="fixed">
+    <ScalarVariable name="estimate_ratio" valueReference="116" description="an estimate is accepted only within this factor of its a priori value, same sign" causality="parameter" variability="fixed">
       <Real unit="1" min="1" max="100" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="measured_acceleration" valueReference="118" description="track the sensed p_dot, q_dot (false: the model's L_b1 b1, M_a1 a1, as the thesis's model)" causality="parameter" variability="fixed">
+    <ScalarVariable name="measured_acceleration" valueReference="117" description="track the sensed p_dot, q_dot (false: the model's L_b1 b1, M_a1 a1, as the thesis's model)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_ratio" valueReference="119" description="the flapping terms A_a1, B_b1 (rotor properties) are accepted only within this factor of a priori" causality="parameter" variability="fixed">
+    <ScalarVariable name="rotor_ratio" valueReference="118" description="the flapping terms A_a1, B_b1 (rotor properties) are accepted only within this factor of a priori" causality="parameter" variability="fixed">
       <Real unit="1" min="1" max="100" start="1.3"/>
     </ScalarVariable>
-    <ScalarVariable name="roll.rate_error_weight" valueReference="120" description="roll: weight of the rate and acceleration errors in the adaptive element's training signal (Q = diag(k0^2, (w k1)^2, (w k2)^2))" causality="parameter" variability="fixed">
+    <ScalarVariable name="roll.rate_error_weight" valueReference="119" description="roll: weight of the rate and acceleration errors in the adaptive element's training signal (Q = diag(k0^2, (w k1)^2, (w k2)^2))" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="10" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch.rate_error_weight" valueReference="121" description="pitch: weight of the rate and acceleration errors in the adaptive element's training signal" causality="parameter" variability="fixed">
+    <ScalarVariable name="pitch.rate_error_weight" valueReference="120" description="pitch: weight of the rate and acceleration errors in the adaptive element's training signal" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="10" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="adaptive_bandwidth" valueReference="122" description="bandwidth of the first-order low-pass between the adaptive element and the pseudo-control (0: none)" causality="parameter" variability="fixed">
+    <ScalarVariable name="roll.learning_rate" valueReference="121" description="roll adaptive output's learning rate: a constant inversion error is learnt at half this rate (1/s)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="1e6" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch.learning_rate" valueReference="122" description="pitch adaptive output's learning rate: a constant inversion error is learnt at half this rate (1/s)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="1e6" start="3.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="adaptive_bandwidth" valueReference="123" description="bandwidth of the first-order low-pass between the adaptive element and the pseudo-control (0: none)" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0" max="1e3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gain_rise_rate" valueReference="123" description="the fastest the loop gain may rise through a derivative in use falling in magnitude (logarithmic rate: ln 2 = doubling in one second; 0: no limit)" causality="parameter" variability="fixed">
+    <ScalarVariable name="gain_rise_rate" valueReference="124" description="the fastest the loop gain may rise through a derivative in use falling in magnitude (logarithmic rate: ln 2 = doubling in one second; 0: no limit)" causality="parameter" variability="fixed">
       <Real unit="1/s" min="0" max="1e3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="estimate_floor" valueReference="125" description="an estimate is accepted only down to this fraction of its a priori value (the inversion divides by it: a low estimate raises the loop gain)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.01" max="1" start="0.45"/>
     </ScalarVariable>
     <ScalarVariable name="trim.phi" valueReference="150" description="roll angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
@@ -321,23 +327,21 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 8 10 11"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 9 12"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 8 10 11"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 9 12"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 8 10"/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6"/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
@@ -348,10 +352,10 @@
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
@@ -387,6 +391,8 @@
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -212,7 +212,7 @@ fn settings_out_of_range_are_refused() {
         ("trim_speed", 30.0),
         ("cyclic_limit", 0.0),
         ("roll.zeta", -1.0),
-        ("learning_rate", f64::NAN),
+        ("roll.learning_rate", f64::NAN),
     ] {
         let mut inst = import
             .instantiate_cs("nnrfc", false, true)
