@@ -601,6 +601,12 @@ impl Estimator {
             goal,
             max_neurons: self.config.max_neurons,
             linear_tail: self.config.variant.linear_tail,
+            // The flapping equations are first order and linear in the states and controls
+            // (thesis 2.4.1); in closed loop the quasi-steady flapping makes b1 and the
+            // cyclic collinear, and free selection traded B_lat's effect onto b1 (B_lat fell
+            // to 0). The body channels keep free selection: forced there, the noisy 20 m/s
+            // flight's M_a1 fell from 90% to 40% within 40%.
+            forced_tail: matches!(crate::signals::CHANNELS[c], "a1_dot" | "b1_dot"),
             collinearity: COLLINEARITY,
         };
         let w = &mut self.work;

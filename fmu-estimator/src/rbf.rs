@@ -43,6 +43,9 @@ pub struct Training {
     pub max_neurons: usize,
     /// Whether the scaled inputs are candidates as well (a linear tail).
     pub linear_tail: bool,
+    /// Whether the linear tail enters the model before any Gaussian (for a channel linear
+    /// by physics: selection cannot then trade a collinear input's effect onto another).
+    pub forced_tail: bool,
     /// Relative energy below which a candidate counts as collinear with the chosen ones.
     pub collinearity: f64,
 }
@@ -327,6 +330,11 @@ impl Trainer {
         columns
     }
 
+    /// How many leading candidates enter first: the bias, and the linear tail if forced.
+    fn forced(&self, training: &Training) -> usize {
+        1 + if training.forced_tail { self.tail } else { 0 }
+    }
+
     /// The full candidate matrix as last built: values (column-major), rows, columns.
     pub fn candidates(&self) -> (&[f64], usize, usize) {
         let columns = 1 + self.tail + self.rows;
@@ -356,7 +364,7 @@ impl Trainer {
             &self.candidates,
             self.rows,
             columns,
-            1 + self.tail,
+            self.forced(training),
             d,
             stop,
             None,
@@ -421,7 +429,7 @@ impl Trainer {
                 &self.halves[si].1,
                 ne,
                 columns,
-                1 + self.tail,
+                self.forced(training),
                 &self.half_d[..ne],
                 stop,
                 Some(&holdout),
@@ -442,9 +450,15 @@ impl Trainer {
             max_regressors: count,
             collinearity: training.collinearity,
         };
-        let sel = self
-            .ols
-            .select(&self.candidates, rows, full, 1 + self.tail, d, stop, None)?;
+        let sel = self.ols.select(
+            &self.candidates,
+            rows,
+            full,
+            self.forced(training),
+            d,
+            stop,
+            None,
+        )?;
         self.write(net, inputs, scaling, b);
         Some(TrainingReport {
             mse: sel.mse,

@@ -105,7 +105,12 @@ fn instance(import: &Fmi2Import) -> fmi::fmi2::instance::InstanceCS {
 fn rust_fmi_sees_a_missing_sample_held_and_settings_refused() {
     let import: Fmi2Import = fmi::import::from_path(fmu_path("estimator")).expect("import");
     let vr = value_references(&import);
-    // A window of 10 samples of a moving lateral cyclic; then a NaN sample.
+    // A window of 10 samples of a moving lateral cyclic for 1.6 s (the window fills in
+    // 0.2 s and `.ok` needs 0.5 s of qualifying estimates); then a NaN sample. The flapping
+    // rate is made from the deflection the rotor gets (the estimator's nominal servo on the
+    // command): made from the command, which leads it by about 50 ms, the data contradict
+    // any B_lat and the estimate is rightly never `.ok`.
+    let mut servo = fmu_estimator::actuators::ServoFilters::default();
     let mut inst = instance(&import);
     inst.set_integer(&[vr["window"], vr["mode"]], &[10, 4])
         .expect("settings");
@@ -122,12 +127,14 @@ fn rust_fmi_sees_a_missing_sample_held_and_settings_refused() {
         .iter()
         .map(|d| vr[&format!("{}.ok", d.name)])
         .collect();
-    for k in 0..40 {
+    for k in 0..80 {
         let s = (k as f64 * 0.7).sin();
         let mut values = vec![0.0; inputs.len()];
         values[9] = 0.01 * s; // b1
         values[11] = 0.004 * (k as f64 * 0.3).cos(); // delta_lat
-        values[N_INPUTS + 7] = -8.0 * values[9] + 35.0 * values[11]; // b1_dot
+        let mut deflected = values.clone();
+        servo.apply(&mut deflected, STEP);
+        values[N_INPUTS + 7] = -8.0 * values[9] + 35.0 * deflected[11]; // b1_dot
         inst.set_real(&inputs, &values).expect("inputs");
         CoSimulation::do_step(&inst, k as f64 * STEP, STEP, true).expect("step");
     }
@@ -144,7 +151,7 @@ fn rust_fmi_sees_a_missing_sample_held_and_settings_refused() {
     nan[0] = f64::NAN;
     inst.set_real(&inputs, &nan)
         .expect("a NaN input is a value the estimator takes");
-    CoSimulation::do_step(&inst, 40.0 * STEP, STEP, true).expect("the step goes on");
+    CoSimulation::do_step(&inst, 80.0 * STEP, STEP, true).expect("the step goes on");
     let mut after = vec![0.0; outs.len()];
     inst.get_real(&outs, &mut after).expect("outputs");
     inst.get_boolean(&oks, &mut ok).expect(".ok");
