@@ -123,16 +123,16 @@
       <Real unit="1" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="eff_lon" valueReference="6" description="effectiveness of delta_lon: multiplies the perturbation about trim" causality="input" variability="continuous">
-      <Real unit="1" min="0" max="2" start="1"/>
+      <Real unit="1" min="0" max="4" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="eff_lat" valueReference="7" description="effectiveness of delta_lat: multiplies the perturbation about trim" causality="input" variability="continuous">
-      <Real unit="1" min="0" max="2" start="1"/>
+      <Real unit="1" min="0" max="4" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="eff_col" valueReference="8" description="effectiveness of delta_col: multiplies the perturbation about trim" causality="input" variability="continuous">
-      <Real unit="1" min="0" max="2" start="1"/>
+      <Real unit="1" min="0" max="4" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="eff_ped" valueReference="9" description="effectiveness of the tail rotor pitch perturbation (pedal and gyro)" causality="input" variability="continuous">
-      <Real unit="1" min="0" max="2" start="1"/>
+      <Real unit="1" min="0" max="4" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="fault_hub_stiffness" valueReference="10" description="multiplier on the hub torsional stiffness K_beta" causality="input" variability="continuous">
       <Real unit="1" min="0" max="2" start="1"/>

@@ -89,30 +89,38 @@ pub enum ExtraOutput {
     InflowRatio,
 }
 
-/// Fault inputs, in [`Slot::Fault`] order.
-pub const FAULT_INPUTS: [(&str, &str); 6] = [
+/// Fault inputs, in [`Slot::Fault`] order: name, largest value accepted, description. The
+/// effectiveness multipliers go to 4 (+12 dB) so that a gain margin can be found by
+/// simulation beyond the +6 dB specification.
+pub const FAULT_INPUTS: [(&str, f64, &str); 6] = [
     (
         "eff_lon",
+        4.0,
         "effectiveness of delta_lon: multiplies the perturbation about trim",
     ),
     (
         "eff_lat",
+        4.0,
         "effectiveness of delta_lat: multiplies the perturbation about trim",
     ),
     (
         "eff_col",
+        4.0,
         "effectiveness of delta_col: multiplies the perturbation about trim",
     ),
     (
         "eff_ped",
+        4.0,
         "effectiveness of the tail rotor pitch perturbation (pedal and gyro)",
     ),
     (
         "fault_hub_stiffness",
+        2.0,
         "multiplier on the hub torsional stiffness K_beta",
     ),
     (
         "fault_engine_power",
+        2.0,
         "multiplier on the engine's maximum power P_eng_max",
     ),
 ];
@@ -259,11 +267,11 @@ fn build() -> HeliVariables {
             Slot::Control(i),
         );
     }
-    for (i, (name, doc)) in FAULT_INPUTS.iter().enumerate() {
+    for (i, (name, max, doc)) in FAULT_INPUTS.iter().enumerate() {
         b.push(
             real(name, vr::FAULTS + i as u32, Input, Continuous)
                 .start(Start::Real(1.0))
-                .bounds(0.0, 2.0)
+                .bounds(0.0, *max)
                 .unit("1")
                 .describe(doc),
             Slot::Fault(i),
