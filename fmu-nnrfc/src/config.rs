@@ -79,7 +79,12 @@ pub struct Config {
     pub weight_bound: f64,
     /// Time constant with which the model moves to a newly accepted estimate (s).
     pub estimate_tau: f64,
-    /// An estimate is accepted only up to this factor above its a priori value, same sign (1).
+    /// An estimate is accepted only up to this factor above its a priori value, same sign (1):
+    /// an estimate above a priori lowers the loop gain. 3 takes a doubled control power (a
+    /// plant gain of 2, which the loop then flies at its nominal gain) with room for the
+    /// estimate's error, and refuses a fourfold A_lon, which made the pitch loop ring for 4 s
+    /// after a doublet (1.3° RMS); at 2 the doubled B_lat sat at the bound, was refused, and
+    /// the roll loop limit-cycled at 8° RMS.
     pub estimate_ratio: f64,
     /// ... and down to this fraction of it (1): the inversion divides by these values, so an
     /// estimate below a priori raises the loop gain; 0.45 takes the largest effectiveness
@@ -133,7 +138,7 @@ impl Default for Config {
             e_modification: 0.1,
             weight_bound: 500.0,
             estimate_tau: 0.5,
-            estimate_ratio: 4.0,
+            estimate_ratio: 3.0,
             estimate_floor: 0.45,
             rotor_ratio: 1.3,
             adaptive_bandwidth: 0.0,
@@ -293,7 +298,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         estimate_ratio,
         1.0..=100.0,
         "1",
-        "an estimate is accepted only within this factor of its a priori value, same sign"
+        "an estimate is accepted only up to this factor above its a priori value, same sign (the inversion divides by it: a high estimate lowers the loop gain)"
     ),
     setting!(
         Config,

@@ -182,8 +182,8 @@
     <ScalarVariable name="estimate_tau" valueReference="115" description="time constant with which the model moves to an accepted estimate" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="estimate_ratio" valueReference="116" description="an estimate is accepted only within this factor of its a priori value, same sign" causality="parameter" variability="fixed">
-      <Real unit="1" min="1" max="100" start="4"/>
+    <ScalarVariable name="estimate_ratio" valueReference="116" description="an estimate is accepted only up to this factor above its a priori value, same sign (the inversion divides by it: a high estimate lowers the loop gain)" causality="parameter" variability="fixed">
+      <Real unit="1" min="1" max="100" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="measured_acceleration" valueReference="117" description="track the sensed p_dot, q_dot (false: the model's L_b1 b1, M_a1 a1, as the thesis's model)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
