@@ -15,10 +15,15 @@ disk margin (python-control), and the closed loop's eigenvalues.
 
 The state analysed is nnrfc.fmu at trim with zero weights, or an FMU state saved by cosim's
 [snapshots] during a flight (weights trained, before and after a fault); the plant is
-linearized at the trim either way.
+linearized at its trim either way, as it is in that flight (faults and physical parameters
+given per case).
 
 Usage: python adaptive_loop.py HELI_FMU NNRFC_FMU [--speeds 0 10 20]
-           [--snapshot SPEED=FILE ...] [--set NAME=VALUE ...] [--json OUT]
+           [--snapshot SPEED=FILE ...] [--set NAME=VALUE ...] [--cases FILE] [--json OUT]
+
+--cases FILE: a JSON list of {"label", "speed", "snapshot" (a .fmustate file, or null for
+trim with zero weights), "plant" (heli.fmu name -> value), "controller" (nnrfc.fmu name ->
+value, trim states only)}.
 """
 
 import argparse
@@ -133,18 +138,21 @@ def analyse(plant, controller):
     return eig, axes
 
 
-def run(heli_path, nnrfc_path, cases, settings):
+def run(heli_path, nnrfc_path, cases):
+    """Analyses each case (a dict as --cases describes)."""
     heli, nnrfc = ls.Fmu(heli_path), ls.Fmu(nnrfc_path)
     results = []
     try:
-        for speed, snapshot in cases:
-            A, B, C, D, y0 = ls.plant_linearization(heli, speed)
-            s = controller_state(nnrfc, speed, y0, snapshot, settings)
+        for case in cases:
+            speed, snapshot = case["speed"], case.get("snapshot")
+            A, B, C, D, y0 = ls.plant_linearization(heli, speed, case.get("plant"))
+            s = controller_state(nnrfc, speed, y0, snapshot, case.get("controller", {}))
             controller, K, gains, model, bandwidth = controller_model(s, nnrfc, y0)
             s.terminate(); s.freeInstance()
             eig, axes = analyse(ct.ss(A, B, C, D), controller)
             results.append({
-                "speed": speed, "state": snapshot or "trim, zero weights",
+                "speed": speed, "state": case.get("label") or snapshot or "trim, zero weights",
+                "plant": case.get("plant", {}),
                 "adaptive_bandwidth": bandwidth, "update_gains": {a: g.tolist() for a, g in gains.items()},
                 "model": model, "max_real_eigenvalue": float(np.max(eig.real)), **axes,
             })
@@ -173,26 +181,43 @@ def table(results):
     return "\n".join(lines)
 
 
+def finite_or_null(x):
+    """x with every non-finite float (an infinite gain margin) as null: strict JSON."""
+    if isinstance(x, dict):
+        return {k: finite_or_null(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [finite_or_null(v) for v in x]
+    if isinstance(x, float) and not np.isfinite(x):
+        return None
+    return x
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("heli"); ap.add_argument("nnrfc")
     ap.add_argument("--speeds", type=float, nargs="+", default=[0.0, 10.0, 20.0])
     ap.add_argument("--snapshot", action="append", default=[], help="SPEED=FILE")
     ap.add_argument("--set", action="append", default=[], help="NAME=VALUE (trim states only)")
+    ap.add_argument("--cases", help="JSON list of cases (replaces --speeds and --snapshot)")
     ap.add_argument("--json")
     a = ap.parse_args()
     settings = {}
     for kv in a.set:
         k, v = kv.split("=", 1)
         settings[k] = float(v)
-    cases = [(s, None) for s in a.speeds]
-    for kv in a.snapshot:
-        sp, path = kv.split("=", 1)
-        cases.append((float(sp), path))
-    res = run(a.heli, a.nnrfc, cases, settings)
+    if a.cases:
+        with open(a.cases) as f:
+            cases = json.load(f)
+    else:
+        cases = [{"speed": s, "controller": settings} for s in a.speeds]
+        for kv in a.snapshot:
+            sp, path = kv.split("=", 1)
+            cases.append({"speed": float(sp), "snapshot": path})
+    res = run(a.heli, a.nnrfc, cases)
     print(table(res))
     if a.json:
-        json.dump(res, open(a.json, "w"), indent=1)
+        with open(a.json, "w") as f:
+            json.dump(finite_or_null(res), f, indent=1)
     return 0 if all(meets(r) for r in res) else 1
 
 

@@ -42,15 +42,27 @@ class Fmu:
     def close(self):
         shutil.rmtree(self.dir, ignore_errors=True)
 
+    def set(self, instance, values):
+        """Sets name -> value on `instance`, each by its declared type (Boolean from 0/1)."""
+        types = {v.name: v.type for v in self.md.modelVariables}
+        for name, value in values.items():
+            if types[name] == "Boolean":
+                instance.setBoolean([self.vr[name]], [bool(value)])
+            elif types[name] in ("Integer", "Enumeration"):
+                instance.setInteger([self.vr[name]], [int(value)])
+            else:
+                instance.setReal([self.vr[name]], [float(value)])
 
-def plant_linearization(heli, speed):
+
+def plant_linearization(heli, speed, plant=None):
     """A, B (cyclic inputs), C (MEASURED outputs), D, and the trim outputs, from Model
-    Exchange at the trim of `speed` (m/s)."""
+    Exchange at the trim of `speed` (m/s); `plant` (name -> value: physical parameters,
+    fault inputs) set before initialization, so the plant trims as it is."""
     m = FMU2Model(guid=heli.md.guid, unzipDirectory=heli.dir,
                   modelIdentifier=heli.md.modelExchange.modelIdentifier, instanceName="lin")
     m.instantiate()
     m.setupExperiment(startTime=0.0)
-    m.setReal([heli.vr["trim_speed"]], [float(speed)])
+    heli.set(m, {"trim_speed": float(speed), **(plant or {})})
     m.enterInitializationMode()
     m.exitInitializationMode()
     m.enterContinuousTimeMode()
@@ -102,8 +114,7 @@ def controller_at_trim(nnrfc, speed, y0, name, parameters=None):
                   modelIdentifier=nnrfc.identifier, instanceName=name)
     s.instantiate()
     s.setupExperiment(startTime=0.0)
-    settings = {"trim_speed": float(speed), **(parameters or {})}
-    s.setReal([nnrfc.vr[k] for k in settings], list(settings.values()))
+    nnrfc.set(s, {"trim_speed": float(speed), **(parameters or {})})
     s.enterInitializationMode()
     s.exitInitializationMode()
     s.setReal([nnrfc.vr[k] for k in MEASURED], list(y0))

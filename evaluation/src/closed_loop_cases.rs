@@ -141,6 +141,16 @@ pub fn attitude_case(speed: f64, degrees: f64, noisy: bool) -> Case {
 
 /// 5 degree doublets in roll and pitch before and after `fault` at hover.
 pub fn fault_case(name: &str, fault: Fault, affected: Option<Axis>) -> Case {
+    Case {
+        fault: Some(fault),
+        affected,
+        ..doublet_case(name, 0.0)
+    }
+}
+
+/// 5 degree doublets (2 s halves) in roll at 2 and 22 s and in pitch at 10 and 30 s, at
+/// `speed` in calm air: the fault cases' manoeuvres, before and after [`FAULT_TIME`].
+pub fn doublet_case(name: &str, speed: f64) -> Case {
     let a = 5f64.to_radians();
     let d = |axis, start| Manoeuvre {
         axis,
@@ -150,7 +160,7 @@ pub fn fault_case(name: &str, fault: Fault, affected: Option<Axis>) -> Case {
     };
     Case {
         name: name.to_string(),
-        speed: 0.0,
+        speed,
         noisy: false,
         manoeuvres: vec![
             d(Axis::Roll, 2.0),
@@ -158,8 +168,8 @@ pub fn fault_case(name: &str, fault: Fault, affected: Option<Axis>) -> Case {
             d(Axis::Roll, 22.0),
             d(Axis::Pitch, 30.0),
         ],
-        fault: Some(fault),
-        affected,
+        fault: None,
+        affected: None,
     }
 }
 
@@ -222,8 +232,27 @@ fn signal(out: &mut String, target: &str, kind: &str, add: bool, fields: &[(&str
     }
 }
 
+/// What a flight changes in a case flown by a variant: the excitation, parameters, signals
+/// and snapshots beyond the evaluation's own.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Extras {
+    /// Fly without the square-wave excitation (as users' scenarios do).
+    pub no_excitation: bool,
+    /// `("component.name", value)` parameters, replacing the case's own of the same name.
+    pub parameters: Vec<(String, String)>,
+    /// Scenario TOML appended as it is (`[[signal]]`s on estimator outputs, `[snapshots]`).
+    pub toml: String,
+    /// Signals recorded beyond the case's.
+    pub record: Vec<String>,
+}
+
 /// The scenario file of `case` flown by `variant`.
 pub fn scenario(case: &Case, variant: &Variant) -> String {
+    scenario_with(case, variant, &Extras::default())
+}
+
+/// The scenario file of `case` flown by `variant` with `extras`.
+pub fn scenario_with(case: &Case, variant: &Variant, extras: &Extras) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -231,7 +260,7 @@ pub fn scenario(case: &Case, variant: &Variant) -> String {
         case.name, case.speed, variant.name
     );
     let (w20, noise) = if case.noisy { (7.6, 0.05) } else { (0.0, 0.0) };
-    for (k, v) in [
+    let mut parameters: Vec<(String, String)> = [
         ("heli.trim_speed", format!("{:?}", case.speed)),
         ("heli.turbulence_W20", format!("{w20:?}")),
         ("heli.sensor_noise", format!("{noise:?}")),
@@ -242,7 +271,17 @@ pub fn scenario(case: &Case, variant: &Variant) -> String {
         ("estimator.mode", "4".into()),
         ("estimator.method", "1".into()),
         ("estimator.window", "150".into()),
-    ] {
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect();
+    for (k, v) in &extras.parameters {
+        match parameters.iter_mut().find(|(name, _)| name == k) {
+            Some(p) => p.1.clone_from(v),
+            None => parameters.push((k.clone(), v.clone())),
+        }
+    }
+    for (k, v) in &parameters {
         let _ = writeln!(s, "\"{k}\" = {v}");
     }
     let mut used = [false; 2];
@@ -265,10 +304,11 @@ pub fn scenario(case: &Case, variant: &Variant) -> String {
         }
         used[k] = true;
     }
-    for (target, half_period) in [
+    let excitation = [
         ("excitation_lat", EXCITATION_HALF_PERIOD[1]),
         ("excitation_lon", EXCITATION_HALF_PERIOD[0]),
-    ] {
+    ];
+    for (target, half_period) in excitation.into_iter().filter(|_| !extras.no_excitation) {
         let fields = [
             ("start", 0.0),
             ("amplitude", EXCITATION_AMPLITUDE),
@@ -295,7 +335,13 @@ pub fn scenario(case: &Case, variant: &Variant) -> String {
     }
     let _ = writeln!(
         s,
-        "\n[record]\nsignals = [\"heli.truth.phi\", \"heli.truth.theta\", \"heli.truth.u\", \"nnrfc.phi_rm\", \"nnrfc.theta_rm\", \"nnrfc.trim.phi\", \"nnrfc.trim.theta\", \"nnrfc.delta_lon\", \"nnrfc.delta_lat\", \"nnrfc.model.L_b1\", \"nnrfc.model.M_a1\", \"nnrfc.model.A_a1\", \"nnrfc.model.B_b1\", \"nnrfc.model.A_lon\", \"nnrfc.model.B_lat\", \"nnrfc.nu_ad.roll\", \"nnrfc.nu_ad.pitch\"]"
+        "\n[record]\nsignals = [\"heli.truth.phi\", \"heli.truth.theta\", \"heli.truth.u\", \"nnrfc.phi_rm\", \"nnrfc.theta_rm\", \"nnrfc.trim.phi\", \"nnrfc.trim.theta\", \"nnrfc.delta_lon\", \"nnrfc.delta_lat\", \"nnrfc.model.L_b1\", \"nnrfc.model.M_a1\", \"nnrfc.model.A_a1\", \"nnrfc.model.B_b1\", \"nnrfc.model.A_lon\", \"nnrfc.model.B_lat\", \"nnrfc.nu_ad.roll\", \"nnrfc.nu_ad.pitch\"{}]\n{}",
+        extras
+            .record
+            .iter()
+            .map(|r| format!(", \"{r}\""))
+            .collect::<String>(),
+        extras.toml
     );
     s
 }

@@ -12,6 +12,12 @@ use crate::EvalError;
 use crate::cosim::Table;
 use crate::loop_metrics::Axis;
 
+/// Frequencies of the broken-loop sweep (rad/s): log-spaced over the crossovers and the
+/// phase crossovers.
+pub const FREQUENCIES: [f64; 17] = [
+    0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0, 5.6, 8.0, 10.0, 12.5, 16.0, 20.0, 25.0, 28.0, 32.0, 40.0,
+];
+
 /// Amplitude of the injected sine (rad of cyclic): small enough to stay linear.
 pub const AMPLITUDE: f64 = 0.002;
 

@@ -230,17 +230,13 @@ fn specifications(
     Ok(())
 }
 
-/// Frequencies of the broken-loop sweep (rad/s): log-spaced over the crossovers and the
-/// phase crossovers.
-const SWEEP_FREQUENCIES: [f64; 17] = [
-    0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0, 5.6, 8.0, 10.0, 12.5, 16.0, 20.0, 25.0, 28.0, 32.0, 40.0,
-];
-
 /// The broken-loop sweep through cosim at every speed and axis, beside the linearization's
 /// margins (`specs.json` if present): `sweep.md`.
 fn sweeps(ssp: &std::path::Path, out: &std::path::Path) -> Result<(), EvalError> {
     use evaluation::loop_metrics::Axis;
-    use evaluation::loop_sweep::{loop_transfer, margins, scenario as sweep_scenario};
+    use evaluation::loop_sweep::{
+        FREQUENCIES as SWEEP_FREQUENCIES, loop_transfer, margins, scenario as sweep_scenario,
+    };
     let linear: Vec<serde_json::Value> = std::fs::read_to_string(out.join("specs.json"))
         .ok()
         .and_then(|t| serde_json::from_str(&t).ok())
