@@ -11,6 +11,7 @@ pub mod estimation;
 pub mod loop_metrics;
 pub mod loop_sweep;
 pub mod paths;
+pub mod robustness;
 pub mod sim_margins;
 pub mod trust;
 

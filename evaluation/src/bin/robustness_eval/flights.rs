@@ -1,0 +1,203 @@
+//! Every closed-loop case flown by plain DI and the shipped NN-RFC, with the square-wave
+//! excitation and without it (as users fly), the fault goals for both, what the estimator
+//! gave from the closed-loop data, and the linear analysis of the controller's snapshots.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+use evaluation::EvalError;
+use evaluation::closed_loop_cases::{Case, Extras, Fault, VARIANTS, all_cases, fault_error};
+use evaluation::robustness::linear::LinearCase;
+use evaluation::robustness::{Flight, fly, ok_share_and_error};
+
+use super::{LINEAR_HEADER, linear_rows, write};
+
+/// The derivatives the controller takes from the estimator.
+const DERIVATIVES: [&str; 6] = ["B_lat", "A_lon", "L_b1", "M_a1", "A_a1", "B_b1"];
+
+/// Estimates are judged from this time on (s): the first window has filled.
+const JUDGED_FROM: f64 = 3.0;
+
+/// When the controller's state is saved, by kind of case (s): after the first roll step
+/// and at the end of an attitude case; before (18 s) and after (38 s) a fault.
+fn snapshot_times(case: &Case) -> &'static [f64] {
+    match (case.fault.is_some(), case.noisy) {
+        (true, _) => &[18.0, 38.0],
+        (false, false) => &[13.0, 39.0],
+        (false, true) => &[39.0],
+    }
+}
+
+/// The plant as it is at `time` in `case`: speed, and fault inputs once the fault struck.
+fn plant_at(case: &Case, time: f64) -> (f64, BTreeMap<String, f64>) {
+    let mut plant = BTreeMap::new();
+    let struck = time >= evaluation::closed_loop_cases::FAULT_TIME;
+    match case.fault {
+        Some(Fault::Input(name, value)) if struck => {
+            plant.insert(name.to_string(), value);
+            (case.speed, plant)
+        }
+        Some(Fault::Condition { speed, .. }) if struck => (speed, plant),
+        _ => (case.speed, plant),
+    }
+}
+
+/// Flies everything, writes `flights.md` and `linear.md`.
+pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> {
+    let record: Vec<String> = DERIVATIVES
+        .iter()
+        .flat_map(|d| {
+            [
+                format!("estimator.{d}"),
+                format!("estimator.{d}.ok"),
+                format!("heli.truth.{d}"),
+            ]
+        })
+        .collect();
+    let (di, nn) = (&VARIANTS[0], &VARIANTS[3]);
+    let mut runs_md = String::from(
+        "| excitation | speed | case | DI RMS roll/pitch before ° | DI after ° | NN-RFC before ° | NN-RFC after ° | DI max ° | NN-RFC max ° | safe DI / NN-RFC |\n|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    let mut goal_md = String::from(
+        "| excitation | fault | DI a priori RMS ° | NN-RFC RMS ° | ratio | goal |\n|---|---|---|---|---|---|\n",
+    );
+    let mut estimates_md = String::from("| excitation | speed | case |");
+    for d in DERIVATIVES {
+        let _ = write!(estimates_md, " {d} ok % / median error % |");
+    }
+    estimates_md.push_str("\n|---|---|---|");
+    estimates_md.push_str(&"---|".repeat(DERIVATIVES.len()));
+    estimates_md.push('\n');
+    let mut linear = vec![
+        trim_case(0.0, true),
+        trim_case(10.0, true),
+        trim_case(20.0, true),
+        trim_case(0.0, false),
+        trim_case(10.0, false),
+        trim_case(20.0, false),
+    ];
+    for excitation in [true, false] {
+        let extras = Extras {
+            no_excitation: !excitation,
+            record: record.clone(),
+            ..Extras::default()
+        };
+        let on = if excitation { "on" } else { "off" };
+        for (n, case) in all_cases().iter().enumerate() {
+            let plain = fly(ssp, case, di, &extras, None)?;
+            let stem = format!("case{n}_excitation_{on}");
+            let times = snapshot_times(case);
+            let shipped = fly(ssp, case, nn, &extras, Some((times, snapshots, &stem)))?;
+            let (p, s) = (&plain.metrics, &shipped.metrics);
+            let pair = |x: [f64; 2]| format!("{:.3} / {:.3}", x[0], x[1]);
+            let _ = writeln!(
+                runs_md,
+                "| {on} | {} | {} | {} | {} | {} | {} | {:.1} | {:.1} | {} / {} |",
+                case.speed,
+                case.name,
+                pair(p.rms_before_deg),
+                pair(p.rms_after_deg),
+                pair(s.rms_before_deg),
+                pair(s.rms_after_deg),
+                p.largest_excursion_deg,
+                s.largest_excursion_deg,
+                p.safe,
+                s.safe
+            );
+            if case.fault.is_some() {
+                let ratio = fault_error(case, s) / fault_error(case, p);
+                let met = ratio <= 0.5 && (s.safe || !p.safe);
+                let _ = writeln!(
+                    goal_md,
+                    "| {on} | {} | {:.3} | {:.3} | {ratio:.2} | {} |",
+                    case.name,
+                    fault_error(case, p),
+                    fault_error(case, s),
+                    if met { "met" } else { "**not met**" }
+                );
+            }
+            let _ = write!(estimates_md, "| {on} | {} | {} |", case.speed, case.name);
+            for d in DERIVATIVES {
+                let (share, error) = ok_share_and_error(
+                    &shipped.table,
+                    &format!("estimator.{d}"),
+                    &format!("heli.truth.{d}"),
+                    JUDGED_FROM,
+                )?;
+                let error = error.map_or("-".into(), |e| format!("{:.1}", 100.0 * e));
+                let _ = write!(estimates_md, " {:.0} / {error} |", 100.0 * share);
+            }
+            estimates_md.push('\n');
+            linear.extend(snapshot_cases(case, &shipped, on));
+            eprintln!(
+                "robustness-eval: flights, excitation {on}: {} m/s {}: DI {:.3}/{:.3}, NN-RFC {:.3}/{:.3} deg after",
+                case.speed,
+                case.name,
+                p.rms_after_deg[0],
+                p.rms_after_deg[1],
+                s.rms_after_deg[0],
+                s.rms_after_deg[1]
+            );
+        }
+    }
+    let md = format!(
+        "# Closed-loop cases with and without excitation\n\nEvery case of closed-loop-eval (40 s, 50 Hz, cosim on closed_loop.ssp, estimator adaptive MDM window 150), flown by plain DI (a priori derivatives, no adaptation) and the NN-RFC as shipped, once with the square-wave excitation (0.002 rad, 31 and 39 rad/s) and once without it. RMS: model-following error before and after t = 20 s. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only flights`.\n\n{runs_md}\n## Fault goal (NN-RFC RMS after the fault ≤ 1/2 of plain DI's, affected axis)\n\n{goal_md}\n## What the estimator gave in the NN-RFC's flights\n\nShare of the steps from {JUDGED_FROM} s on with `.ok` true, and the median relative error against the derivative in effect (`heli.truth.*`) over those steps.\n\n{estimates_md}"
+    );
+    write(out, "flights.md", &md)?;
+    let rows = linear_rows(&linear, out)?;
+    let mut md = format!(
+        "# The loop with the adaptive element, at trim and along the flights\n\n`evaluation/python/adaptive_loop.py`: heli.fmu linearized through Model Exchange at its trim (with the flight's fault once it struck), nnrfc.fmu's law through its directional derivatives at the saved state (the network's slope at its weights), the weight update linearized as a dynamic path, 30 ms sample delay; one loop broken at a time at its actuator, the other closed; python-control margins and disk margins. Specs: max Re(λ) ≤ 0, GM ≥ 6 dB, PM ≥ 45°, ωc ≤ 10 rad/s. The snapshots are the NN-RFC's in `flights.md`. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only flights`.\n\n{LINEAR_HEADER}"
+    );
+    for (_, row) in &rows {
+        md.push_str(row);
+        md.push('\n');
+    }
+    let met = rows.iter().filter(|(r, _)| r.meets()).count();
+    let _ = writeln!(
+        md,
+        "\n{met} of {} states meet every specification.",
+        rows.len()
+    );
+    write(out, "linear.md", &md)
+}
+
+/// The controller at trim with zero weights: shipped (`adaptive`) or plain DI.
+fn trim_case(speed: f64, adaptive: bool) -> LinearCase {
+    let mut controller = BTreeMap::new();
+    if !adaptive {
+        controller.insert("adaptation".into(), 0.0);
+        controller.insert("use_estimates".into(), 0.0);
+    }
+    LinearCase {
+        label: format!(
+            "{}, trim, zero weights",
+            if adaptive { "NN-RFC" } else { "plain DI" }
+        ),
+        speed,
+        snapshot: None,
+        plant: BTreeMap::new(),
+        controller,
+    }
+}
+
+/// The linear cases of a flight's snapshots.
+fn snapshot_cases(case: &Case, flight: &Flight, excitation: &str) -> Vec<LinearCase> {
+    flight
+        .snapshots
+        .iter()
+        .map(|(time, file)| {
+            let (speed, plant) = plant_at(case, *time);
+            LinearCase {
+                label: format!(
+                    "NN-RFC, {}, t = {time:.0} s, excitation {excitation}",
+                    case.name
+                ),
+                speed,
+                snapshot: Some(file.clone()),
+                plant,
+                controller: BTreeMap::new(),
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,98 @@
+//! Robustness of the controller as shipped, measured the ways adaptive flight controllers
+//! are: the broken-loop sweep with adaptation on, a linear analysis with the adaptive
+//! element's update law in the loop, margins by simulation, deliberately bad estimates,
+//! flights without excitation and with the plant's parameters off nominal.
+
+pub mod bad_estimates;
+pub mod linear;
+pub mod model_error;
+
+use std::path::{Path, PathBuf};
+
+use master::engine::Ending;
+
+use crate::EvalError;
+use crate::closed_loop_cases::{Case, Extras, Metrics, Variant, metrics, scenario_with};
+use crate::cosim::{Table, run_master};
+
+/// One flight and what it left.
+#[derive(Debug)]
+pub struct Flight {
+    /// The recorded rows.
+    pub table: Table,
+    /// The case's metrics.
+    pub metrics: Metrics,
+    /// The controller snapshots written: (time s, file).
+    pub snapshots: Vec<(f64, PathBuf)>,
+}
+
+/// Flies `case` by `variant` with `extras` through cosim on `ssp`; with `snapshots`
+/// (times, directory, file stem) nnrfc's state is saved at those times as
+/// `<stem>@<time>.fmustate` in the directory.
+pub fn fly(
+    ssp: &Path,
+    case: &Case,
+    variant: &Variant,
+    extras: &Extras,
+    snapshots: Option<(&[f64], &Path, &str)>,
+) -> Result<Flight, EvalError> {
+    let mut extras = extras.clone();
+    if let Some((times, _, _)) = snapshots {
+        let list: Vec<String> = times.iter().map(|t| format!("{t:?}")).collect();
+        extras.toml.push_str(&format!(
+            "\n[snapshots]\ntimes = [{}]\ncomponents = [\"nnrfc\"]\n",
+            list.join(", ")
+        ));
+    }
+    let scenarios = crate::paths::workspace_root().join("scenarios");
+    let run = run_master(ssp, &scenario_with(case, variant, &extras), &scenarios)?;
+    let completed = run.outcome.ending == Ending::Completed;
+    let mut written = Vec::new();
+    if let Some((_, dir, stem)) = snapshots {
+        for s in &run.outcome.snapshots {
+            let bytes = s.state.as_ref().map_err(|why| EvalError::Tool {
+                tool: format!("nnrfc snapshot at {} s", s.time),
+                why: why.clone(),
+            })?;
+            let path = dir.join(format!("{stem}@{:.2}.fmustate", s.time));
+            std::fs::write(&path, bytes).map_err(|e| EvalError::file(&path, e))?;
+            written.push((s.time, path));
+        }
+    }
+    Ok(Flight {
+        metrics: metrics(case, &run.table, completed)?,
+        table: run.table,
+        snapshots: written,
+    })
+}
+
+/// The share of recorded rows from `from` (s) on where `column` is true (non-zero), and
+/// the median relative error |value − truth|/|truth| over those rows (None if none).
+pub fn ok_share_and_error(
+    table: &Table,
+    value: &str,
+    truth: &str,
+    from: f64,
+) -> Result<(f64, Option<f64>), EvalError> {
+    let v = table.column(value)?;
+    let ok = table.column(&format!("{value}.ok"))?;
+    let t = table.column(truth)?;
+    let mut rows = 0usize;
+    let mut errors = Vec::new();
+    for (i, &time) in table.times.iter().enumerate() {
+        if time < from {
+            continue;
+        }
+        rows += 1;
+        if ok[i] != 0.0 {
+            errors.push(((v[i] - t[i]) / t[i]).abs());
+        }
+    }
+    let share = if rows == 0 {
+        0.0
+    } else {
+        errors.len() as f64 / rows as f64
+    };
+    errors.sort_by(f64::total_cmp);
+    Ok((share, errors.get(errors.len() / 2).copied()))
+}
