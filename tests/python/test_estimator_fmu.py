@@ -83,11 +83,20 @@ def test_fmpy_flies_heli_then_the_estimator_finds_its_lateral_flapping_derivativ
         output=["B_lat", "B_b1", "L_b1", "B_lat.ok", "B_lat.ci95", "samples", "retrains"],
     )
     last = estimates[-1]
-    assert last["samples"] == 100 and last["retrains"] > 0 and last["B_lat.ok"]
+    assert last["samples"] == 100 and last["retrains"] > 0
+    # `.ok` while the window (2 s) holds the manoeuvre, which ends at 4 s; once the cyclic
+    # has rested for a whole window the estimate is held and no longer `.ok`.
+    during = estimates[np.searchsorted(estimates["time"], 5.0 - 1e-9)]
+    assert during["B_lat.ok"] and not last["B_lat.ok"]
+    assert last["B_lat"] == during["B_lat"]
     for name in ["B_lat", "B_b1", "L_b1"]:
         reference = plant[f"ref.{name}"][0]
         assert abs(last[name] - reference) < 0.05 * abs(reference), (name, last[name], reference)
-    assert np.all(np.isfinite(estimates["B_lat.ci95"]))
+    # The interval is finite and within a quarter of the value wherever the estimate is
+    # `.ok`; infinite (as its description says) once the window cannot identify it.
+    ok = estimates["B_lat.ok"]
+    assert np.all(estimates["B_lat.ci95"][ok] <= 0.25 * np.abs(estimates["B_lat"][ok]))
+    assert np.isinf(last["B_lat.ci95"])
 
 
 def test_settings_out_of_range_fail_before_the_run(estimator_fmu):
