@@ -100,15 +100,21 @@ pub struct Config {
     pub gain_rise_rate: f64,
     /// Bandwidth of the first-order low-pass between the network and the pseudo-control
     /// (rad/s; 0: none): what the adaptive element may change in the loop above it is
-    /// rolled off, as the filter of L1 adaptive designs does.
+    /// rolled off, as the filter of L1 adaptive designs does. 35 rad/s: without it the
+    /// update law, which learns from the measured accelerations, acts as a high-frequency
+    /// feedback near the rotor-fuselage mode (about 20 rad/s) and the broken-loop sweep of
+    /// the roll loop gave 4.6 dB of gain margin; with it 10.1-10.3 dB at 0-20 m/s. Lower
+    /// it costs phase at the crossover (at 10 rad/s the roll phase margin was 35 deg).
     pub adaptive_bandwidth: f64,
 }
 
 impl Default for Config {
     /// Defaults designed on the plant's linearization at 0, 10 and 20 m/s with the cyclic
-    /// servo and 30 ms of delay (README "How the controller was designed"): roll a = 3 rad/s,
-    /// ζ = 0.4, ω = 0.8 √L_b1; pitch a = 3, ζ = 0.3, ω = √M_a1; reference a = 6, ζ = 0.9,
-    /// ω = 4 rad/s.
+    /// servo and 30 ms of delay (README, nnrfc.fmu, desired error dynamics): roll a = 3 rad/s,
+    /// ζ = 0.4, ω = 0.8 √L_b1; pitch a = 3, ζ = 0.4, ω = √M_a1; reference a = 6, ζ = 0.9,
+    /// ω = 4 rad/s; learning rates roll 4, pitch 4.5, and a 35 rad/s low-pass on the adaptive output (sized with the loop analysis that
+    /// includes the update law, `evaluation/python/adaptive_loop.py`, and the broken-loop
+    /// sweep through cosim, `robustness-eval`).
     fn default() -> Self {
         Self {
             trim_speed: 0.0,
@@ -127,7 +133,7 @@ impl Default for Config {
                 zeta: 0.4,
                 omega_ratio: 1.0,
                 rate_error_weight: crate::adaptive::RATE_ERROR_WEIGHT[1],
-                learning_rate: 3.5,
+                learning_rate: 4.5,
             },
             reference: DesiredDynamics {
                 pole: 6.0,
@@ -141,7 +147,7 @@ impl Default for Config {
             estimate_ratio: 3.0,
             estimate_floor: 0.45,
             rotor_ratio: 1.3,
-            adaptive_bandwidth: 0.0,
+            adaptive_bandwidth: 35.0,
             gain_rise_rate: 0.0,
         }
     }

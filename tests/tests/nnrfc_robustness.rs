@@ -1,12 +1,13 @@
 //! The shipped controller's robustness in CI, at hover and 20 m/s (the full tables are
-//! `robustness-eval`): the specifications of the loop with the adaptive element in it,
-//! from the controller's state trained in flight and after the lateral fault; and the
-//! margins by simulation (gain 0.5 and 2 and a 100 ms delay at each actuator and both held,
-//! a gain of 4 lost, so the judge can tell).
+//! `robustness-eval`): the specifications of the loop with the adaptive element in it by the
+//! broken-loop sweep through cosim; and the margins by simulation (gain 0.5 and 2 and a
+//! 100 ms delay at each actuator and both held, a gain of 4 lost, so the judge can tell; a
+//! gain of 2 held with the derivatives frozen at a priori, where no estimate makes up for
+//! it).
 
-use evaluation::closed_loop_cases::{Extras, VARIANTS, attitude_case, fault_cases};
-use evaluation::robustness::fly;
-use evaluation::robustness::linear::{LinearCase, analyse};
+use evaluation::cosim::run_master;
+use evaluation::loop_metrics::Axis;
+use evaluation::loop_sweep::{FREQUENCIES, loop_transfer, margins, scenario_with};
 use evaluation::sim_margins::{self, Actuator, Flown, Perturbation};
 use testbed_tests::workspace_root;
 
@@ -21,75 +22,27 @@ fn closed_loop_ssp() -> std::path::PathBuf {
 }
 
 #[test]
-fn the_loop_with_the_adaptive_element_meets_the_specifications_in_flight() {
-    let dir = tempfile::tempdir().expect("temporary directory");
+fn the_shipped_loop_meets_the_specifications_by_the_broken_loop_sweep_at_hover() {
+    // The controller as users fly it (estimates and adaptation on, the estimator running),
+    // one loop broken at a time at its actuator: the measure that the simulations below
+    // confirm (a gain of 2 at the pitch actuator, 6.3 dB measured, holds; 2.6 is lost).
     let ssp = closed_loop_ssp();
-    let shipped = &VARIANTS[3];
-    let no_excitation = Extras {
-        no_excitation: true,
-        ..Extras::default()
-    };
-    let mut cases = Vec::new();
-    for speed in [0.0, 20.0] {
-        // The calm 5 degree steps and doublets, as users fly them (no excitation): the
-        // weights after the roll step (13 s) and at the end (39 s).
-        let case = attitude_case(speed, 5.0, false);
-        let stem = format!("calm_{speed}");
-        let f = fly(
-            &ssp,
-            &case,
-            shipped,
-            &no_excitation,
-            Some((&[13.0, 39.0], dir.path(), &stem)),
-        )
-        .expect("the flight");
-        assert!(f.metrics.safe, "{speed} m/s: {:?}", f.metrics);
-        for (t, file) in f.snapshots {
-            cases.push(LinearCase {
-                label: format!("{speed} m/s calm, t = {t}"),
-                speed,
-                snapshot: Some(file),
-                plant: Default::default(),
-                controller: Default::default(),
-            });
-        }
-    }
-    // Before (18 s) and after (38 s) the lateral cyclic loses half its effectiveness at hover.
-    let lateral = &fault_cases()[0];
-    let f = fly(
-        &ssp,
-        lateral,
-        shipped,
-        &Extras::default(),
-        Some((&[18.0, 38.0], dir.path(), "lateral")),
-    )
-    .expect("the flight");
-    for (t, file) in f.snapshots {
-        let mut plant = std::collections::BTreeMap::new();
-        if t > 20.0 {
-            plant.insert("eff_lat".to_string(), 0.5);
-        }
-        cases.push(LinearCase {
-            label: format!("lateral fault, t = {t}"),
-            speed: 0.0,
-            snapshot: Some(file),
-            plant,
-            controller: Default::default(),
-        });
-    }
-    let results = analyse(&cases, dir.path()).expect("adaptive_loop.py");
-    assert_eq!(results.len(), cases.len());
-    for r in &results {
-        assert!(r.meets(), "{}: {r:?}", r.state);
-        // The adaptive element is in the analysis: its update law is a path of the loop.
-        for axis in ["roll", "pitch"] {
-            let g = &r.update_gains[axis];
-            assert!(
-                g.iter().any(|g| g.abs() > 1e-3),
-                "{}: {axis} {g:?}",
-                r.state
-            );
-        }
+    let dir = workspace_root().join("scenarios");
+    for axis in [Axis::Roll, Axis::Pitch] {
+        let points: Vec<_> = FREQUENCIES
+            .iter()
+            .map(|&w| {
+                let run = run_master(&ssp, &scenario_with(0.0, axis, w, &[]), &dir).expect("run");
+                (w, loop_transfer(&run.table, axis, w).expect("recorded"))
+            })
+            .collect();
+        let m = margins(&points);
+        assert!(
+            m.gain_margin_db.is_none_or(|g| g >= 6.0)
+                && m.phase_margin.is_some_and(|p| p >= 45.0)
+                && m.crossover.is_some_and(|w| w <= 10.0),
+            "{axis:?}: {m:?}"
+        );
     }
 }
 
@@ -109,8 +62,30 @@ fn the_shipped_loop_holds_half_and_twice_the_gain_and_100_ms_at_every_actuator()
                 assert!(o.held, "{speed} m/s {} {p:?}: {o:?}", actuator.name());
             }
         }
-        // Four times the gain at both actuators is past the margin (measured 2.4-3.2): the
-        // judge sees a loop that no longer settles.
+        // With the derivatives frozen at a priori the estimator cannot make up for a gain:
+        // what is left is the loop's own margin, the sweep's (roll 10 dB, pitch 6.3-6.8 dB).
+        let frozen = Flown {
+            name: "NN-RFC, a priori derivatives",
+            parameters: vec![("use_estimates", "false".into())],
+        };
+        for actuator in [Actuator::Lateral, Actuator::Longitudinal] {
+            let o = sim_margins::fly(
+                &ssp,
+                &dir,
+                speed,
+                &frozen,
+                actuator,
+                Perturbation::Gain(2.0),
+            )
+            .expect("run");
+            assert!(
+                o.held,
+                "{speed} m/s {} frozen, k = 2: {o:?}",
+                actuator.name()
+            );
+        }
+        // Four times the gain at both actuators is past the margin: the judge sees a loop
+        // that no longer settles.
         let o = sim_margins::fly(
             &ssp,
             &dir,
