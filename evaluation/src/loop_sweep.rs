@@ -69,6 +69,16 @@ pub fn scenario(speed: f64, axis: Axis, omega: f64) -> String {
 /// values) set; none: the controller as shipped, estimates and adaptation on, the estimator
 /// running.
 pub fn scenario_with(speed: f64, axis: Axis, omega: f64, parameters: &[(&str, &str)]) -> String {
+    let named: Vec<(String, String)> = parameters
+        .iter()
+        .map(|(k, v)| (format!("nnrfc.{k}"), (*v).to_owned()))
+        .collect();
+    scenario_in(speed, axis, omega, &named)
+}
+
+/// The scenario of one sweep point with any component's `parameters` (full
+/// `component.variable` names: a plant fault, turbulence and noise, controller settings).
+pub fn scenario_in(speed: f64, axis: Axis, omega: f64, parameters: &[(String, String)]) -> String {
     let target = match axis {
         Axis::Roll => "excitation_lat",
         Axis::Pitch => "excitation_lon",
@@ -85,7 +95,7 @@ pub fn scenario_with(speed: f64, axis: Axis, omega: f64, parameters: &[(&str, &s
         axis.name(),
         controller = parameters
             .iter()
-            .map(|(k, v)| format!("\"nnrfc.{k}\" = {v}\n"))
+            .map(|(k, v)| format!("\"{k}\" = {v}\n"))
             .collect::<String>(),
         stop = duration(omega),
         f = omega / (2.0 * PI),

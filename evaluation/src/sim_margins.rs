@@ -82,6 +82,16 @@ impl Flown {
         }
     }
 
+    /// The shipped controller with its derivatives frozen at a priori (adaptation on): no
+    /// estimate makes up for a perturbed gain, so what holds is the loop's own margin, the
+    /// one a broken-loop sweep measures.
+    pub fn frozen_derivatives() -> Self {
+        Self {
+            name: "NN-RFC, a priori derivatives",
+            parameters: vec![("use_estimates", "false".into())],
+        }
+    }
+
     /// Plain dynamic inversion on a priori derivatives.
     pub fn plain_di() -> Self {
         Self {

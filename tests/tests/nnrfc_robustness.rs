@@ -64,10 +64,7 @@ fn the_shipped_loop_holds_half_and_twice_the_gain_and_100_ms_at_every_actuator()
         }
         // With the derivatives frozen at a priori the estimator cannot make up for a gain:
         // what is left is the loop's own margin, the sweep's (roll 10 dB, pitch 6.3-6.8 dB).
-        let frozen = Flown {
-            name: "NN-RFC, a priori derivatives",
-            parameters: vec![("use_estimates", "false".into())],
-        };
+        let frozen = Flown::frozen_derivatives();
         for actuator in [Actuator::Lateral, Actuator::Longitudinal] {
             let o = sim_margins::fly(
                 &ssp,

@@ -35,7 +35,11 @@ pub fn study(ssp: &Path, out: &Path) -> Result<(), EvalError> {
     );
     for speed in SPEEDS {
         for actuator in [Actuator::Lateral, Actuator::Longitudinal, Actuator::Both] {
-            for flown in [Flown::shipped(), Flown::plain_di()] {
+            for flown in [
+                Flown::shipped(),
+                Flown::frozen_derivatives(),
+                Flown::plain_di(),
+            ] {
                 let m = margins(ssp, &dir, speed, &flown, actuator, &search)?;
                 let met = m.gain_up.is_none_or(|k| k > GOAL_GAIN[1])
                     && m.gain_down.is_none_or(|k| k < GOAL_GAIN[0])
