@@ -108,6 +108,12 @@ impl Settings {
     }
 }
 
+/// The configuration the FMU runs at its default settings (mode 4 `adaptive`, MDM, window
+/// 100): what a user who changes nothing flies.
+pub fn default_config() -> Result<Config, String> {
+    Settings::default().config()
+}
+
 /// The FMU model.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct EstimatorFmu {
