@@ -40,6 +40,15 @@ fn declared_dependencies_are_the_measured_ones() {
     };
     let mut log = Logger::silent("deps");
     let mut m = NnrfcFmu::instantiate(&info).expect("instantiate");
+    // The declarations hold for every setting: with the low-pass on the adaptive output off,
+    // the network's output (a function of the attitude, rates and flapping of both axes)
+    // feeds straight through to the cyclic; at the default 35 rad/s it enters only through
+    // the filter's state, and some declared dependencies are then flat.
+    let bandwidth = table
+        .by_name("adaptive_bandwidth")
+        .expect("adaptive_bandwidth")
+        .vr;
+    m.set_real(&[bandwidth], &[0.0]);
     m.exit_initialization_mode(&mut log).expect("initialize");
     // Inputs at trim with offsets, and some steps so that the network has weights.
     let real_inputs: Vec<&fmi2_export::VariableSpec> = table
