@@ -84,7 +84,9 @@ impl EquationError {
 
     /// Fits `y` (`rows` values) on the inputs `active` of the row-major samples `x`
     /// (`N_INPUTS` per row), with an intercept when `intercept`; `None` when there are no
-    /// more rows than regressors.
+    /// more rows than regressors. Every active input gets its slope; the standard error,
+    /// quantile, contribution and inflation (the costly part: a sum over every lag) only the
+    /// inputs marked in `judged`, the others keep their "not identifiable" values.
     #[allow(clippy::needless_range_loop)] // matrix indices, as the algebra reads
     pub fn fit(
         &mut self,
@@ -93,6 +95,7 @@ impl EquationError {
         active: &[usize],
         y: &[f64],
         intercept: bool,
+        judged: &[bool; N_INPUTS],
     ) -> Option<Fit> {
         let rows = rows.min(self.max_rows);
         let p = active.len().min(N_INPUTS) + usize::from(intercept);
@@ -209,6 +212,10 @@ impl EquationError {
             };
             if !usable[a] {
                 out.slope[input] = Some(0.0);
+                continue;
+            }
+            if !judged[input] {
+                out.slope[input] = Some(theta[a] * self.scale[a]);
                 continue;
             }
             // c_a = row a of G⁻¹ Xᵀ: solve G z = e_a, c = X z.
@@ -352,7 +359,9 @@ mod tests {
             .map(|r| 2.0 + 3.0 * x[r * N_INPUTS] - 0.5 * x[r * N_INPUTS + 4])
             .collect();
         let mut ee = EquationError::new(rows);
-        let fit = ee.fit(&x, rows, &[0, 4], &y, true).expect("a fit");
+        let fit = ee
+            .fit(&x, rows, &[0, 4], &y, true, &[true; N_INPUTS])
+            .expect("a fit");
         assert!((fit.slope[0].expect("slope") - 3.0).abs() < 1e-9);
         assert!((fit.slope[4].expect("slope") + 0.5).abs() < 1e-9);
         assert!(fit.standard_error[0] < 1e-6 && fit.residual_rms < 1e-9);
@@ -372,7 +381,9 @@ mod tests {
             .map(|r| x[r * N_INPUTS] + x[r * N_INPUTS + 2])
             .collect();
         let mut ee = EquationError::new(rows);
-        let fit = ee.fit(&x, rows, &[0, 1, 2], &y, false).expect("a fit");
+        let fit = ee
+            .fit(&x, rows, &[0, 1, 2], &y, false, &[true; N_INPUTS])
+            .expect("a fit");
         assert!(fit.standard_error[1].is_infinite() || fit.slope[1] == Some(0.0));
         assert!((fit.slope[2].expect("slope") - 1.0).abs() < 1e-9);
     }
@@ -391,7 +402,9 @@ mod tests {
             let x = sample(rows, |r, i| if i == 0 { u[r] } else { 0.0 });
             let e = noise(1000 + t as u64, rows);
             let y_white: Vec<f64> = (0..rows).map(|r| 1.5 * u[r] + 0.3 * e[r]).collect();
-            let fit = ee.fit(&x, rows, &[0], &y_white, true).expect("fit");
+            let fit = ee
+                .fit(&x, rows, &[0], &y_white, true, &[true; N_INPUTS])
+                .expect("fit");
             if (fit.slope[0].expect("slope") - 1.5).abs() <= fit.quantile[0] * fit.standard_error[0]
             {
                 white_hits += 1;
@@ -409,7 +422,9 @@ mod tests {
                 .collect();
             let xs = sample(rows, |r, i| if i == 0 { slow[r].0 } else { 0.0 });
             let ys: Vec<f64> = slow.iter().map(|(a, b)| 1.5 * a + 0.3 * b).collect();
-            let fit = ee.fit(&xs, rows, &[0], &ys, true).expect("fit");
+            let fit = ee
+                .fit(&xs, rows, &[0], &ys, true, &[true; N_INPUTS])
+                .expect("fit");
             let err = (fit.slope[0].expect("slope") - 1.5).abs();
             if err <= fit.quantile[0] * fit.standard_error[0] {
                 coloured_hits += 1;

@@ -410,12 +410,18 @@ impl Estimator {
         let w = &mut self.work;
         for c in 0..N_CHANNELS {
             w.fits[c] = if self.config.channels[c] && !w.active.is_empty() {
+                // Intervals only for the inputs whose derivative this channel publishes.
+                let mut judged = [false; N_INPUTS];
+                for spec in DERIVATIVES.iter().filter(|d| d.channel == c) {
+                    judged[spec.input] = true;
+                }
                 w.equation_error.fit(
                     &w.x,
                     w.rows,
                     &w.active,
                     &w.y[c * w.rows..(c + 1) * w.rows],
                     intercept,
+                    &judged,
                 )
             } else {
                 None
