@@ -13,8 +13,9 @@
 //! which reduces to the textbook σ² (XᵀX)⁻¹_ii when the residuals are white. In flight data
 //! they are not (turbulence, unmodelled dynamics, the window's own smoothing), and the white
 //! formula then understates the error by a large factor; the correction is what makes an
-//! interval hold the true value as often as it claims. The lags are summed to a quarter of
-//! the window (beyond it the sample autocorrelation is noise).
+//! interval hold the true value as often as it claims. The sum runs over every lag of the
+//! window (the biased autocorrelation estimate tapers the long lags; truncating them, e.g.
+//! to a quarter of the window, would be cheaper and has not been measured).
 //!
 //! Collinear regressors (closed-loop data, where the cyclic follows the states) give large
 //! standard errors, not wrong confident ones: the Cholesky factorization reports a pivot
