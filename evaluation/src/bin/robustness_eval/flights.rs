@@ -11,7 +11,7 @@ use evaluation::closed_loop_cases::{Case, Extras, Fault, VARIANTS, all_cases, fa
 use evaluation::robustness::linear::LinearCase;
 use evaluation::robustness::{Flight, fly, ok_share_and_error};
 
-use super::{LINEAR_HEADER, linear_rows, write};
+use super::{linear_table, write};
 
 /// The derivatives the controller takes from the estimator.
 const DERIVATIVES: [&str; 6] = ["B_lat", "A_lon", "L_b1", "M_a1", "A_a1", "B_b1"];
@@ -145,19 +145,9 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
         "# Closed-loop cases with and without excitation\n\nEvery case of closed-loop-eval (40 s, 50 Hz, cosim on closed_loop.ssp, estimator adaptive MDM window 150), flown by plain DI (a priori derivatives, no adaptation) and the NN-RFC as shipped, once with the square-wave excitation (0.002 rad, 31 and 39 rad/s) and once without it. RMS: model-following error before and after t = 20 s. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only flights`.\n\n{runs_md}\n## Fault goal (NN-RFC RMS after the fault ≤ 1/2 of plain DI's, affected axis)\n\n{goal_md}\n## What the estimator gave in the NN-RFC's flights\n\nShare of the steps from {JUDGED_FROM} s on with `.ok` true, and the median relative error against the derivative in effect (`heli.truth.*`) over those steps.\n\n{estimates_md}"
     );
     write(out, "flights.md", &md)?;
-    let rows = linear_rows(&linear, out)?;
-    let mut md = format!(
-        "# The loop with the adaptive element, at trim and along the flights\n\n`evaluation/python/adaptive_loop.py`: heli.fmu linearized through Model Exchange at its trim (with the flight's fault once it struck), nnrfc.fmu's law through its directional derivatives at the saved state (the network's slope at its weights), the weight update linearized as a dynamic path, 30 ms sample delay; one loop broken at a time at its actuator, the other closed; python-control margins and disk margins. Specs: max Re(λ) ≤ 0, GM ≥ 6 dB, PM ≥ 45°, ωc ≤ 10 rad/s. The snapshots are the NN-RFC's in `flights.md`. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only flights`.\n\n{LINEAR_HEADER}"
-    );
-    for (_, row) in &rows {
-        md.push_str(row);
-        md.push('\n');
-    }
-    let met = rows.iter().filter(|(r, _)| r.meets()).count();
-    let _ = writeln!(
-        md,
-        "\n{met} of {} states meet every specification.",
-        rows.len()
+    let table = linear_table(&linear, out)?;
+    let md = format!(
+        "# The loop with the adaptive element, at trim and along the flights\n\n`evaluation/python/adaptive_loop.py`: heli.fmu linearized through Model Exchange at its trim (with the flight's fault once it struck), nnrfc.fmu's law through its directional derivatives at the saved state (the network's slope at its weights), the weight update linearized as a dynamic path, 30 ms sample delay; one loop broken at a time at its actuator, the other closed; python-control margins and disk margins. Specs: max Re(λ) ≤ 0, GM ≥ 6 dB, PM ≥ 45°, ωc ≤ 10 rad/s. The snapshots are the NN-RFC's in `flights.md`. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only flights`.\n\n{table}"
     );
     write(out, "linear.md", &md)
 }

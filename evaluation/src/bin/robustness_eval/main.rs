@@ -20,12 +20,13 @@ mod margins;
 mod model_error;
 mod sweep;
 
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, ValueEnum};
 use evaluation::EvalError;
 use evaluation::paths::{packaged, venv_python, workspace_root};
-use evaluation::robustness::linear::{LinearCase, LinearResult, analyse};
+use evaluation::robustness::linear::{LinearCase, analyse};
 
 /// One study of the evaluation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -102,37 +103,43 @@ fn opt(x: Option<f64>, digits: usize) -> String {
     x.map_or("-".into(), |v| format!("{v:.digits$}"))
 }
 
-/// The linear analysis of `cases` (in `out`) and its table rows: speed, label, max Re(λ),
-/// per axis GM, PM, crossover and disk margin, and whether every specification is met.
-fn linear_rows(cases: &[LinearCase], out: &Path) -> Result<Vec<(LinearResult, String)>, EvalError> {
+/// The linear analysis of `cases` (in `out`) as a markdown table: speed, label, max Re(λ),
+/// per axis GM, PM, crossover and disk margin, whether every specification is met, and how
+/// many states meet them all.
+fn linear_table(cases: &[LinearCase], out: &Path) -> Result<String, EvalError> {
     let results = analyse(cases, out)?;
-    Ok(results
-        .into_iter()
-        .map(|r| {
-            let axis = |m: &evaluation::robustness::linear::AxisMargins| {
-                format!(
-                    "{} | {} | {} | {} ({} dB)",
-                    opt(m.gain_margin_db, 1),
-                    opt(m.phase_margin_deg, 1),
-                    opt(m.crossover_rad_s, 2),
-                    opt(m.disk_margin, 2),
-                    opt(m.disk_gain_margin_db, 1)
-                )
-            };
-            let row = format!(
-                "| {} | {} | {} | {} | {} | {} |",
-                r.speed,
-                r.state,
-                r.max_real_eigenvalue
-                    .map_or("-".into(), |e| format!("{e:.1e}")),
-                axis(&r.roll),
-                axis(&r.pitch),
-                if r.meets() { "met" } else { "**not met**" }
-            );
-            (r, row)
-        })
-        .collect())
+    let axis = |m: &evaluation::robustness::linear::AxisMargins| {
+        format!(
+            "{} | {} | {} | {} ({} dB)",
+            opt(m.gain_margin_db, 1),
+            opt(m.phase_margin_deg, 1),
+            opt(m.crossover_rad_s, 2),
+            opt(m.disk_margin, 2),
+            opt(m.disk_gain_margin_db, 1)
+        )
+    };
+    let mut md = String::from(LINEAR_HEADER);
+    for r in &results {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} |",
+            r.speed,
+            r.state,
+            r.max_real_eigenvalue
+                .map_or("-".into(), |e| format!("{e:.1e}")),
+            axis(&r.roll),
+            axis(&r.pitch),
+            if r.meets() { "met" } else { "**not met**" }
+        );
+    }
+    let met = results.iter().filter(|r| r.meets()).count();
+    let _ = writeln!(
+        md,
+        "\n{met} of {} states meet every specification.",
+        results.len()
+    );
+    Ok(md)
 }
 
-/// The header of the tables of [`linear_rows`].
+/// The header of the tables of [`linear_table`].
 const LINEAR_HEADER: &str = "| speed | state | max Re(λ) | roll GM dB | roll PM ° | roll ωc | roll disk α (GM) | pitch GM dB | pitch PM ° | pitch ωc | pitch disk α (GM) | specs |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";

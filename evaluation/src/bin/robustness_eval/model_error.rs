@@ -11,7 +11,7 @@ use evaluation::robustness::fly;
 use evaluation::robustness::linear::LinearCase;
 use evaluation::robustness::model_error::DISPERSIONS;
 
-use super::{LINEAR_HEADER, linear_rows, write};
+use super::{linear_table, write};
 
 /// The controller's state is analysed here (s): the end of the run.
 const SNAPSHOT: f64 = 39.0;
@@ -79,19 +79,9 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
             }
         }
     }
-    let rows = linear_rows(&linear, out)?;
-    let mut md = format!(
-        "# Model error\n\nheli.fmu's parameters off the nominal X-Cell that nnrfc.fmu's a priori model is built on, one at a time (τ_e through the stabilizer bar's Lock number γ_fb), the calm 5° steps and doublets (40 s, no excitation) flown by plain DI and the NN-RFC as shipped. RMS: model-following error over the whole run. Then the linear analysis (`adaptive_loop.py`) of each controller's state at {SNAPSHOT} s with the dispersed plant. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only model-error`.\n\n{runs}\n## Specifications with the dispersed plant\n\n{LINEAR_HEADER}"
-    );
-    for (_, row) in &rows {
-        md.push_str(row);
-        md.push('\n');
-    }
-    let met = rows.iter().filter(|(r, _)| r.meets()).count();
-    let _ = writeln!(
-        md,
-        "\n{met} of {} states meet every specification.",
-        rows.len()
+    let table = linear_table(&linear, out)?;
+    let md = format!(
+        "# Model error\n\nheli.fmu's parameters off the nominal X-Cell that nnrfc.fmu's a priori model is built on, one at a time (τ_e through the stabilizer bar's Lock number γ_fb), the calm 5° steps and doublets (40 s, no excitation) flown by plain DI and the NN-RFC as shipped. RMS: model-following error over the whole run. Then the linear analysis (`adaptive_loop.py`) of each controller's state at {SNAPSHOT} s with the dispersed plant. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only model-error`.\n\n{runs}\n## Specifications with the dispersed plant\n\n{table}"
     );
     write(out, "model_error.md", &md)
 }
