@@ -44,15 +44,20 @@ pub fn package_ssp(ssd: &Path, resources: &[(&str, &Path)], out: &Path) {
     evaluation::cosim::package_ssp(ssd, resources, out).unwrap_or_else(|e| panic!("{e}"));
 }
 
-/// `target/ssp/heli.ssp`; panics with the command that builds it.
-pub fn heli_ssp() -> PathBuf {
-    let path = workspace_root().join("target/ssp/heli.ssp");
+/// `target/ssp/<name>`, a system `cargo xtask package` builds; panics with that command.
+pub fn ssp_path(name: &str) -> PathBuf {
+    let path = workspace_root().join("target/ssp").join(name);
     assert!(
         path.exists(),
         "{} is missing: run `cargo xtask package` first (`cargo xtask test` does)",
         path.display()
     );
     path
+}
+
+/// `target/ssp/heli.ssp`; panics with the command that builds it.
+pub fn heli_ssp() -> PathBuf {
+    ssp_path("heli.ssp")
 }
 
 /// A test system of `tests/systems/<name>/SystemStructure.ssd`.

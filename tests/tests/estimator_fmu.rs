@@ -10,18 +10,12 @@ use fmu_estimator::signals::{CHANNELS, DERIVATIVES, INPUTS, N_CHANNELS, N_INPUTS
 use fmu_estimator::{Config, Estimator, Method, Mode};
 use testbed_tests::cosim::Recorded;
 use testbed_tests::cosim::run_master;
-use testbed_tests::{fmu_path, value_references, workspace_root};
+use testbed_tests::{fmu_path, value_references};
 
 const STEP: f64 = 0.02;
 
 fn heli_estimator_ssp() -> std::path::PathBuf {
-    let p = workspace_root().join("target/ssp/heli_estimator.ssp");
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo xtask package`",
-        p.display()
-    );
-    p
+    testbed_tests::cosim::ssp_path("heli_estimator.ssp")
 }
 
 /// The column cosim records for network input `i`.

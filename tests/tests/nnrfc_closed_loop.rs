@@ -12,16 +12,10 @@ use evaluation::loop_sweep as sweep;
 use master::engine::Ending;
 use testbed_tests::cosim::Recorded;
 use testbed_tests::cosim::{run_master, run_python_tool};
-use testbed_tests::{fmu_path, workspace_root};
+use testbed_tests::fmu_path;
 
 fn closed_loop_ssp() -> std::path::PathBuf {
-    let p = workspace_root().join("target/ssp/closed_loop.ssp");
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo xtask package`",
-        p.display()
-    );
-    p
+    testbed_tests::cosim::ssp_path("closed_loop.ssp")
 }
 
 fn variant(name: &str) -> Variant {

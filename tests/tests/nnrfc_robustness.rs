@@ -12,13 +12,7 @@ use evaluation::sim_margins::{self, Actuator, Flown, Perturbation};
 use testbed_tests::workspace_root;
 
 fn closed_loop_ssp() -> std::path::PathBuf {
-    let p = workspace_root().join("target/ssp/closed_loop.ssp");
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo xtask package`",
-        p.display()
-    );
-    p
+    testbed_tests::cosim::ssp_path("closed_loop.ssp")
 }
 
 #[test]

@@ -13,13 +13,7 @@ fn scenario(name: &str) -> String {
 }
 
 fn ssp(name: &str) -> std::path::PathBuf {
-    let p = workspace_root().join("target/ssp").join(name);
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo xtask package`",
-        p.display()
-    );
-    p
+    testbed_tests::cosim::ssp_path(name)
 }
 
 #[test]
