@@ -14,12 +14,12 @@ use std::path::PathBuf;
 use clap::Parser;
 use evaluation::EvalError;
 use evaluation::closed_loop_cases::{
-    Case, EXCITATION_AMPLITUDE, EXCITATION_HALF_PERIOD, Metrics, SEED, VARIANTS, all_cases,
-    fault_cases, fault_error, metrics, scenario,
+    Case, EXCITATION_AMPLITUDE, EXCITATION_HALF_PERIOD, Extras, Metrics, SEED, VARIANTS, all_cases,
+    fault_cases, fault_error,
 };
 use evaluation::cosim::run_master;
 use evaluation::paths::{packaged, python_tool, venv_python, workspace_root};
-use master::engine::Ending;
+use evaluation::robustness::fly;
 
 fn opt(x: Option<f64>, digits: usize) -> String {
     x.map_or("-".into(), |v| format!("{v:.digits$}"))
@@ -67,27 +67,26 @@ fn evaluate(o: &Options) -> Result<(), EvalError> {
     } else {
         all_cases()
     };
-    let dir = workspace_root().join("scenarios");
     let mut results: Vec<(Case, &str, Metrics)> = Vec::new();
     // The derivatives the NN-RFC flew on at the end of the calm 5 degree run at each speed.
     let mut estimates = serde_json::Map::new();
     for case in &cases {
         for v in &VARIANTS {
-            let run = run_master(&ssp, &scenario(case, v), &dir)?;
+            let flight = fly(&ssp, case, v, &Extras::default(), None)?;
             if v.name == "NN-RFC"
                 && case.fault.is_none()
                 && !case.noisy
                 && case.name.starts_with("5 ")
             {
-                let last = run.table.rows.len().saturating_sub(1);
+                let last = flight.table.rows.len().saturating_sub(1);
                 let mut model = serde_json::Map::new();
                 for n in fmu_nnrfc::derivatives::NAMES {
-                    let column = run.table.column(&format!("nnrfc.model.{n}"))?;
+                    let column = flight.table.column(&format!("nnrfc.model.{n}"))?;
                     model.insert(n.to_string(), column[last].into());
                 }
                 estimates.insert(format!("{}", case.speed), model.into());
             }
-            let m = metrics(case, &run.table, run.outcome.ending == Ending::Completed)?;
+            let m = flight.metrics;
             eprintln!(
                 "closed-loop-eval: {} m/s {} / {}: rms after {:.3} {:.3} deg{}",
                 case.speed,
