@@ -1,6 +1,8 @@
 //! External importers the cross-check tests run as programs: rust-fmi's simulator
 //! `fmi-sim`, built from crates.io at a pinned version into `target/tools/bin` (default
-//! features: 0.7.0 does not build without `fmi3`).
+//! features: 0.7.0 does not build without `fmi3`). It is built unoptimised (`--debug`): it
+//! only steps our FMUs, which are release builds, and an optimised build of it and its
+//! dependencies costs CI minutes for nothing.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -21,7 +23,7 @@ pub fn ensure_fmi_sim() -> Result<PathBuf, TaskError> {
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     run(Command::new(cargo)
-        .args(["install", "fmi-sim", "--locked", "--force", "--version"])
+        .args(["install", "fmi-sim", "--locked", "--force", "--debug", "--version"])
         .arg(format!("={FMI_SIM_VERSION}"))
         .arg("--root")
         .arg(&tools)
