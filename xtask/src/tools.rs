@@ -23,7 +23,14 @@ pub fn ensure_fmi_sim() -> Result<PathBuf, TaskError> {
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     run(Command::new(cargo)
-        .args(["install", "fmi-sim", "--locked", "--force", "--debug", "--version"])
+        .args([
+            "install",
+            "fmi-sim",
+            "--locked",
+            "--force",
+            "--debug",
+            "--version",
+        ])
         .arg(format!("={FMI_SIM_VERSION}"))
         .arg("--root")
         .arg(&tools)
