@@ -147,6 +147,35 @@ def pade_delay(n_inputs):
     return ct.append(*([d] * n_inputs)) if n_inputs > 1 else d
 
 
+def gain_margins(loop):
+    """Upper and lower gain margins (dB) of a loop transfer, with their phase crossovers.
+
+    python-control's `stability_margins` returns the -180 deg crossing closest to 0 dB in
+    either direction; a loop that integrates twice at low frequency crosses there with
+    |L| >> 1, which bounds a gain reduction, not a gain increase. The +-6 dB requirement
+    (MIL-F-9490D 3.1.3.6) asks for both: upper >= 6 dB, lower <= -6 dB. None: no crossing.
+    """
+    gms, _, _, wpcs, _, _ = ct.stability_margins(loop, returnall=True)
+    upper = [(g, w) for g, w in zip(np.atleast_1d(gms), np.atleast_1d(wpcs)) if np.isfinite(g) and g >= 1]
+    lower = [(g, w) for g, w in zip(np.atleast_1d(gms), np.atleast_1d(wpcs)) if np.isfinite(g) and 0 < g < 1]
+    up = min(upper) if upper else None
+    low = max(lower) if lower else None
+    return {
+        "gain_margin_db": float(20 * np.log10(up[0])) if up else float("inf"),
+        "phase_crossover_rad_s": float(up[1]) if up else None,
+        "lower_gain_margin_db": float(20 * np.log10(low[0])) if low else None,
+        "lower_phase_crossover_rad_s": float(low[1]) if low else None,
+    }
+
+
+def margins_met(a):
+    """The loop specifications on one axis's margins: upper GM >= 6 dB, lower GM <= -6 dB,
+    PM >= 45 deg, crossover <= 10 rad/s."""
+    lower = a.get("lower_gain_margin_db")
+    return (a["gain_margin_db"] >= 6.0 and (lower is None or lower <= -6.0)
+            and a["phase_margin_deg"] >= 45.0 and a["crossover_rad_s"] <= 10.0)
+
+
 def analyse(A, B, C, D, K, delay):
     """Closed-loop eigenvalues and per-axis margins (one loop broken at the actuator)."""
     plant = ct.ss(A, B, C, D)
@@ -163,12 +192,11 @@ def analyse(A, B, C, D, K, delay):
         Ko = np.zeros_like(Kss); Ko[other] = Kss[other]
         go = ct.feedback(plant, Ko, sign=1)
         loop = ct.ss(go.A, go.B[:, [i]], -Kss[[i]] @ go.C, -Kss[[i]] @ go.D[:, [i]])
-        gm, pm, _, wpc, wgc, _ = ct.stability_margins(loop)
+        _, pm, _, _, wgc, _ = ct.stability_margins(loop)
         axes[axis] = {
-            "gain_margin_db": float(20 * np.log10(gm)) if np.isfinite(gm) and gm > 0 else float("inf"),
+            **gain_margins(loop),
             "phase_margin_deg": float(pm),
             "crossover_rad_s": float(wgc),
-            "phase_crossover_rad_s": float(wpc) if np.isfinite(wpc) else None,
         }
     return eig, axes
 
@@ -202,7 +230,7 @@ def meets(r, zero_tol=1e-6):
     ok = r["max_real_eigenvalue"] <= zero_tol
     for axis in ("roll", "pitch"):
         a = r[axis]
-        ok &= a["gain_margin_db"] >= 6.0 and a["phase_margin_deg"] >= 45.0 and a["crossover_rad_s"] <= 10.0
+        ok &= margins_met(a)
     return bool(ok)
 
 

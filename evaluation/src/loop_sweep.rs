@@ -151,8 +151,9 @@ pub fn fit(times: &[f64], values: &[f64], omega: f64, from: f64) -> Phasor {
     }
 }
 
-/// L(jω) = −C/U from a sweep run's table (`axis`'s injected signal and cyclic).
-pub fn loop_transfer(table: &Table, axis: Axis, omega: f64) -> Result<Phasor, EvalError> {
+/// The controller's part C and the total cyclic U at `omega`, fitted from a sweep run's
+/// table (`axis`'s injected signal and cyclic).
+pub fn loop_phasors(table: &Table, axis: Axis, omega: f64) -> Result<(Phasor, Phasor), EvalError> {
     let (x, delta) = match axis {
         Axis::Roll => ("excitation_lat", "nnrfc.delta_lat"),
         Axis::Pitch => ("excitation_lon", "nnrfc.delta_lon"),
@@ -160,28 +161,72 @@ pub fn loop_transfer(table: &Table, axis: Axis, omega: f64) -> Result<Phasor, Ev
     let (x, u) = (table.column(x)?, table.column(delta)?);
     let c: Vec<f64> = u.iter().zip(&x).map(|(u, x)| u - x).collect();
     let from = 0.4 * duration(omega);
-    let (pc, pu) = (
+    Ok((
         fit(&table.times, &c, omega, from),
         fit(&table.times, &u, omega, from),
-    );
-    let l = pc.div(pu);
-    Ok(Phasor {
+    ))
+}
+
+/// L(jω) = −C/U from a sweep run's table (`axis`'s injected signal and cyclic).
+pub fn loop_transfer(table: &Table, axis: Axis, omega: f64) -> Result<Phasor, EvalError> {
+    let (c, u) = loop_phasors(table, axis, omega)?;
+    Ok(ensemble_transfer(&[(c, u)]))
+}
+
+/// L(jω) = −ΣC/ΣU over runs of the same injection (same start, same phase) in independent
+/// disturbances, such as turbulence seeds: the disturbance, uncorrelated with the injection,
+/// averages out of both sums, where one record in turbulence moves the phase margin by
+/// ±4° and the gain margin by ±1 dB from seed to seed.
+pub fn ensemble_transfer(runs: &[(Phasor, Phasor)]) -> Phasor {
+    let sum = |pick: fn(&(Phasor, Phasor)) -> Phasor| {
+        runs.iter()
+            .map(pick)
+            .fold(Phasor { re: 0.0, im: 0.0 }, |a, p| Phasor {
+                re: a.re + p.re,
+                im: a.im + p.im,
+            })
+    };
+    let l = sum(|r| r.0).div(sum(|r| r.1));
+    Phasor {
         re: -l.re,
         im: -l.im,
-    })
+    }
 }
 
 /// Margins read off measured points.
+///
+/// A −180° crossing where |L| < 1 bounds how far the loop gain may rise (the upper gain
+/// margin); one where |L| > 1, as the attitude loop's double integration gives at low
+/// frequency, bounds how far it may fall (the lower gain margin). The ±6 dB requirement
+/// (MIL-F-9490D 3.1.3.6) asks for both; python-control's `stability_margins` reports only the
+/// one closer to 0 dB.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SweepMargins {
     /// Where |L| crosses 1 (rad/s), log-log interpolated.
     pub crossover: Option<f64>,
     /// 180° + ∠L there (deg).
     pub phase_margin: Option<f64>,
-    /// The smallest −20 log10 |L| where ∠L crosses −180° (mod 360°) (dB), interpolated.
+    /// The upper gain margin: the smallest −20 log10 |L| (dB, > 0) over the −180° (mod 360°)
+    /// crossings where |L| < 1, interpolated; None: no such crossing.
     pub gain_margin_db: Option<f64>,
     /// Where that crossing is (rad/s).
     pub phase_crossover: Option<f64>,
+    /// The lower gain margin: the −20 log10 |L| closest to 0 (dB, < 0) over the crossings
+    /// where |L| > 1; None: no such crossing.
+    pub lower_gain_margin_db: Option<f64>,
+    /// Where that crossing is (rad/s).
+    pub lower_phase_crossover: Option<f64>,
+}
+
+impl SweepMargins {
+    /// The loop specifications (thesis 5.3, gain margin both ways): upper GM ≥ 6 dB, lower
+    /// GM ≤ −6 dB, PM ≥ 45°, crossover ≤ 10 rad/s.
+    pub fn meets_specs(&self) -> bool {
+        self.gain_margin_db.is_none_or(|g| g >= 6.0)
+            && self.lower_gain_margin_db.is_none_or(|g| g <= -6.0)
+            && self.phase_margin.is_some_and(|p| p >= 45.0)
+            && self.crossover.is_some_and(|w| w <= 10.0)
+    }
 }
 
 /// The margins of `points` (ω rad/s, L), sorted by ω.
@@ -206,18 +251,20 @@ pub fn margins(points: &[(f64, Phasor)]) -> SweepMargins {
         phase_margin: None,
         gain_margin_db: None,
         phase_crossover: None,
+        lower_gain_margin_db: None,
+        lower_phase_crossover: None,
     };
     for i in 1..points.len() {
         let (w0, l0) = points[i - 1];
         let (w1, l1) = points[i];
         let (m0, m1) = (l0.abs().log10(), l1.abs().log10());
+        let at = |f: f64| 10f64.powf(w0.log10() + f * (w1.log10() - w0.log10()));
         if out.crossover.is_none() && m0 >= 0.0 && m1 < 0.0 {
             let f = m0 / (m0 - m1);
-            let w = 10f64.powf(w0.log10() + f * (w1.log10() - w0.log10()));
-            out.crossover = Some(w);
+            out.crossover = Some(at(f));
             out.phase_margin = Some(180.0 + phases[i - 1] + f * (phases[i] - phases[i - 1]));
         }
-        // Every crossing of −180° (mod 360°); the gain margin is the smallest.
+        // Every crossing of −180° (mod 360°), sorted into upper and lower margins.
         let (lo, hi) = (phases[i - 1].min(phases[i]), phases[i - 1].max(phases[i]));
         let mut k = ((hi + 180.0) / 360.0).floor();
         while -180.0 + 360.0 * k >= lo {
@@ -225,10 +272,14 @@ pub fn margins(points: &[(f64, Phasor)]) -> SweepMargins {
             if target <= hi && (phases[i] - phases[i - 1]).abs() > 0.0 {
                 let f = (target - phases[i - 1]) / (phases[i] - phases[i - 1]);
                 let gm = -20.0 * (m0 + f * (m1 - m0));
-                if out.gain_margin_db.is_none_or(|g| gm < g) {
-                    out.gain_margin_db = Some(gm);
-                    out.phase_crossover =
-                        Some(10f64.powf(w0.log10() + f * (w1.log10() - w0.log10())));
+                if gm >= 0.0 {
+                    if out.gain_margin_db.is_none_or(|g| gm < g) {
+                        out.gain_margin_db = Some(gm);
+                        out.phase_crossover = Some(at(f));
+                    }
+                } else if out.lower_gain_margin_db.is_none_or(|g| gm > g) {
+                    out.lower_gain_margin_db = Some(gm);
+                    out.lower_phase_crossover = Some(at(f));
                 }
             }
             k -= 1.0;
@@ -279,5 +330,49 @@ mod tests {
         assert!((m.phase_crossover.expect("wpc") - wpc).abs() < 0.05 * wpc);
         let gm = -20.0 * (k / wpc).log10();
         assert!((m.gain_margin_db.expect("gm") - gm).abs() < 0.3);
+    }
+
+    #[test]
+    fn a_crossing_above_unit_gain_is_a_lower_margin_and_the_upper_one_stays() {
+        // L = k (s + 1)² e^{−sT} / s³, conditionally stable: ∠L rises through −180° near
+        // 1 rad/s with |L| ≈ 2k (a gain reduction margin) and falls back through it at high
+        // frequency, past the crossover, through the delay (a gain increase margin).
+        let (k, t) = (5.0, 0.05);
+        let phase = |w: f64| -1.5 * PI + 2.0 * w.atan() - w * t;
+        let mag = |w: f64| k * (1.0 + w * w) / (w * w * w);
+        let points: Vec<(f64, Phasor)> = (0..400)
+            .map(|i| {
+                let w = 0.05 * 1.02f64.powi(i);
+                let (m, p) = (mag(w), phase(w));
+                (
+                    w,
+                    Phasor {
+                        re: m * p.cos(),
+                        im: m * p.sin(),
+                    },
+                )
+            })
+            .collect();
+        // The two −180° crossings, by bisection on the exact phase.
+        let crossing = |mut lo: f64, mut hi: f64| {
+            let rising = phase(hi) > phase(lo);
+            for _ in 0..100 {
+                let mid = 0.5 * (lo + hi);
+                if (phase(mid) > -PI) == rising {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        let (w_low, w_high) = (crossing(0.1, 3.0), crossing(10.0, 60.0));
+        let m = margins(&points);
+        let lower = m.lower_gain_margin_db.expect("lower margin");
+        let upper = m.gain_margin_db.expect("upper margin");
+        assert!((lower + 20.0 * mag(w_low).log10()).abs() < 0.1, "{m:?}");
+        assert!((upper + 20.0 * mag(w_high).log10()).abs() < 0.1, "{m:?}");
+        // About −20 dB and +16 dB, PM 53° at 5 rad/s: every specification met.
+        assert!(m.meets_specs(), "{m:?}");
     }
 }

@@ -28,8 +28,11 @@ pub struct LinearCase {
 /// The margins at one loop break.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
 pub struct AxisMargins {
-    /// Gain margin (dB; None: infinite).
+    /// Upper gain margin (dB, a −180° crossing with |L| < 1; None: infinite).
     pub gain_margin_db: Option<f64>,
+    /// Lower gain margin (dB, < 0: the crossing with |L| > 1 closest to 0 dB; None: none).
+    #[serde(default)]
+    pub lower_gain_margin_db: Option<f64>,
     /// Phase margin (deg; None: no crossover).
     pub phase_margin_deg: Option<f64>,
     /// Gain-crossover frequency (rad/s).
@@ -43,9 +46,10 @@ pub struct AxisMargins {
 }
 
 impl AxisMargins {
-    /// GM ≥ 6 dB, PM ≥ 45°, crossover ≤ 10 rad/s (thesis 5.3).
+    /// GM ≥ 6 dB up and ≤ −6 dB down, PM ≥ 45°, crossover ≤ 10 rad/s (thesis 5.3).
     pub fn meets(&self) -> bool {
         self.gain_margin_db.is_none_or(|g| g >= 6.0)
+            && self.lower_gain_margin_db.is_none_or(|g| g <= -6.0)
             && self.phase_margin_deg.is_some_and(|p| p >= 45.0)
             && self.crossover_rad_s.is_some_and(|w| w <= 10.0)
     }

@@ -110,8 +110,9 @@ fn linear_table(cases: &[LinearCase], out: &Path) -> Result<String, EvalError> {
     let results = analyse(cases, out)?;
     let axis = |m: &evaluation::robustness::linear::AxisMargins| {
         format!(
-            "{} | {} | {} | {} ({} dB)",
+            "{} / {} | {} | {} | {} ({} dB)",
             opt(m.gain_margin_db, 1),
+            opt(m.lower_gain_margin_db, 1),
             opt(m.phase_margin_deg, 1),
             opt(m.crossover_rad_s, 2),
             opt(m.disk_margin, 2),
@@ -142,4 +143,4 @@ fn linear_table(cases: &[LinearCase], out: &Path) -> Result<String, EvalError> {
 }
 
 /// The header of the tables of [`linear_table`].
-const LINEAR_HEADER: &str = "| speed | state | max Re(λ) | roll GM dB | roll PM ° | roll ωc | roll disk α (GM) | pitch GM dB | pitch PM ° | pitch ωc | pitch disk α (GM) | specs |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+const LINEAR_HEADER: &str = "| speed | state | max Re(λ) | roll GM+ / GM− dB | roll PM ° | roll ωc | roll disk α (GM) | pitch GM+ / GM− dB | pitch PM ° | pitch ωc | pitch disk α (GM) | specs |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
