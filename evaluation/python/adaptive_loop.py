@@ -8,10 +8,18 @@ d(nu_net)/dt = g . e, e = [y_r - y, y_r' - y', y_r'' - y''] per axis; g is measu
 nnrfc.fmu itself by central differences of one doStep from the analysed state (so the
 e-modification's |e| term, even in e, cancels), with the weights of that state. The applied
 correction is nu_net through the first-order low-pass of adaptive_bandwidth (if set) and
-enters the cyclic as -nu / (spring control) (the inversion's own division). With the 30 ms
-sampled-data delay of the 50 Hz co-simulation (a 5th-order Pade at the plant input), each
-loop is broken at its actuator with the other closed: gain and phase margins, crossover,
-disk margin (python-control), and the closed loop's eigenvalues.
+enters the cyclic as -nu / (spring control) (the inversion's own division).
+
+The loop is analysed as the 50 Hz co-simulation runs it, in discrete time: the plant held
+over each step (ZOH), the controller's output applied one step after the measurements it
+came from (Jacobi), and the update and the filter in the discrete form nnrfc.fmu steps them
+(`controller_model`). A continuous model with a 30 ms Pade delay at the plant input puts
+the update path behind the whole delay; in the FMU the update takes the present sample and
+the filter the updated output, about 20 ms earlier, and that model gave the shipped roll
+loop 5.7 dB where the broken-loop sweep through cosim measures 10.3 dB. Each loop is broken
+at its actuator with the other closed: gain (upper and lower) and phase margins, crossover
+and disk margin from the frequency response up to the Nyquist frequency (python-control),
+and the closed loop's eigenvalues as rates ln|z|/H.
 
 The state analysed is nnrfc.fmu at trim with zero weights, or an FMU state saved by cosim's
 [snapshots] during a flight (weights trained, before and after a fault); the plant is
@@ -84,7 +92,16 @@ def update_gains(s, nnrfc, y0):
 
 
 def controller_model(s, nnrfc, y0):
-    """The controller as a state-space system from MEASURED to [delta_lon, delta_lat]."""
+    """The controller as the co-simulation runs it: a discrete-time system at the step H from
+    the MEASURED outputs y_k (read at t_k) to the cyclic u_k the plant holds over
+    [t_k, t_k+1] (the value nnrfc.fmu output after its previous step: Jacobi's one step).
+
+    Per axis, with e = -y(rows), the update gain g, the filter's a = 1 - exp(-w H):
+      nu_net[k+1] = nu_net[k] + H g.e_k             (the update takes the present sample)
+      nu_f[k+1]   = (1-a) nu_f[k] + a nu_net[k+1]   (exact discretization, updated target)
+      c[k+1]      = K y_k - nu_f[k+1] / (spring control)
+      u_k         = c[k]
+    """
     unknowns = [nnrfc.vr[k] for k in ls.CYCLIC]
     K = np.zeros((2, len(ls.MEASURED)))
     for j, name in enumerate(ls.MEASURED):
@@ -94,41 +111,54 @@ def controller_model(s, nnrfc, y0):
     bandwidth = s.getReal([nnrfc.vr["adaptive_bandwidth"]])[0]
     gains = update_gains(s, nnrfc, y0) if adaptation else {a: np.zeros(3) for a in AXES}
     n_y = len(ls.MEASURED)
-    filtered = bandwidth > 0.0
-    n_x = 4 if filtered else 2  # network integrators [pitch, roll], then their filters
-    A = np.zeros((n_x, n_x)); B = np.zeros((n_x, n_y)); C = np.zeros((2, n_x))
+    G = np.zeros((2, n_y))   # nu_net increments per H, rows [pitch, roll]
+    Cm = np.zeros((2, 2))    # nu_f -> cyclic [delta_lon, delta_lat]
     for k, (axis, (cyclic, rows, spring, control, _)) in enumerate(AXES.items()):
-        # nu_net' = g . e = -g . y(rows)
         for g, row in zip(gains[axis], rows):
-            B[k, row] = -g
-        applied = k
-        if filtered:
-            applied = 2 + k
-            A[applied, applied] = -bandwidth
-            A[applied, k] = bandwidth
-        C[cyclic, applied] = -1.0 / (model[spring] * model[control])
-    return ct.ss(A, B, C, K), K, gains, model, bandwidth
+            G[k, row] = -g
+        Cm[cyclic, k] = -1.0 / (model[spring] * model[control])
+    a = 1.0 - np.exp(-bandwidth * H) if bandwidth > 0.0 else 1.0
+    I2, Z2 = np.eye(2), np.zeros((2, 2))
+    # state [nu_net, nu_f, c]
+    A = np.block([[I2, Z2, Z2], [a * I2, (1 - a) * I2, Z2], [a * Cm, (1 - a) * Cm, Z2]])
+    B = np.vstack([H * G, a * H * G, K + a * H * Cm @ G])
+    C = np.hstack([Z2, Z2, I2])
+    return ct.ss(A, B, C, np.zeros((2, n_y)), H), K, gains, model, bandwidth
+
+
+# Frequencies of the margins, up to just below the Nyquist frequency of the 50 Hz loop.
+OMEGA = np.logspace(-2, np.log10(0.999 * np.pi / H), 4000)
+
+
+def frequency_margins(loop):
+    """Gain margins (upper, lower), phase margin and crossover from the loop's response on
+    OMEGA (a discrete loop of this order is beyond python-control's polynomial margins)."""
+    response = ct.frd(loop, OMEGA)
+    _, pm, _, _, wgc, _ = ct.stability_margins(response)
+    return ls.gain_margins(response), pm, wgc
 
 
 def analyse(plant, controller):
-    """Eigenvalues of the closed loop and per-axis margins at the actuator breaks."""
-    delayed = ct.series(ls.pade_delay(2), plant)
-    closed = ct.feedback(delayed, controller, sign=1)
-    eig = np.linalg.eigvals(closed.A)
+    """Eigenvalues of the sampled-data closed loop (as continuous-time rates, ln|z|/H) and
+    per-axis margins at the actuator breaks: plant held over each step (ZOH), controller as
+    `controller_model` gives it."""
+    plant_d = ct.c2d(plant, H, method="zoh")
+    closed = ct.feedback(plant_d, controller, sign=1)
+    z = np.linalg.eigvals(closed.A)
+    eig = np.log(np.maximum(np.abs(z), 1e-300)) / H + 1j * np.angle(z) / H
     axes = {}
     for axis, i in (("pitch", 0), ("roll", 1)):
         other = 1 - i
         keep_other = np.zeros((2, 2)); keep_other[other, other] = 1.0
-        c_other = ct.series(controller, ct.ss([], [], [], keep_other))
-        go = ct.feedback(delayed, c_other, sign=1)
+        c_other = ct.series(controller, ct.ss([], [], [], keep_other, H))
+        go = ct.feedback(plant_d, c_other, sign=1)
         pick = np.zeros((1, 2)); pick[0, i] = 1.0
-        loop = -ct.series(ct.ss(go.A, go.B[:, [i]], go.C, go.D[:, [i]]),
-                          ct.series(controller, ct.ss([], [], [], pick)))
-        gm, pm, _, wpc, wgc, _ = ct.stability_margins(loop)
-        omega = np.logspace(-2, 3, 2000)
-        disk = ct.disk_margins(loop, omega)
+        loop = -ct.series(ct.ss(go.A, go.B[:, [i]], go.C, go.D[:, [i]], H),
+                          ct.series(controller, ct.ss([], [], [], pick, H)))
+        gm, pm, wgc = frequency_margins(loop)
+        disk = ct.disk_margins(loop, OMEGA)
         axes[axis] = {
-            "gain_margin_db": float(20 * np.log10(gm)) if np.isfinite(gm) and gm > 0 else float("inf"),
+            **gm,
             "phase_margin_deg": float(pm),
             "crossover_rad_s": float(wgc),
             "disk_margin": float(disk[0]),
@@ -165,7 +195,7 @@ def meets(r, zero_tol=1e-6):
     ok = r["max_real_eigenvalue"] <= zero_tol
     for axis in ("roll", "pitch"):
         a = r[axis]
-        ok &= a["gain_margin_db"] >= 6.0 and a["phase_margin_deg"] >= 45.0 and a["crossover_rad_s"] <= 10.0
+        ok &= ls.margins_met(a)
     return bool(ok)
 
 
