@@ -85,8 +85,11 @@ fn companion(d: &DesiredDynamics) -> Matrix3<f64> {
 /// stability: with ε = 1 on both axes, pitch 2.1 (14.5 rad/s) and roll 6.5 at hover, flown
 /// as a 16 rad/s pitch cycle from Γ = 2.5; with pitch ε = 0.5, pitch 7.3–9.1 at 0–20 m/s.
 /// Roll keeps ε = 1: its tracking lives on the rate error (ε 0.8 raises its RMS error by a
-/// quarter).
-pub const RATE_ERROR_WEIGHT: [f64; N_OUTPUTS] = [1.0, 0.5];
+/// quarter). Pitch's ε trades phase margin for gain margin in the broken-loop sweep at hover
+/// (calm): at Γ = 4.5, ε 0.35 gave 40° / 8.0 dB, 0.5 50° / 6.3 dB, 0.7 58° / 2.6 dB; at the
+/// shipped Γ = 3.5, 0.5 gave 51° / 7.2 dB and 0.55 54° / 6.6 dB, and 0.55 keeps 47.6° after
+/// the longitudinal effectiveness fault, where 0.5 keeps 45.0°.
+pub const RATE_ERROR_WEIGHT: [f64; N_OUTPUTS] = [1.0, 0.55];
 
 /// The learning law's settings.
 #[derive(Debug, Clone, Copy, PartialEq)]

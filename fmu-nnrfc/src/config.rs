@@ -112,9 +112,11 @@ impl Default for Config {
     /// Defaults designed on the plant's linearization at 0, 10 and 20 m/s with the cyclic
     /// servo and 30 ms of delay (README, nnrfc.fmu, desired error dynamics): roll a = 3 rad/s,
     /// ζ = 0.4, ω = 0.8 √L_b1; pitch a = 3, ζ = 0.4, ω = √M_a1; reference a = 6, ζ = 0.9,
-    /// ω = 4 rad/s; learning rates roll 4, pitch 4.5, and a 35 rad/s low-pass on the adaptive output (sized with the loop analysis that
-    /// includes the update law, `evaluation/python/adaptive_loop.py`, and the broken-loop
-    /// sweep through cosim, `robustness-eval`).
+    /// ω = 4 rad/s; learning rates roll 4, pitch 3.5 (pitch ε 0.55) and a 35 rad/s low-pass
+    /// on the adaptive output, sized with the broken-loop sweep through cosim
+    /// (`robustness-eval`): pitch Γ 4.5 left 43° of phase margin after the longitudinal
+    /// effectiveness fault and 6.3 dB of gain margin at hover; 3.0 missed the hub-stiffness
+    /// fault goal (0.51).
     fn default() -> Self {
         Self {
             trim_speed: 0.0,
@@ -133,7 +135,7 @@ impl Default for Config {
                 zeta: 0.4,
                 omega_ratio: 1.0,
                 rate_error_weight: crate::adaptive::RATE_ERROR_WEIGHT[1],
-                learning_rate: 4.5,
+                learning_rate: 3.5,
             },
             reference: DesiredDynamics {
                 pole: 6.0,

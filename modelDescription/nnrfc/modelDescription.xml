@@ -195,13 +195,13 @@
       <Real unit="1" min="0" max="10" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.rate_error_weight" valueReference="120" description="pitch: weight of the rate and acceleration errors in the adaptive element's training signal" causality="parameter" variability="fixed">
-      <Real unit="1" min="0" max="10" start="0.5"/>
+      <Real unit="1" min="0" max="10" start="0.55"/>
     </ScalarVariable>
     <ScalarVariable name="roll.learning_rate" valueReference="121" description="roll adaptive output's learning rate: a constant inversion error is learnt at half this rate (1/s)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1e6" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="pitch.learning_rate" valueReference="122" description="pitch adaptive output's learning rate: a constant inversion error is learnt at half this rate (1/s)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0" max="1e6" start="4.5"/>
+      <Real unit="1" min="0" max="1e6" start="3.5"/>
     </ScalarVariable>
     <ScalarVariable name="adaptive_bandwidth" valueReference="123" description="bandwidth of the first-order low-pass between the adaptive element and the pseudo-control (0: none)" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0" max="1e3" start="35"/>
