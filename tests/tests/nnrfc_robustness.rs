@@ -8,6 +8,8 @@
 use evaluation::cosim::run_master;
 use evaluation::loop_metrics::Axis;
 use evaluation::loop_sweep::{FREQUENCIES, loop_transfer, margins, scenario_with};
+use evaluation::parallel;
+use evaluation::robustness::linear::{self, LinearCase};
 use evaluation::sim_margins::{self, Actuator, Flown, Perturbation};
 use testbed_tests::workspace_root;
 
@@ -16,27 +18,63 @@ fn closed_loop_ssp() -> std::path::PathBuf {
 }
 
 #[test]
-fn the_shipped_loop_meets_the_specifications_by_the_broken_loop_sweep_at_hover() {
+fn the_shipped_loop_meets_the_specifications_by_the_sweep_and_the_linear_analysis_agrees() {
     // The controller as users fly it (estimates and adaptation on, the estimator running),
-    // one loop broken at a time at its actuator: the measure that the simulations below
-    // confirm (a gain of 2 at the pitch actuator, 6.3 dB measured, holds; 2.6 is lost).
+    // one loop broken at a time at its actuator, at hover and 20 m/s: the measure that the
+    // simulations below confirm (a gain of 2 at the pitch actuator, 6.6 dB measured, holds).
     let ssp = closed_loop_ssp();
     let dir = workspace_root().join("scenarios");
-    for axis in [Axis::Roll, Axis::Pitch] {
-        let points: Vec<_> = FREQUENCIES
+    let speeds = [0.0, 20.0];
+    let jobs: Vec<(f64, Axis, f64)> = speeds
+        .iter()
+        .flat_map(|&v| [Axis::Roll, Axis::Pitch].map(|a| (v, a)))
+        .flat_map(|(v, a)| FREQUENCIES.map(|w| (v, a, w)))
+        .collect();
+    let points = parallel::map(&jobs, |&(v, axis, w)| {
+        let run = run_master(&ssp, &scenario_with(v, axis, w, &[]), &dir).expect("run");
+        loop_transfer(&run.table, axis, w).expect("recorded")
+    });
+    // The linear analysis of the same loops at trim with zero weights (adaptive_loop.py,
+    // discrete time as cosim steps it) beside each sweep.
+    let cases: Vec<LinearCase> = speeds
+        .iter()
+        .map(|&speed| LinearCase {
+            label: format!("trim {speed} m/s"),
+            speed,
+            snapshot: None,
+            plant: Default::default(),
+            controller: Default::default(),
+        })
+        .collect();
+    let work = tempfile::tempdir().expect("work dir");
+    let linear = linear::analyse(&cases, work.path()).expect("adaptive_loop.py");
+    for (k, chunk) in points.chunks(FREQUENCIES.len()).enumerate() {
+        let (speed, axis, _) = jobs[k * FREQUENCIES.len()];
+        let measured: Vec<_> = FREQUENCIES
             .iter()
-            .map(|&w| {
-                let run = run_master(&ssp, &scenario_with(0.0, axis, w, &[]), &dir).expect("run");
-                (w, loop_transfer(&run.table, axis, w).expect("recorded"))
-            })
+            .copied()
+            .zip(chunk.iter().copied())
             .collect();
-        let m = margins(&points);
-        assert!(
-            m.gain_margin_db.is_none_or(|g| g >= 6.0)
-                && m.phase_margin.is_some_and(|p| p >= 45.0)
-                && m.crossover.is_some_and(|w| w <= 10.0),
-            "{axis:?}: {m:?}"
+        let m = margins(&measured);
+        assert!(m.meets_specs(), "{speed} m/s {axis:?}: {m:?}");
+        let r = &linear[speeds.iter().position(|&v| v == speed).expect("speed")];
+        let l = match axis {
+            Axis::Roll => &r.roll,
+            Axis::Pitch => &r.pitch,
+        };
+        assert!(l.meets(), "linear {speed} m/s {axis:?}: {l:?}");
+        // Agreement within what the linear model leaves out (the network's slope at the
+        // weights the sweep trains, the estimator, the sweep's fit): measured 0.3-1.4 dB,
+        // 1.2-2.2 deg and 1-5% at these speeds and axes.
+        let (gm, pm, wc) = (
+            m.gain_margin_db.expect("sweep GM"),
+            m.phase_margin.expect("sweep PM"),
+            m.crossover.expect("sweep crossover"),
         );
+        let close = (l.gain_margin_db.expect("linear GM") - gm).abs() <= 2.0
+            && (l.phase_margin_deg.expect("linear PM") - pm).abs() <= 5.0
+            && (l.crossover_rad_s.expect("linear crossover") / wc - 1.0).abs() <= 0.1;
+        assert!(close, "{speed} m/s {axis:?}: sweep {m:?}, linear {l:?}");
     }
 }
 
