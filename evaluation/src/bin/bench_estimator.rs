@@ -4,8 +4,8 @@
 //!
 //! 1. The 40 s hover identification flight of `scenarios/hover_estimation.toml` (3211s on
 //!    the collective, pedal, longitudinal and lateral cyclic), ideal and noisy, simulated
-//!    once and replayed to the estimator: all eight channels, window 150, every mode, DM and
-//!    MDM; the wall time of each `step` (median, 99th percentile, worst, mean) and the
+//!    once and replayed to the estimator: all eight channels, window 150, the FMU's defaults
+//!    (`fmu_estimator::fmu::default_config`, what users fly) and then every mode, DM and MDM; the wall time of each `step` (median, 99th percentile, worst, mean) and the
 //!    real-time factor 20 ms / mean on one core.
 //! 2. The selection of 20 regressors from the 150 x 166 candidate matrix of
 //!    `evaluation::estimation::frols_problem`: this crate's OLS against
@@ -113,9 +113,12 @@ fn bench() -> Result<(), EvalError> {
     println!(
         "   case   mode      method   median µs      p99 µs    worst µs     mean µs   × real time"
     );
+    let shipped = fmu_estimator::fmu::default_config().map_err(EvalError::Model)?;
     let mut steps = Vec::new();
     for noisy in [false, true] {
         let samples = fly(noisy)?;
+        // The FMU's defaults first (what users fly), then every mode and method.
+        let mut configs = vec![("shipped".to_owned(), "default", shipped.clone())];
         for mode in MODES {
             for (method, name) in [(Method::Delta, "DM"), (Method::ModifiedDelta, "MDM")] {
                 let config = Config {
@@ -124,27 +127,29 @@ fn bench() -> Result<(), EvalError> {
                     max_neurons: 150,
                     ..Config::for_mode(mode)
                 };
-                let mut t = replay(&samples, &config)?;
-                let mean = t.iter().sum::<f64>() / t.len() as f64;
-                t.sort_by(f64::total_cmp);
-                let case = if noisy { "noisy" } else { "ideal" };
-                let (median, p99, worst) =
-                    (percentile(&t, 0.5), percentile(&t, 0.99), t[t.len() - 1]);
-                println!(
-                    "   {case:6} {:9} {name:6} {:11.1} {:11.1} {:11.1} {:11.1} {:13.0}",
-                    mode.name(),
-                    median * 1e6,
-                    p99 * 1e6,
-                    worst * 1e6,
-                    mean * 1e6,
-                    STEP / mean
-                );
-                steps.push(serde_json::json!({
-                    "case": case, "mode": mode.name(), "method": name,
-                    "median_us": median * 1e6, "p99_us": p99 * 1e6, "worst_us": worst * 1e6,
-                    "mean_us": mean * 1e6, "real_time_factor": STEP / mean,
-                }));
+                configs.push((mode.name().to_owned(), name, config));
             }
+        }
+        for (mode, name, config) in &configs {
+            let mut t = replay(&samples, config)?;
+            let mean = t.iter().sum::<f64>() / t.len() as f64;
+            t.sort_by(f64::total_cmp);
+            let case = if noisy { "noisy" } else { "ideal" };
+            let (median, p99, worst) =
+                (percentile(&t, 0.5), percentile(&t, 0.99), t[t.len() - 1]);
+            println!(
+                "   {case:6} {mode:9} {name:7} {:11.1} {:11.1} {:11.1} {:11.1} {:13.0}",
+                median * 1e6,
+                p99 * 1e6,
+                worst * 1e6,
+                mean * 1e6,
+                STEP / mean
+            );
+            steps.push(serde_json::json!({
+                "case": case, "mode": mode, "method": name,
+                "median_us": median * 1e6, "p99_us": p99 * 1e6, "worst_us": worst * 1e6,
+                "mean_us": mean * 1e6, "real_time_factor": STEP / mean,
+            }));
         }
     }
     report.insert("step".into(), serde_json::Value::Array(steps));
