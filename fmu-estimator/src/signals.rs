@@ -1,4 +1,4 @@
-//! The estimator's signals (DESIGN 4): the network inputs of thesis 4.6 (ten states and the
+//! The estimator's signals, named as heli.fmu publishes them: the network inputs of thesis 4.6 (ten states and the
 //! five control deltas), the eight identified channels, and the derivatives of the
 //! parametrized model of thesis 4.5.6 with the channel and input each is read from.
 
@@ -80,7 +80,7 @@ const fn str_eq(a: &str, b: &str) -> bool {
 /// A derivative: the change of a channel with one input, others held (thesis 4.5.3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DerivativeSpec {
-    /// Name (DESIGN 4; `ref.<name>` in heli.fmu).
+    /// Name, the thesis symbol (`ref.<name>` in heli.fmu).
     pub name: &'static str,
     /// Channel index.
     pub channel: usize,

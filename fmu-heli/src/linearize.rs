@@ -167,7 +167,7 @@ pub fn linearize_full(
 /// A named stability or control derivative and where it sits in (A, B).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DerivativeSpec {
-    /// Name as in DESIGN 4 (`ref.<name>` in the FMU).
+    /// Name, the thesis symbol (`ref.<name>` in heli.fmu, the same name in estimator.fmu).
     pub name: &'static str,
     /// Row (state whose rate it is).
     pub row: usize,

@@ -10,7 +10,8 @@ use crate::rng::Gaussian;
 /// Number of sensed signals.
 pub const N_SENSED: usize = 19;
 
-/// The sensed signals, in output order (DESIGN 4 names).
+/// The sensed signals, in output order: the names heli.fmu publishes and the estimator and
+/// controller connect to.
 pub const SENSED: [&str; N_SENSED] = [
     "u", "v", "w", "phi", "theta", "psi", "p", "q", "r", "a1", "b1", "ax", "ay", "az", "p_dot",
     "q_dot", "r_dot", "a1_dot", "b1_dot",

@@ -1,4 +1,6 @@
-//! Packaging an FMU crate's release cdylib with its model description (DESIGN 2 layout).
+//! Packaging an FMU crate's release cdylib with its model description: `modelDescription.xml`
+//! at the archive's root, the library under `binaries/<platform>/`, the documentation under
+//! `documentation/` (FMI 2.0, section 2.3).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
