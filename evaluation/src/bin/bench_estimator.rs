@@ -135,8 +135,7 @@ fn bench() -> Result<(), EvalError> {
             let mean = t.iter().sum::<f64>() / t.len() as f64;
             t.sort_by(f64::total_cmp);
             let case = if noisy { "noisy" } else { "ideal" };
-            let (median, p99, worst) =
-                (percentile(&t, 0.5), percentile(&t, 0.99), t[t.len() - 1]);
+            let (median, p99, worst) = (percentile(&t, 0.5), percentile(&t, 0.99), t[t.len() - 1]);
             println!(
                 "   {case:6} {mode:9} {name:7} {:11.1} {:11.1} {:11.1} {:11.1} {:13.0}",
                 median * 1e6,
