@@ -4,9 +4,11 @@
 //!
 //! 1. The 40 s hover identification flight of `scenarios/hover_estimation.toml` (3211s on
 //!    the collective, pedal, longitudinal and lateral cyclic), ideal and noisy, simulated
-//!    once and replayed to the estimator: all eight channels, window 150, the FMU's defaults
-//!    (`fmu_estimator::fmu::default_config`, what users fly) and then every mode, DM and MDM; the wall time of each `step` (median, 99th percentile, worst, mean) and the
-//!    real-time factor 20 ms / mean on one core.
+//!    once and replayed to the estimator: all eight channels; the FMU's defaults
+//!    (`fmu_estimator::fmu::default_config`, what users fly: adaptive MDM, window 100), the
+//!    same at window 150, then every mode, DM and MDM, at window 150; the wall time of each
+//!    `step` (median, 99th percentile, worst, mean) and the real-time factor 20 ms / mean on
+//!    one core.
 //! 2. The selection of 20 regressors from the 150 x 166 candidate matrix of
 //!    `evaluation::estimation::frols_problem`: this crate's OLS against
 //!    `FROLS.error_reduction_ratio` (sysidentpy 0.9.0, numpy), medians of repeated runs.
@@ -117,8 +119,19 @@ fn bench() -> Result<(), EvalError> {
     let mut steps = Vec::new();
     for noisy in [false, true] {
         let samples = fly(noisy)?;
-        // The FMU's defaults first (what users fly), then every mode and method.
-        let mut configs = vec![("shipped".to_owned(), "default", shipped.clone())];
+        // The FMU's defaults first (what users fly: adaptive MDM, window 100), the same at
+        // window 150, then every mode and method at window 150.
+        let mut configs = vec![
+            ("shipped".to_owned(), "w 100", shipped.clone()),
+            (
+                "shipped".to_owned(),
+                "w 150",
+                Config {
+                    window: 150,
+                    ..shipped.clone()
+                },
+            ),
+        ];
         for mode in MODES {
             for (method, name) in [(Method::Delta, "DM"), (Method::ModifiedDelta, "MDM")] {
                 let config = Config {
