@@ -156,8 +156,9 @@ def gain_margins(loop):
     (MIL-F-9490D 3.1.3.6) asks for both: upper >= 6 dB, lower <= -6 dB. None: no crossing.
     """
     gms, _, _, wpcs, _, _ = ct.stability_margins(loop, returnall=True)
-    upper = [(g, w) for g, w in zip(np.atleast_1d(gms), np.atleast_1d(wpcs)) if np.isfinite(g) and g >= 1]
-    lower = [(g, w) for g, w in zip(np.atleast_1d(gms), np.atleast_1d(wpcs)) if np.isfinite(g) and 0 < g < 1]
+    crossings = [(g, w) for g, w in zip(np.atleast_1d(gms), np.atleast_1d(wpcs)) if np.isfinite(g) and g > 0]
+    upper = [(g, w) for g, w in crossings if g >= 1]
+    lower = [(g, w) for g, w in crossings if g < 1]
     up = min(upper) if upper else None
     low = max(lower) if lower else None
     return {

@@ -218,14 +218,30 @@ pub struct SweepMargins {
     pub lower_phase_crossover: Option<f64>,
 }
 
+/// The loop specifications (thesis 5.3, gain margin both ways) on one loop's margins: upper
+/// GM ≥ 6 dB (None: no such crossing), lower GM ≤ −6 dB (None: no such crossing), PM ≥ 45°
+/// and crossover ≤ 10 rad/s (both required).
+pub fn meets_loop_specs(
+    gain_margin_db: Option<f64>,
+    lower_gain_margin_db: Option<f64>,
+    phase_margin_deg: Option<f64>,
+    crossover_rad_s: Option<f64>,
+) -> bool {
+    gain_margin_db.is_none_or(|g| g >= 6.0)
+        && lower_gain_margin_db.is_none_or(|g| g <= -6.0)
+        && phase_margin_deg.is_some_and(|p| p >= 45.0)
+        && crossover_rad_s.is_some_and(|w| w <= 10.0)
+}
+
 impl SweepMargins {
-    /// The loop specifications (thesis 5.3, gain margin both ways): upper GM ≥ 6 dB, lower
-    /// GM ≤ −6 dB, PM ≥ 45°, crossover ≤ 10 rad/s.
+    /// The loop specifications ([`meets_loop_specs`]) on the measured margins.
     pub fn meets_specs(&self) -> bool {
-        self.gain_margin_db.is_none_or(|g| g >= 6.0)
-            && self.lower_gain_margin_db.is_none_or(|g| g <= -6.0)
-            && self.phase_margin.is_some_and(|p| p >= 45.0)
-            && self.crossover.is_some_and(|w| w <= 10.0)
+        meets_loop_specs(
+            self.gain_margin_db,
+            self.lower_gain_margin_db,
+            self.phase_margin,
+            self.crossover,
+        )
     }
 }
 

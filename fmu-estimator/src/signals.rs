@@ -1,6 +1,7 @@
-//! The estimator's signals, named as heli.fmu publishes them: the network inputs of thesis 4.6 (ten states and the
-//! five control deltas), the eight identified channels, and the derivatives of the
-//! parametrized model of thesis 4.5.6 with the channel and input each is read from.
+//! The estimator's signals, named as heli.fmu publishes them: the network inputs of thesis
+//! 4.6 (ten states and the five control deltas), the eight identified channels, and the
+//! derivatives of the parametrized model of thesis 4.5.6 with the channel and input each is
+//! read from.
 
 /// Network inputs, in this order in every sample (SI units, radians).
 pub const INPUTS: [&str; 15] = [

@@ -46,12 +46,14 @@ pub struct AxisMargins {
 }
 
 impl AxisMargins {
-    /// GM ≥ 6 dB up and ≤ −6 dB down, PM ≥ 45°, crossover ≤ 10 rad/s (thesis 5.3).
+    /// The loop specifications ([`crate::loop_sweep::meets_loop_specs`]) on these margins.
     pub fn meets(&self) -> bool {
-        self.gain_margin_db.is_none_or(|g| g >= 6.0)
-            && self.lower_gain_margin_db.is_none_or(|g| g <= -6.0)
-            && self.phase_margin_deg.is_some_and(|p| p >= 45.0)
-            && self.crossover_rad_s.is_some_and(|w| w <= 10.0)
+        crate::loop_sweep::meets_loop_specs(
+            self.gain_margin_db,
+            self.lower_gain_margin_db,
+            self.phase_margin_deg,
+            self.crossover_rad_s,
+        )
     }
 }
 
