@@ -91,10 +91,12 @@ def update_gains(s, nnrfc, y0):
     return gains
 
 
-def controller_model(s, nnrfc, y0):
+def controller_model(s, nnrfc, y0, gain_scale=None):
     """The controller as the co-simulation runs it: a discrete-time system at the step H from
     the MEASURED outputs y_k (read at t_k) to the cyclic u_k the plant holds over
     [t_k, t_k+1] (the value nnrfc.fmu output after its previous step: Jacobi's one step).
+    `gain_scale` (axis -> factor) multiplies that axis's measured update gains, as a learning
+    rate that many times the FMU's would.
 
     Per axis, with e = -y(rows), the update gain g, the filter's a = 1 - exp(-w H):
       nu_net[k+1] = nu_net[k] + H g.e_k             (the update takes the present sample)
@@ -110,6 +112,7 @@ def controller_model(s, nnrfc, y0):
     adaptation = s.getBoolean([nnrfc.vr["adaptation"]])[0]
     bandwidth = s.getReal([nnrfc.vr["adaptive_bandwidth"]])[0]
     gains = update_gains(s, nnrfc, y0) if adaptation else {a: np.zeros(3) for a in AXES}
+    gains = {a: g * (gain_scale or {}).get(a, 1.0) for a, g in gains.items()}
     n_y = len(ls.MEASURED)
     G = np.zeros((2, n_y))   # nu_net increments per H, rows [pitch, roll]
     Cm = np.zeros((2, 2))    # nu_f -> cyclic [delta_lon, delta_lat]
@@ -138,14 +141,20 @@ def frequency_margins(loop):
     return ls.gain_margins(response), pm, wgc
 
 
+def closed_loop_eigenvalues(plant_d, controller):
+    """Eigenvalues of the sampled-data closed loop as continuous-time rates ln|z|/H + j arg z/H
+    (the plant discretized already, `plant_d`)."""
+    closed = ct.feedback(plant_d, controller, sign=1)
+    z = np.linalg.eigvals(closed.A)
+    return np.log(np.maximum(np.abs(z), 1e-300)) / H + 1j * np.angle(z) / H
+
+
 def analyse(plant, controller):
     """Eigenvalues of the sampled-data closed loop (as continuous-time rates, ln|z|/H) and
     per-axis margins at the actuator breaks: plant held over each step (ZOH), controller as
     `controller_model` gives it."""
     plant_d = ct.c2d(plant, H, method="zoh")
-    closed = ct.feedback(plant_d, controller, sign=1)
-    z = np.linalg.eigvals(closed.A)
-    eig = np.log(np.maximum(np.abs(z), 1e-300)) / H + 1j * np.angle(z) / H
+    eig = closed_loop_eigenvalues(plant_d, controller)
     axes = {}
     for axis, i in (("pitch", 0), ("roll", 1)):
         other = 1 - i

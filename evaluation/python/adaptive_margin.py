@@ -1,20 +1,16 @@
 """How far the adaptive element's learning rate is from destabilizing the closed loop, from
 the FMUs' FMI interfaces only.
 
-The weight update W' = -Gamma sigma r, r = e^T P b, acts as an integrator from the tracking
-errors e = [y_r - y, y_r' - rate, y_r'' - acceleration] of each axis to its pseudo-control
-correction nu_ad. Its gains g = d(nu_ad')/de are measured on nnrfc.fmu itself: from zero
-weights, one doStep of h with one error component set (the reference model at trim, the
-measured attitude, rate or acceleration moved by a small amount), nu_ad after the step over h;
-the FMU state is restored between probes (g = -Gamma sigma.sigma P b). Then, with the other
-terms fixed (reference at trim, network slopes zero), the loop is
-
-    nu_ad = (1/s) g . e,   e = -[y, y', y''](s),   delta = -nu_ad / (spring control)
-
-through the closed loop of heli.fmu (linearized through Model Exchange) and nnrfc.fmu's
-static law (directional derivatives), with the 30 ms sampled-data delay (loop_specs.py).
-Its gain margin is the factor by which the learning rate can grow before the loop loses
-stability, at the frequency where it would oscillate.
+The weight update W' = -Gamma sigma e^T P b acts as an integrator from each axis's tracking
+errors to its pseudo-control correction; its gains g = d(nu_net')/de are proportional to the
+learning rate Gamma. This tool takes the sampled-data loop of adaptive_loop.py (heli.fmu
+linearized through Model Exchange and held over each 20 ms step, nnrfc.fmu's static law
+from its directional derivatives, the update and the low-pass in the discrete form the FMU
+steps them, its output applied one step later) at trim with zero weights, multiplies one
+axis's update gains by k, the other axis's left as shipped, and bisects for the smallest k
+at which an eigenvalue of the closed loop leaves the unit circle. That k is the axis's
+learning-rate margin; the critical eigenvalue's angle over H is the frequency the loop
+would oscillate at.
 
 Usage: python adaptive_margin.py HELI_FMU NNRFC_FMU [--speeds 0 10 20] [--json OUT]
 """
@@ -24,70 +20,74 @@ import json
 
 import control as ct
 import numpy as np
+
+import adaptive_loop as al
 import loop_specs as ls
 
-H = 0.02
-PROBE = 1e-4
-AXES = {
-    # axis: (cyclic index, [attitude, rate, acceleration] inputs, spring, control, nu_ad output)
-    "pitch": (0, ["theta", "q", "q_dot"], "M_a1", "A_lon", "nu_ad.pitch"),
-    "roll": (1, ["phi", "p", "p_dot"], "L_b1", "B_lat", "nu_ad.roll"),
-}
+# A closed-loop rate (1/s) above this is unstable: the plant's neutral modes (heading,
+# position) sit at zero to rounding, as in adaptive_loop.meets.
+ZERO_RATE = 1e-6
+# Bisection stops when the bracket on k is this narrow, relative.
+RELATIVE_TOLERANCE = 1e-4
+# Largest k tried: beyond it the margin is reported as at least this.
+LARGEST_FACTOR = 1000.0
 
 
-def update_gains(nnrfc, speed, y0):
-    """Per axis, g = d(nu_ad')/d(e) (rad/s^3 per s per unit error), and the model in use."""
-    s = ls.controller_at_trim(nnrfc, speed, y0, "gain")
-    inputs = [nnrfc.vr[k] for k in ls.MEASURED]
-    model = {k: s.getReal([nnrfc.vr["model." + k]])[0] for k in ls.DERIVATIVES}
-    learning_rate = {a: s.getReal([nnrfc.vr[a + ".learning_rate"]])[0] for a in ("roll", "pitch")}
-    start = s.getFMUstate()
-    gains = {}
-    for axis, (_, names, *_rest, out) in AXES.items():
-        g = []
-        for name in names:
-            s.setFMUstate(start)
-            y = np.array(y0, dtype=float)
-            y[ls.MEASURED.index(name)] += PROBE
-            s.setReal(inputs, list(y))
-            s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
-            nu = s.getReal([nnrfc.vr[out]])[0]
-            # The measurement moved by +PROBE is an error of -PROBE.
-            g.append(-nu / (H * PROBE))
-        gains[axis] = np.array(g)
-    s.freeFMUstate(start)
-    s.terminate()
-    s.freeInstance()
-    return gains, model, learning_rate
+def critical_factor(plant_d, controller_at):
+    """The smallest factor k >= 0 at which the closed loop with `controller_at(k)` is
+    unstable, and the rate and frequency (rad/s) of its critical eigenvalue there; None
+    if it is stable up to LARGEST_FACTOR. Raises if it is unstable at k = 0."""
+    def worst(k):
+        eig = al.closed_loop_eigenvalues(plant_d, controller_at(k))
+        i = int(np.argmax(eig.real))
+        return eig[i]
+
+    if worst(0.0).real > ZERO_RATE:
+        raise ValueError("the loop is unstable without the update")
+    low, high = 0.0, 1.0
+    while worst(high).real <= ZERO_RATE:
+        low, high = high, 2.0 * high
+        if high > LARGEST_FACTOR:
+            return None
+    while high - low > RELATIVE_TOLERANCE * high:
+        mid = 0.5 * (low + high)
+        if worst(mid).real > ZERO_RATE:
+            high = mid
+        else:
+            low = mid
+    return high, worst(high)
 
 
 def margins(heli_path, nnrfc_path, speeds):
+    """Per speed and axis: the learning rate, the update gains, the margin k, the critical
+    learning rate k Gamma and the oscillation frequency."""
     heli, nnrfc = ls.Fmu(heli_path), ls.Fmu(nnrfc_path)
     results = []
     try:
         for speed in speeds:
             A, B, C, D, y0 = ls.plant_linearization(heli, speed)
-            K, _ = ls.controller_gain(nnrfc, speed, y0)
-            gains, model, learning_rate = update_gains(nnrfc, speed, y0)
-            plant = ct.series(ls.pade_delay(2), ct.ss(A, B, C, D))
-            closed = ct.feedback(plant, K, sign=1)
-            for axis, (i, names, spring, control, _) in AXES.items():
-                rows = [ls.MEASURED.index(n) for n in names]
-                to_errors = ct.ss(closed.A, closed.B[:, [i]], closed.C[rows, :],
-                                  closed.D[rows][:, [i]])
-                # delta = -nu_ad/(S C); nu_ad = (1/s) g.e; e = -y: delta feeds back on itself
-                # through g.T_y / (s S C), so the return ratio of the negative-feedback
-                # convention is L = -g.T_y / (s S C).
-                gain = ct.ss([], [], [], [(-gains[axis]).tolist()])
-                loop = gain * to_errors * ct.tf([1.0 / (model[spring] * model[control])], [1, 0])
-                gm, _, _, wpc, _, _ = ct.stability_margins(loop)
+            plant_d = ct.c2d(ct.ss(A, B, C, D), al.H, method="zoh")
+            s = al.controller_state(nnrfc, speed, y0, None, {})
+            learning_rate = {a: s.getReal([nnrfc.vr[a + ".learning_rate"]])[0] for a in al.AXES}
+            start = s.getFMUstate()
+            for axis in al.AXES:
+                def controller_at(k):
+                    s.setFMUstate(start)
+                    return al.controller_model(s, nnrfc, y0, {axis: k})[0]
+
+                gains = al.controller_model(s, nnrfc, y0)[2][axis]
+                found = critical_factor(plant_d, controller_at)
+                k, eig = found if found else (float("inf"), complex(float("nan"), float("nan")))
                 results.append({
                     "speed": speed, "axis": axis, "learning_rate": learning_rate[axis],
-                    "update_gains": gains[axis].tolist(),
-                    "learning_rate_margin": float(gm),
-                    "critical_learning_rate": float(gm * learning_rate[axis]),
-                    "oscillation_rad_s": float(wpc),
+                    "update_gains": gains.tolist(),
+                    "learning_rate_margin": float(k),
+                    "critical_learning_rate": float(k * learning_rate[axis]),
+                    "oscillation_rad_s": float(abs(eig.imag)),
                 })
+            s.freeFMUstate(start)
+            s.terminate()
+            s.freeInstance()
     finally:
         heli.close(); nnrfc.close()
     return results

@@ -79,11 +79,13 @@ fn companion(d: &DesiredDynamics) -> Matrix3<f64> {
 ///
 /// The training signal r = eᵀPb leans on the rate and acceleration errors in proportion to ε,
 /// and those are what the servos and the sample delay lag by most near each axis's error
-/// dynamics frequency. `evaluation/python/adaptive_margin.py` linearizes the weight update
-/// through the closed loop (heli.fmu through Model Exchange, nnrfc.fmu through its
-/// directional derivatives, 30 ms delay) and gives the learning rate at which it loses
-/// stability: with ε = 1 on both axes, pitch 2.1 (14.5 rad/s) and roll 6.5 at hover, flown
-/// as a 16 rad/s pitch cycle from Γ = 2.5; with pitch ε = 0.5, pitch 7.3–9.1 at 0–20 m/s.
+/// dynamics frequency. `evaluation/python/adaptive_margin.py` closes the weight update in the
+/// sampled-data loop (heli.fmu through Model Exchange held over each step, nnrfc.fmu through
+/// its directional derivatives and its discrete update) and gives the learning rate at which
+/// it loses stability. With ε = 1 on pitch that limit was about 2 (a continuous version of
+/// the tool: 2.1 at 14.5 rad/s), flown as a 16 rad/s pitch cycle from Γ = 2.5. With the
+/// shipped ε and low-pass it is roll 7.4 (17.5 rad/s) and pitch 8.7–10.5 (15 rad/s) at
+/// 0–20 m/s; flown after the hub fault at hover, roll cycles from Γ = 7–8 and pitch from 8.5.
 /// Roll keeps ε = 1: its tracking lives on the rate error (ε 0.8 raises its RMS error by a
 /// quarter). Pitch's ε trades phase margin for gain margin in the broken-loop sweep at hover
 /// (calm): at Γ = 4.5, ε 0.35 gave 40° / 8.0 dB, 0.5 50° / 6.3 dB, 0.7 58° / 2.6 dB; at the

@@ -80,10 +80,10 @@ def test_specifications_with_a_priori_derivatives(nnrfc_fmu):
 
 
 def test_the_learning_rate_keeps_a_margin_against_the_adaptive_loop_instability(nnrfc_fmu):
-    # evaluation/python/adaptive_margin.py: the weight update linearized through the closed loop with the
-    # 30 ms delay. Flown, the prediction holds to about 10%: roll cycles from Gamma = 6
-    # (predicted 6.5); with the earlier rate-error weight 1 on pitch, pitch cycled from 2.5
-    # (predicted 2.1, the default was then 2). Measured margins now 1.63-2.27.
+    # evaluation/python/adaptive_margin.py: the weight update closed in the sampled-data loop.
+    # Flown after the hub fault at hover, the prediction holds to about 10%: roll cycles from
+    # Gamma = 7-8 (predicted 7.4), pitch from 8.5 (predicted 8.7). Margins now 1.84-2.99;
+    # 1.5 leaves room for a learning rate raised by half before the loop oscillates.
     results = adaptive_margin.margins(str(HELI), str(nnrfc_fmu), [0.0, 10.0, 20.0])
     for r in results:
         assert r["learning_rate_margin"] >= 1.5, r
