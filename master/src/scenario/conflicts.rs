@@ -15,7 +15,7 @@ pub fn overlapping_sets(signals: &[Signal]) -> Option<String> {
             if a.target != b.target || sequential_faults(a, b) {
                 continue;
             }
-            let ((a0, a1), (b0, b1)) = (a.shape.active(), b.shape.active());
+            let ((a0, a1), (b0, b1)) = (a.active(), b.active());
             let (from, until) = (a0.max(b0), a1.min(b1));
             if from < until - EDGE_TOLERANCE {
                 let when = match (from.is_finite(), until.is_finite()) {
@@ -59,6 +59,7 @@ mod tests {
             target: "x".into(),
             mode: Mode::Set,
             shape,
+            end: None,
             origin: Origin::Signal(n),
         }
     }
@@ -83,6 +84,7 @@ mod tests {
             "{m}"
         );
         let fault = |n, start| Signal {
+            end: None,
             origin: Origin::Fault(n),
             ..set(
                 n,

@@ -101,6 +101,7 @@ struct SignalSpec {
     file: Option<String>,
     column: Option<String>,
     interpolation: Option<Interpolation>,
+    end: Option<f64>,
 }
 
 /// `[[fault]]`: `target` takes `value` from `time` on.
@@ -496,12 +497,24 @@ impl Scenario {
         }
         let mut signals = Vec::new();
         for (i, spec) in raw.signal.iter().enumerate() {
-            signals.push(Signal {
+            let signal = Signal {
                 target: spec.target.clone(),
                 mode: spec.mode.unwrap_or(Mode::Set),
                 shape: shape(spec, i, dir).map_err(invalid)?,
+                end: spec.end,
                 origin: Origin::Signal(i + 1),
-            });
+            };
+            if let Some(end) = spec.end {
+                let (from, _) = signal.shape.active();
+                if !end.is_finite() || end <= from {
+                    return Err(invalid(format!(
+                        "signal {} ({}): end = {end} must be a finite time after the signal starts ({from} s)",
+                        i + 1,
+                        spec.target
+                    )));
+                }
+            }
+            signals.push(signal);
         }
         // Faults in time order (stable): a later fault on a target replaces an earlier one.
         let mut faults: Vec<(usize, _)> = raw.fault.iter().enumerate().collect();
@@ -522,6 +535,7 @@ impl Scenario {
                     value: f.value,
                     initial: None,
                 },
+                end: None,
                 origin: Origin::Fault(i + 1),
             });
         }
@@ -597,6 +611,26 @@ signals = ["heli.phi"]
         assert_eq!(s.signals[1].value(19.9), None);
         assert_eq!(s.signals[1].value(20.0), Some(0.5));
         assert_eq!(s.parameters.len(), 2);
+    }
+
+    #[test]
+    fn a_repeating_excitation_ends_where_it_is_told_and_not_before_it_starts() {
+        let text = "[experiment]\nstop = 10.0\nstep = 0.02\n[[signal]]\ntarget = \"x\"\nkind = \"doublet\"\nstart = 0.0\namplitude = 1.0\nduration = 0.1\nperiod = 0.2\nend = 4.0\n";
+        let s = Scenario::parse(text, Path::new(".")).expect("parses");
+        let x = &s.signals[0];
+        assert_eq!(x.value(3.98), Some(-1.0));
+        assert_eq!(x.value(4.0), None);
+        assert_eq!(x.value(9.0), None);
+        assert_eq!(x.active(), (0.0, 4.0));
+        // A later signal on the same target may take over from the end.
+        let relay = format!(
+            "{text}[[signal]]\ntarget = \"x\"\nkind = \"step\"\nstart = 4.0\nvalue = 2.0\n"
+        );
+        let s = Scenario::parse(&relay, Path::new(".")).expect("no overlap");
+        assert_eq!(s.signals[1].value(5.0), Some(2.0));
+        let early = text.replace("end = 4.0", "end = 0.0");
+        let e = Scenario::parse(&early, Path::new(".")).expect_err("ends before it starts");
+        assert!(e.to_string().contains("end = 0"), "{e}");
     }
 
     #[test]

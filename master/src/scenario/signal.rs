@@ -128,6 +128,9 @@ pub struct Signal {
     pub mode: Mode,
     /// Form.
     pub shape: Shape,
+    /// The time (s) from which the signal is inactive whatever its kind (a repeating
+    /// excitation for a window of the run); None: as its shape says.
+    pub end: Option<f64>,
     /// Where the scenario declared it.
     pub origin: Origin,
 }
@@ -264,9 +267,19 @@ impl Shape {
 }
 
 impl Signal {
-    /// The shape's value at `t`, or `None` where it is inactive.
+    /// The shape's value at `t`, or `None` where it is inactive (from `end` on, too).
     pub fn value(&self, t: f64) -> Option<f64> {
-        self.shape.value(t)
+        match self.end {
+            Some(end) if t >= end - EDGE_TOLERANCE => None,
+            _ => self.shape.value(t),
+        }
+    }
+
+    /// The times (s) from which and until which the signal is active: its shape's window,
+    /// cut at `end`.
+    pub fn active(&self) -> (f64, f64) {
+        let (from, until) = self.shape.active();
+        (from, self.end.map_or(until, |end| until.min(end)))
     }
 
     /// What the target receives when the connection (or start value) delivers `base`.
@@ -414,6 +427,7 @@ mod tests {
             target: "x".into(),
             mode: Mode::Add,
             shape: Shape::Constant { value: 1.0 },
+            end: None,
             origin: Origin::Signal(1),
         };
         assert_eq!(add.apply(0.0, 2.0), 3.0);
@@ -430,6 +444,7 @@ mod tests {
                 value: 9.0,
                 initial: None,
             },
+            end: None,
             origin: Origin::Fault(1),
         };
         assert_eq!(late.apply(1.0, 2.0), 2.0);
