@@ -14,7 +14,7 @@
 //! contract nothing here is undefined behaviour; outside it, null pointers, foreign instance
 //! pointers (checked by a cookie) and unknown FMU state handles are detected and refused.
 
-use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::instance::{Instance, SavedState};
@@ -24,52 +24,10 @@ use crate::model::{Fmi2Model, InstanceInfo};
 use crate::status::{FmuKind, Status, StatusKind};
 use crate::uri::resource_dir_from_uri;
 
-/// `fmi2Component`.
-pub type Component = *mut c_void;
-/// `fmi2FMUstate`.
-pub type FmuState = *mut c_void;
-/// `fmi2Status`, `fmi2Type` and `fmi2StatusKind` are C enums: passed as `unsigned int`.
-pub type RawEnum = c_uint;
-/// `fmi2Boolean`.
-pub type RawBoolean = c_int;
-/// `fmi2ValueReference`.
-pub type ValueReference = c_uint;
-
-/// `fmi2CallbackLogger`.
-pub type LoggerCallback =
-    unsafe extern "C" fn(*mut c_void, *const c_char, RawEnum, *const c_char, *const c_char, ...);
-
-/// `fmi2CallbackFunctions` (field order and types as in `fmi2FunctionTypes.h`).
-#[repr(C)]
-pub struct CallbackFunctions {
-    /// `logger`, may be NULL.
-    pub logger: Option<LoggerCallback>,
-    /// `allocateMemory` (not used: `canNotUseMemoryManagementFunctions="true"`).
-    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    /// `freeMemory` (not used).
-    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    /// `stepFinished` (not used: no asynchronous steps).
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, RawEnum)>,
-    /// `componentEnvironment`, passed back to the logger untouched.
-    pub component_environment: *mut c_void,
-}
-
-/// `fmi2EventInfo`.
-#[repr(C)]
-pub struct EventInfoC {
-    /// `newDiscreteStatesNeeded`.
-    pub new_discrete_states_needed: RawBoolean,
-    /// `terminateSimulation`.
-    pub terminate_simulation: RawBoolean,
-    /// `nominalsOfContinuousStatesChanged`.
-    pub nominals_of_continuous_states_changed: RawBoolean,
-    /// `valuesOfContinuousStatesChanged`.
-    pub values_of_continuous_states_changed: RawBoolean,
-    /// `nextEventTimeDefined`.
-    pub next_event_time_defined: RawBoolean,
-    /// `nextEventTime`.
-    pub next_event_time: f64,
-}
+pub use fmi2_abi::types::{
+    CallbackFunctions, Component, EventInfoC, FmuState, LoggerCallback, RawBoolean, RawEnum,
+    ValueReference,
+};
 
 const COOKIE: u64 = 0x584d_4649_3252_5331; // "XMFI2RS1"
 const FREED: u64 = 0xdead_dead_dead_dead;

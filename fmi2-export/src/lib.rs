@@ -6,7 +6,8 @@
 //! process, `fmi2Reset` and bit-exact FMU state get/set/serialize. All export-side `unsafe`
 //! is in [`ffi`].
 
-pub mod abi;
+pub use fmi2_abi::functions as abi;
+mod abi_check;
 pub mod description;
 pub mod ffi;
 pub mod instance;
@@ -17,7 +18,7 @@ pub mod settings;
 pub mod slots;
 pub mod state_blob;
 pub mod state_fuzz;
-pub mod status;
+pub use fmi2_abi::status;
 mod uri;
 pub mod variables;
 

@@ -44,10 +44,10 @@ fn generate_header(dir: &Path) -> PathBuf {
         .collect();
     let header = dir.join("fmi2rs_abi.h");
     cbindgen::Builder::new()
-        .with_crate(workspace_root().join("fmi2-export"))
+        .with_crate(workspace_root().join("fmi2-abi"))
         .with_config(config)
         .generate()
-        .expect("cbindgen parses the export crate")
+        .expect("cbindgen parses the fmi2-abi crate")
         .write_to_file(&header);
     header
 }

@@ -6,12 +6,14 @@
 //! returns the FMU's status. The FMU's log messages arrive through a small C shim (the logger
 //! callback is variadic) and are kept with the instance until [`Instance::take_messages`].
 
-use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
-pub use fmi2_export::Status;
-use fmi2_export::abi::{FUNCTION_NAMES, MODEL_EXCHANGE_ONLY};
+pub use fmi2_abi::Status;
+use fmi2_abi::functions as f;
+use fmi2_abi::types::{CallbackFunctions, Component, RawEnum};
+use fmi2_abi::{FUNCTION_NAMES, FmuKind, MODEL_EXCHANGE_ONLY, StatusKind};
 
 /// A message the FMU sent to the logger callback.
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
@@ -61,40 +63,30 @@ pub struct CallError {
     pub messages: Vec<String>,
 }
 
-type Component = *mut c_void;
-
-/// The functions the master calls; the other Co-Simulation functions are checked present.
+/// The functions the master calls, with the standard's types; the other Co-Simulation
+/// functions are checked present.
 struct Api {
-    instantiate: unsafe extern "C" fn(
-        *const c_char,
-        c_uint,
-        *const c_char,
-        *const c_char,
-        *const Callbacks,
-        c_int,
-        c_int,
-    ) -> Component,
-    free_instance: unsafe extern "C" fn(Component),
-    setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_uint,
-    enter_initialization_mode: unsafe extern "C" fn(Component) -> c_uint,
-    exit_initialization_mode: unsafe extern "C" fn(Component) -> c_uint,
-    terminate: unsafe extern "C" fn(Component) -> c_uint,
-    reset: unsafe extern "C" fn(Component) -> c_uint,
-    get_real: unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> c_uint,
-    set_real: unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> c_uint,
-    get_integer: unsafe extern "C" fn(Component, *const c_uint, usize, *mut c_int) -> c_uint,
-    set_integer: unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> c_uint,
-    get_boolean: unsafe extern "C" fn(Component, *const c_uint, usize, *mut c_int) -> c_uint,
-    set_boolean: unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> c_uint,
-    set_string:
-        unsafe extern "C" fn(Component, *const c_uint, usize, *const *const c_char) -> c_uint,
-    do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_uint,
-    get_real_status: unsafe extern "C" fn(Component, c_uint, *mut f64) -> c_uint,
-    get_boolean_status: unsafe extern "C" fn(Component, c_uint, *mut c_int) -> c_uint,
-    get_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_uint,
-    free_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_uint,
-    serialized_fmu_state_size: unsafe extern "C" fn(Component, *mut c_void, *mut usize) -> c_uint,
-    serialize_fmu_state: unsafe extern "C" fn(Component, *mut c_void, *mut c_char, usize) -> c_uint,
+    instantiate: f::fmi2InstantiateRS,
+    free_instance: f::fmi2FreeInstanceRS,
+    setup_experiment: f::fmi2SetupExperimentRS,
+    enter_initialization_mode: f::fmi2EnterInitializationModeRS,
+    exit_initialization_mode: f::fmi2ExitInitializationModeRS,
+    terminate: f::fmi2TerminateRS,
+    reset: f::fmi2ResetRS,
+    get_real: f::fmi2GetRealRS,
+    set_real: f::fmi2SetRealRS,
+    get_integer: f::fmi2GetIntegerRS,
+    set_integer: f::fmi2SetIntegerRS,
+    get_boolean: f::fmi2GetBooleanRS,
+    set_boolean: f::fmi2SetBooleanRS,
+    set_string: f::fmi2SetStringRS,
+    do_step: f::fmi2DoStepRS,
+    get_real_status: f::fmi2GetRealStatusRS,
+    get_boolean_status: f::fmi2GetBooleanStatusRS,
+    get_fmu_state: f::fmi2GetFMUstateRS,
+    free_fmu_state: f::fmi2FreeFMUstateRS,
+    serialized_fmu_state_size: f::fmi2SerializedFMUstateSizeRS,
+    serialize_fmu_state: f::fmi2SerializeFMUstateRS,
 }
 
 /// The 34 functions of FMI 2.0 Co-Simulation (common and CS): all but the Model Exchange
@@ -192,18 +184,6 @@ impl Library {
     }
 }
 
-/// `fmi2CallbackFunctions`, field for field (filled by the C shim).
-#[repr(C)]
-struct Callbacks {
-    logger: *const c_void,
-    allocate_memory: *const c_void,
-    free_memory: *const c_void,
-    step_finished: *const c_void,
-    component_environment: *mut c_void,
-}
-
-const _: () = assert!(size_of::<Callbacks>() == 40);
-
 type ReceiveFn = extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
 
 /// What `componentEnvironment` points to: the Rust receiver and its state.
@@ -214,7 +194,7 @@ struct Environment {
 }
 
 unsafe extern "C" {
-    fn cosim_fill_callbacks(callbacks: *mut Callbacks, environment: *mut Environment);
+    fn cosim_fill_callbacks(callbacks: *mut CallbackFunctions, environment: *mut Environment);
 }
 
 /// The messages an instance has logged.
@@ -267,11 +247,11 @@ extern "C" fn receive(
 }
 
 /// The interface an instance is created for (only Co-Simulation here).
-const CO_SIMULATION: c_uint = 1;
+const CO_SIMULATION: RawEnum = FmuKind::CoSimulation.raw();
 /// `fmi2LastSuccessfulTime`.
-const LAST_SUCCESSFUL_TIME: c_uint = 2;
+const LAST_SUCCESSFUL_TIME: RawEnum = StatusKind::LastSuccessfulTime.raw();
 /// `fmi2Terminated`.
-const TERMINATED: c_uint = 3;
+const TERMINATED: RawEnum = StatusKind::Terminated.raw();
 
 /// One Co-Simulation instance of an FMU.
 pub struct Instance {
@@ -280,7 +260,7 @@ pub struct Instance {
     name: String,
     book: Arc<LogBook>,
     _environment: Box<Environment>,
-    _callbacks: Box<Callbacks>,
+    _callbacks: Box<CallbackFunctions>,
 }
 
 // SAFETY: FMI 2.0 lets an importer call an instance from any thread as long as calls do
@@ -313,11 +293,11 @@ impl Instance {
             receive,
             user: Arc::as_ptr(&book) as *mut c_void,
         });
-        let mut callbacks = Box::new(Callbacks {
-            logger: std::ptr::null(),
-            allocate_memory: std::ptr::null(),
-            free_memory: std::ptr::null(),
-            step_finished: std::ptr::null(),
+        let mut callbacks = Box::new(CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
             component_environment: std::ptr::null_mut(),
         });
         // SAFETY: both boxes are live and keep their addresses for the instance's lifetime.
@@ -371,7 +351,7 @@ impl Instance {
             .unwrap_or_default()
     }
 
-    fn check(&self, call: &'static str, raw: c_uint) -> Result<Status, CallError> {
+    fn check(&self, call: &'static str, raw: RawEnum) -> Result<Status, CallError> {
         match Status::from_raw(raw) {
             Some(s @ (Status::Ok | Status::Warning | Status::Discard | Status::Pending)) => Ok(s),
             other => {

@@ -59,6 +59,14 @@ pub enum FmuKind {
 }
 
 impl FmuKind {
+    /// The C `fmi2Type` value of this kind.
+    pub const fn raw(self) -> u32 {
+        match self {
+            Self::ModelExchange => 0,
+            Self::CoSimulation => 1,
+        }
+    }
+
     /// The kind for a C `fmi2Type` value, if valid.
     pub fn from_raw(raw: u32) -> Option<Self> {
         match raw {
@@ -91,6 +99,16 @@ pub enum StatusKind {
 }
 
 impl StatusKind {
+    /// The C `fmi2StatusKind` value of this kind.
+    pub const fn raw(self) -> u32 {
+        match self {
+            Self::DoStepStatus => 0,
+            Self::PendingStatus => 1,
+            Self::LastSuccessfulTime => 2,
+            Self::Terminated => 3,
+        }
+    }
+
     /// The status kind for a C value, if valid.
     pub fn from_raw(raw: u32) -> Option<Self> {
         Some(match raw {
@@ -117,5 +135,11 @@ mod tests {
         assert_eq!(FmuKind::from_raw(7), None);
         assert_eq!(StatusKind::from_raw(3), Some(StatusKind::Terminated));
         assert_eq!(StatusKind::from_raw(4), None);
+        for kind in [FmuKind::ModelExchange, FmuKind::CoSimulation] {
+            assert_eq!(FmuKind::from_raw(kind.raw()), Some(kind));
+        }
+        for raw in 0..4 {
+            assert_eq!(StatusKind::from_raw(raw).map(StatusKind::raw), Some(raw));
+        }
     }
 }
