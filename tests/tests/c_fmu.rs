@@ -12,7 +12,7 @@ use c_fmus::{compile_c, fmi2_headers, source_dir, write_fmu};
 use fmi::fmi2::Fmi2Error;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use testbed_tests::model_description::{ModelDescriptionFacts, XmlUnknown};
+use testbed_tests::model_description::{self, ModelDescription, Unknown};
 use testbed_tests::{venv_python, workspace_root};
 
 const STEP: f64 = 0.02;
@@ -95,9 +95,9 @@ fn is_error<T: std::fmt::Debug>(r: Result<T, Fmi2Error>) -> bool {
 
 #[test]
 fn the_model_description_declares_the_documented_interface() {
-    let facts = ModelDescriptionFacts::parse(&model_description());
+    let facts = model_description::parse(&model_description());
     assert_eq!(facts.fmi_version, "2.0");
-    assert_eq!(facts.model_identifiers, [MODEL_IDENTIFIER]);
+    assert_eq!(facts.model_identifiers(), [MODEL_IDENTIFIER]);
     let declared: Vec<(&str, u32)> = facts
         .variables
         .iter()
@@ -373,7 +373,7 @@ fn rust_fmi_steps_the_fmu_and_outputs_follow_new_inputs_at_once() {
 /// turn (from the present operating point).
 fn observed_dependencies(
     inst: &mut InstanceCS,
-    facts: &ModelDescriptionFacts,
+    facts: &ModelDescription,
     vrs: &[u32],
 ) -> [BTreeSet<usize>; 2] {
     let mut deps = [BTreeSet::new(), BTreeSet::new()];
@@ -401,8 +401,8 @@ fn observed_dependencies(
 
 #[test]
 fn rust_fmi_observes_the_dependencies_the_model_structure_declares() {
-    let facts = ModelDescriptionFacts::parse(&model_description());
-    let declared = |list: &[XmlUnknown]| {
+    let facts = model_description::parse(&model_description());
+    let declared = |list: &[Unknown]| {
         [0, 1].map(|j| {
             let deps = list[j].dependencies.clone().expect("explicit dependencies");
             deps.into_iter().collect::<BTreeSet<_>>()
@@ -535,7 +535,7 @@ fn rust_fmi_gets_errors_for_calls_out_of_order_and_unsupported_functions() {
 fn rust_fmi_cannot_instantiate_the_binary_under_another_guid() {
     let dir = tempfile::tempdir().expect("temporary directory");
     let md = model_description();
-    let guid = ModelDescriptionFacts::parse(&md).guid;
+    let guid = model_description::parse(&md).guid;
     let wrong = md.replace(&guid, "{00000000-0000-0000-0000-000000000000}");
     assert_ne!(wrong, md);
     let library = dir.path().join("pd_attitude.so");
@@ -568,7 +568,7 @@ fn a_c_host_checks_refusals_logging_and_every_unsupported_function() {
         &exe,
         &[&rpath],
     );
-    let guid = ModelDescriptionFacts::parse(&model_description()).guid;
+    let guid = model_description::parse(&model_description()).guid;
     let out = Command::new(&exe)
         .arg(&guid)
         .output()

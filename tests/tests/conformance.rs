@@ -3,7 +3,7 @@
 //! pointers, FMU state bit-exactness, two instances, reset, Discard and Model Exchange.
 
 use c_fmus::{compile_c, fmi2_headers};
-use testbed_tests::model_description::ModelDescriptionFacts;
+use testbed_tests::model_description;
 use testbed_tests::{unpack, workspace_root};
 
 const USED: [&str; 14] = [
@@ -26,7 +26,7 @@ const USED: [&str; 14] = [
 #[test]
 fn an_independent_c_importer_finds_heli_fmu_conformant() {
     let fmu = unpack("heli");
-    let facts = ModelDescriptionFacts::parse(&fmu.model_description);
+    let facts = model_description::parse(&fmu.model_description);
     let exe = fmu.dir.path().join("conformance");
     let source = workspace_root().join("tests/c/conformance.c");
     compile_c(&[&source], &[&fmi2_headers()], &exe, &["-ldl", "-lm"]);

@@ -1,23 +1,24 @@
-//! The hand-written `modelDescription/estimator/modelDescription.xml` against the Rust
+//! The generated `modelDescription/estimator/modelDescription.xml`, read back, against the Rust
 //! variable table of estimator.fmu, and the one rule the table cannot say: the estimator's
 //! outputs depend on no input at the same instant (a sample enters at the next step).
 
 use fmi2_export::{Causality, Fmi2Model, FmuKind, InstanceInfo, Logger};
 use fmu_estimator::fmu::EstimatorFmu;
-use testbed_tests::model_description::{ModelDescriptionFacts, assert_agrees_with_table};
+use testbed_tests::model_description::{
+    self, ModelDescription, assert_agrees_with_table, assert_header,
+};
 use testbed_tests::workspace_root;
 
-fn facts() -> ModelDescriptionFacts {
+fn facts() -> ModelDescription {
     let path = workspace_root().join("modelDescription/estimator/modelDescription.xml");
-    ModelDescriptionFacts::parse(
-        &std::fs::read_to_string(path).expect("read the model description"),
-    )
+    model_description::parse(&std::fs::read_to_string(path).expect("read the model description"))
 }
 
 #[test]
 fn header_matches_the_rust_model() {
     let f = facts();
-    f.assert_header(
+    assert_header(
+        &f,
         EstimatorFmu::GUID,
         &["estimator"],
         EstimatorFmu::LOG_CATEGORIES,

@@ -1,4 +1,4 @@
-//! The hand-written `modelDescription/heli/modelDescription.xml` against the Rust variable
+//! The generated `modelDescription/heli/modelDescription.xml`, read back, against the variable
 //! table of heli.fmu: one source of truth, enforced.
 
 use std::collections::BTreeSet;
@@ -7,20 +7,25 @@ use std::str::FromStr;
 use fmi2_export::{Causality, Fmi2Model, FmuKind, InstanceInfo, Logger};
 use fmu_heli::fmu::HeliFmu;
 use fmu_heli::state::{N_PLANT, STATE_NAMES};
-use testbed_tests::model_description::{ModelDescriptionFacts, assert_agrees_with_table};
+use testbed_tests::model_description::{
+    self, ModelDescription, assert_agrees_with_table, assert_header,
+};
 use testbed_tests::workspace_root;
 
-fn facts() -> ModelDescriptionFacts {
+fn facts() -> ModelDescription {
     let path = workspace_root().join("modelDescription/heli/modelDescription.xml");
-    ModelDescriptionFacts::parse(
-        &std::fs::read_to_string(path).expect("read the model description"),
-    )
+    model_description::parse(&std::fs::read_to_string(path).expect("read the model description"))
 }
 
 #[test]
 fn header_matches_the_rust_model() {
     let f = facts();
-    f.assert_header(HeliFmu::GUID, &["heli", "heli"], HeliFmu::LOG_CATEGORIES);
+    assert_header(
+        &f,
+        HeliFmu::GUID,
+        &["heli", "heli"],
+        HeliFmu::LOG_CATEGORIES,
+    );
     let cap = |elem: &str, key: &str| f.capability(elem, key);
     for elem in ["ModelExchange", "CoSimulation"] {
         assert_eq!(cap(elem, "canGetAndSetFMUstate"), Some("true"), "{elem}");
@@ -96,7 +101,7 @@ fn model_structure_lists_outputs_states_and_initial_unknowns() {
 
 /// Inputs and states each output and derivative is found to depend on, by perturbing every
 /// known at several operating points through the model's own interface.
-fn measured_dependencies(f: &ModelDescriptionFacts) -> Vec<(usize, BTreeSet<usize>)> {
+fn measured_dependencies(f: &ModelDescription) -> Vec<(usize, BTreeSet<usize>)> {
     let inputs: Vec<(usize, u32, f64)> = f
         .variables
         .iter()
@@ -187,7 +192,7 @@ fn declared_dependencies_match_the_measured_ones() {
         .filter(|v| v.causality == "input")
         .map(|v| v.index)
         .collect();
-    let declared: Vec<&testbed_tests::model_description::XmlUnknown> =
+    let declared: Vec<&testbed_tests::model_description::Unknown> =
         f.outputs.iter().chain(&f.derivatives).collect();
     for ((index, measured), unknown) in measured_dependencies(&f).iter().zip(declared) {
         let name = &f.variables[index - 1].name;

@@ -1,23 +1,23 @@
-//! The hand-written `modelDescription/nnrfc/modelDescription.xml` against the Rust variable
+//! The generated `modelDescription/nnrfc/modelDescription.xml`, read back, against the variable
 //! table of nnrfc.fmu, and its model structure against the law: an output listed as
 //! depending on an input moves when that input moves, and one not listed does not.
 
 use fmi2_export::{Causality, Fmi2Model, FmuKind, InstanceInfo, Logger, VarType};
 use fmu_nnrfc::fmu::NnrfcFmu;
-use testbed_tests::model_description::{ModelDescriptionFacts, assert_agrees_with_table};
+use testbed_tests::model_description::{
+    self, ModelDescription, assert_agrees_with_table, assert_header,
+};
 use testbed_tests::workspace_root;
 
-fn facts() -> ModelDescriptionFacts {
+fn facts() -> ModelDescription {
     let path = workspace_root().join("modelDescription/nnrfc/modelDescription.xml");
-    ModelDescriptionFacts::parse(
-        &std::fs::read_to_string(path).expect("read the model description"),
-    )
+    model_description::parse(&std::fs::read_to_string(path).expect("read the model description"))
 }
 
 #[test]
 fn header_matches_the_rust_model() {
     let f = facts();
-    f.assert_header(NnrfcFmu::GUID, &["nnrfc"], NnrfcFmu::LOG_CATEGORIES);
+    assert_header(&f, NnrfcFmu::GUID, &["nnrfc"], NnrfcFmu::LOG_CATEGORIES);
     let cap = |key: &str| f.capability("CoSimulation", key);
     assert_eq!(cap("providesDirectionalDerivative"), Some("true"));
     assert_eq!(cap("canGetAndSetFMUstate"), Some("true"));

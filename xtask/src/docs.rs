@@ -1,20 +1,9 @@
 //! `documentation/index.html` of an FMU: its hand-written description followed by a table
-//! of every variable read from the model description (so the page cannot go stale).
+//! of every variable, from the same declarations the model description is generated from
+//! (so the page cannot go stale).
 
-use quick_xml::Reader;
-use quick_xml::events::Event;
-
-#[derive(Default)]
-struct Row {
-    name: String,
-    causality: String,
-    variability: String,
-    description: String,
-    kind: String,
-    unit: String,
-    start: String,
-    bounds: String,
-}
+use fmi2_export::VariableTable;
+use fmi2_export::description::{real_text, start_value_text};
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -22,71 +11,8 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-fn attrs(e: &quick_xml::events::BytesStart<'_>) -> Result<Vec<(String, String)>, String> {
-    e.attributes()
-        .map(|a| {
-            let a = a.map_err(|e| e.to_string())?;
-            let key = a.key.as_ref().to_owned();
-            let value = a
-                .normalized_value(quick_xml::XmlVersion::Explicit1_0)
-                .map_err(|e| e.to_string())?
-                .into_owned();
-            Ok((key, value))
-        })
-        .collect()
-}
-
-fn get(list: &[(String, String)], key: &str) -> String {
-    list.iter()
-        .find(|(k, _)| k == key)
-        .map(|(_, v)| v.clone())
-        .unwrap_or_default()
-}
-
-/// The variables of a model description, one row each.
-fn rows(xml: &str) -> Result<Vec<Row>, String> {
-    let mut reader = Reader::from_str(xml);
-    let mut out = Vec::new();
-    let mut current: Option<Row> = None;
-    loop {
-        match reader.read_event().map_err(|e| e.to_string())? {
-            Event::Start(e) | Event::Empty(e) => {
-                let tag = e.name().as_ref().to_owned();
-                let a = attrs(&e)?;
-                if tag == "ScalarVariable" {
-                    current = Some(Row {
-                        name: get(&a, "name"),
-                        causality: get(&a, "causality"),
-                        variability: get(&a, "variability"),
-                        description: get(&a, "description"),
-                        ..Row::default()
-                    });
-                } else if let Some(row) = current.as_mut()
-                    && matches!(tag.as_str(), "Real" | "Integer" | "Boolean" | "String")
-                {
-                    row.kind = tag;
-                    row.unit = get(&a, "unit");
-                    row.start = get(&a, "start");
-                    let (lo, hi) = (get(&a, "min"), get(&a, "max"));
-                    if !lo.is_empty() || !hi.is_empty() {
-                        row.bounds = format!("[{lo}, {hi}]");
-                    }
-                }
-            }
-            Event::End(e) if e.name().as_ref() == "ScalarVariable" => {
-                if let Some(row) = current.take() {
-                    out.push(row);
-                }
-            }
-            Event::Eof => break,
-            _ => {}
-        }
-    }
-    Ok(out)
-}
-
-/// The documentation page for FMU `name`.
-pub fn render(name: &str, model_description: &str, about: &str) -> Result<String, String> {
+/// The documentation page for FMU `name` with the variables of `table`.
+pub fn render(name: &str, table: &VariableTable, about: &str) -> String {
     let mut html = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{name}.fmu</title>\n\
          <style>body{{font-family:sans-serif;max-width:70em;margin:auto}}table{{border-collapse:collapse}}\
@@ -94,19 +20,25 @@ pub fn render(name: &str, model_description: &str, about: &str) -> Result<String
          <h2>Variables</h2>\n<table>\n<tr><th>name</th><th>causality</th><th>variability</th><th>type</th>\
          <th>unit</th><th>start</th><th>bounds</th><th>description</th></tr>\n"
     );
-    for r in rows(model_description)? {
+    for v in table.variables() {
+        let bound = |b: Option<f64>| b.map(real_text).unwrap_or_default();
+        let bounds = if v.min.is_some() || v.max.is_some() {
+            format!("[{}, {}]", bound(v.min), bound(v.max))
+        } else {
+            String::new()
+        };
         html += &format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            escape(&r.name),
-            r.causality,
-            r.variability,
-            r.kind,
-            escape(&r.unit),
-            escape(&r.start),
-            escape(&r.bounds),
-            escape(&r.description)
+            escape(v.name),
+            v.causality.name(),
+            v.variability.name(),
+            v.var_type.name(),
+            escape(v.unit.unwrap_or_default()),
+            escape(&v.start.as_ref().map(start_value_text).unwrap_or_default()),
+            escape(&bounds),
+            escape(v.description)
         );
     }
     html += "</table>\n</body>\n</html>\n";
-    Ok(html)
+    html
 }

@@ -8,6 +8,8 @@ use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
+use fmi2_export::{Fmi2Model, VariableTable};
+
 use crate::docs;
 
 /// An FMU crate of the workspace.
@@ -19,6 +21,8 @@ pub struct FmuCrate {
     pub package: &'static str,
     /// The library name (the cdylib is `lib<lib>.so`).
     pub lib: &'static str,
+    /// The FMU's variable declarations (its `Fmi2Model::variables`).
+    pub variables: fn() -> &'static VariableTable,
 }
 
 /// Every FMU the project builds.
@@ -27,16 +31,19 @@ pub const FMUS: &[FmuCrate] = &[
         name: "heli",
         package: "fmu-heli",
         lib: "fmu_heli",
+        variables: <fmu_heli::fmu::HeliFmu as Fmi2Model>::variables,
     },
     FmuCrate {
         name: "estimator",
         package: "fmu-estimator",
         lib: "fmu_estimator",
+        variables: <fmu_estimator::fmu::EstimatorFmu as Fmi2Model>::variables,
     },
     FmuCrate {
         name: "nnrfc",
         package: "fmu-nnrfc",
         lib: "fmu_nnrfc",
+        variables: <fmu_nnrfc::fmu::NnrfcFmu as Fmi2Model>::variables,
     },
 ];
 
@@ -90,8 +97,11 @@ pub fn package_fmu(root: &Path, fmu: &FmuCrate) -> Result<PathBuf, PackageError>
             .join(format!("lib{}.so", fmu.lib)),
     )?;
     let about = read(&source_dir.join("about.html"))?;
-    let html = docs::render(fmu.name, &md_text, &String::from_utf8_lossy(&about))
-        .map_err(|e| PackageError::Mismatch(format!("{}: {e}", md_path.display())))?;
+    let html = docs::render(
+        fmu.name,
+        (fmu.variables)(),
+        &String::from_utf8_lossy(&about),
+    );
 
     let out_dir = root.join("target/fmu");
     let out = out_dir.join(format!("{}.fmu", fmu.name));

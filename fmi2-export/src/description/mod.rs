@@ -249,13 +249,18 @@ fn log_categories<M: Fmi2Model>(out: &mut String) {
     out.push_str("  </LogCategories>\n");
 }
 
-fn start_text(start: &Start) -> String {
+/// A start value as the XML gives it, before XML escaping.
+pub fn start_value_text(start: &Start) -> String {
     match start {
         Start::Real(x) => real_text(*x),
         Start::Integer(i) => i.to_string(),
         Start::Boolean(b) => bool_text(*b).to_string(),
-        Start::String(s) => escape(s),
+        Start::String(s) => (*s).to_string(),
     }
+}
+
+fn start_text(start: &Start) -> String {
+    escape(&start_value_text(start))
 }
 
 fn variable(

@@ -1,5 +1,6 @@
-//! What the master needs from a `modelDescription.xml`: identity, Co-Simulation
-//! capabilities, variables and output dependencies, with line numbers in every error.
+//! The project's one reader of `modelDescription.xml`: identity, the interfaces and their
+//! capabilities, units, log categories, variables and the model structure, with line numbers
+//! in every error. cosim runs FMUs from it; the tests check the generated descriptions with it.
 
 use crate::xml::{self, Element, XmlError};
 
@@ -59,6 +60,8 @@ pub struct Variable {
     pub description: Option<String>,
     /// 1-based index in `ModelVariables`.
     pub index: usize,
+    /// `derivative`: the index of the state this variable is the derivative of.
+    pub derivative: Option<usize>,
 }
 
 impl Variable {
@@ -112,6 +115,15 @@ pub struct DefaultExperiment {
     pub tolerance: Option<f64>,
 }
 
+/// An `Unknown` of `ModelStructure`.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+pub struct Unknown {
+    /// The variable's 1-based index.
+    pub index: usize,
+    /// The indices it depends on; `None` (no `dependencies` attribute): on every known.
+    pub dependencies: Option<Vec<usize>>,
+}
+
 /// A model description.
 #[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
 pub struct ModelDescription {
@@ -129,10 +141,21 @@ pub struct ModelDescription {
     pub model_exchange: bool,
     /// Variables in order.
     pub variables: Vec<Variable>,
-    /// Per output (by variable index): the indices it depends on; `None` = all knowns.
-    pub output_dependencies: Vec<(usize, Option<Vec<usize>>)>,
+    /// `ModelStructure/Outputs`.
+    pub outputs: Vec<Unknown>,
+    /// `ModelStructure/Derivatives`.
+    pub derivatives: Vec<Unknown>,
+    /// `ModelStructure/InitialUnknowns`.
+    pub initial_unknowns: Vec<Unknown>,
     /// `DefaultExperiment`.
     pub default_experiment: Option<DefaultExperiment>,
+    /// The `ModelExchange` and `CoSimulation` elements with every attribute, in document
+    /// order.
+    pub interfaces: Vec<(String, Vec<(String, String)>)>,
+    /// `UnitDefinitions`: the unit names.
+    pub units: Vec<String>,
+    /// `LogCategories`: the category names.
+    pub log_categories: Vec<String>,
 }
 
 /// Why a model description cannot be used.
@@ -272,7 +295,44 @@ fn variable(
         max,
         description: text("description"),
         index,
+        derivative: typed.attr("derivative").and_then(|d| d.trim().parse().ok()),
     })
+}
+
+/// The `Unknown`s of one `ModelStructure` section, each index within 1..=`n`.
+fn unknowns(
+    structure: &Element,
+    section: &str,
+    n: usize,
+) -> Result<Vec<Unknown>, DescriptionError> {
+    structure
+        .nested(section, "Unknown")
+        .map(|u| {
+            let index: usize = u
+                .attr("index")
+                .and_then(|v| v.trim().parse().ok())
+                .filter(|i| (1..=n).contains(i))
+                .ok_or_else(|| {
+                    content(
+                        u,
+                        format!("an {section}/Unknown has no index within 1..{n}"),
+                    )
+                })?;
+            let dependencies = match u.attr("dependencies") {
+                None => None,
+                Some(d) => Some(
+                    d.split_whitespace()
+                        .map(|x| x.parse::<usize>())
+                        .collect::<Result<Vec<_>, _>>()
+                        .map_err(|_| content(u, format!("dependencies \"{d}\" are not indices")))?,
+                ),
+            };
+            Ok(Unknown {
+                index,
+                dependencies,
+            })
+        })
+        .collect()
 }
 
 impl ModelDescription {
@@ -330,28 +390,23 @@ impl ModelDescription {
         }
         let n = md.variables.len();
         if let Some(structure) = root.child("ModelStructure") {
-            for u in structure.nested("Outputs", "Unknown") {
-                let index: usize = u
-                    .attr("index")
-                    .and_then(|v| v.trim().parse().ok())
-                    .filter(|i| (1..=n).contains(i))
-                    .ok_or_else(|| {
-                        content(u, format!("an Outputs/Unknown has no index within 1..{n}"))
-                    })?;
-                let deps = match u.attr("dependencies") {
-                    None => None,
-                    Some(d) => Some(
-                        d.split_whitespace()
-                            .map(|x| x.parse::<usize>())
-                            .collect::<Result<Vec<_>, _>>()
-                            .map_err(|_| {
-                                content(u, format!("dependencies \"{d}\" are not indices"))
-                            })?,
-                    ),
-                };
-                md.output_dependencies.push((index, deps));
+            md.outputs = unknowns(structure, "Outputs", n)?;
+            md.derivatives = unknowns(structure, "Derivatives", n)?;
+            md.initial_unknowns = unknowns(structure, "InitialUnknowns", n)?;
+        }
+        for interface in ["ModelExchange", "CoSimulation"] {
+            if let Some(el) = root.child(interface) {
+                md.interfaces
+                    .push((interface.to_owned(), el.attributes.clone()));
             }
         }
+        let names = |outer: &str, inner: &str| -> Vec<String> {
+            root.nested(outer, inner)
+                .filter_map(|e| e.attr("name").map(str::to_owned))
+                .collect()
+        };
+        md.units = names("UnitDefinitions", "Unit");
+        md.log_categories = names("LogCategories", "Category");
         Ok(md)
     }
 
@@ -363,15 +418,36 @@ impl ModelDescription {
     /// Whether output `output` depends directly on input `input` (per ModelStructure; an
     /// output without a dependency list depends on every input).
     pub fn feedthrough(&self, output: &Variable, input: &Variable) -> bool {
-        match self
-            .output_dependencies
-            .iter()
-            .find(|(i, _)| *i == output.index)
-        {
-            Some((_, Some(deps))) => deps.contains(&input.index),
-            Some((_, None)) => true,
-            None => true,
+        match self.outputs.iter().find(|u| u.index == output.index) {
+            Some(Unknown {
+                dependencies: Some(deps),
+                ..
+            }) => deps.contains(&input.index),
+            _ => true,
         }
+    }
+
+    /// The `modelIdentifier` of each interface, in document order.
+    pub fn model_identifiers(&self) -> Vec<&str> {
+        self.interfaces
+            .iter()
+            .filter_map(|(_, attributes)| {
+                attributes
+                    .iter()
+                    .find(|(k, _)| k == "modelIdentifier")
+                    .map(|(_, v)| v.as_str())
+            })
+            .collect()
+    }
+
+    /// The attribute `key` of interface `element` (`ModelExchange` or `CoSimulation`).
+    pub fn capability(&self, element: &str, key: &str) -> Option<&str> {
+        self.interfaces
+            .iter()
+            .filter(|(e, _)| e == element)
+            .flat_map(|(_, attributes)| attributes.iter())
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
     }
 }
 
