@@ -1,14 +1,20 @@
 """The loop of the shipped controller with its adaptive element in it, from the FMUs' FMI
 interfaces only: heli.fmu linearized through Model Exchange at the trim of each speed,
-nnrfc.fmu's static law through fmi2GetDirectionalDerivative (the network's slope at its
-present weights included), and the weight update linearized as a dynamic path.
+nnrfc.fmu's static law through fmi2GetDirectionalDerivative, and the adaptive element
+linearized as a dynamic path: its weight update and the trained network's slopes.
 
-The update W' = -Gamma (sigma e^T P b + kappa |e| W) drives the network's output nu_net with
-d(nu_net)/dt = g . e, e = [y_r - y, y_r' - y', y_r'' - y''] per axis; g is measured on
-nnrfc.fmu itself by central differences of one doStep from the analysed state (so the
-e-modification's |e| term, even in e, cancels), with the weights of that state. The applied
-correction is nu_net through the first-order low-pass of adaptive_bandwidth (if set) and
-enters the cyclic as -nu / (spring control) (the inversion's own division).
+The update W' = -Gamma (sigma e^T P b + kappa |e| W) moves the network's output nu_net at
+d(nu_net)/dt = g . e, e = [y_r - y, y_r' - y', y_r'' - y''] per axis. With trained weights
+nu_net also moves at once with its inputs: the measured attitude, rates and flapping
+(slopes S_m, read from nnrfc.fmu's nu_ad_network output at moved inputs, no step) and the
+cyclic it applied over the previous step (S_u, from one doStep with the excitation input
+moved, which moves nothing else the step reads). g is measured on nnrfc.fmu by central
+differences of one doStep from the analysed state, less those slopes (so the
+e-modification's |e| term, even in e, cancels). An earlier version counted the slopes as
+update gain (a static term integrated every step) and read the trained states' margins
+low by up to 11 deg against the sweep from the same flights. The applied correction is
+nu_net through the first-order low-pass of adaptive_bandwidth (if set) and enters the
+cyclic as -nu / (spring control) (the inversion's own division).
 
 The loop is analysed as the 50 Hz co-simulation runs it, in discrete time: the plant held
 over each step (ZOH), the controller's output applied one step after the measurements it
@@ -65,13 +71,57 @@ def controller_state(nnrfc, speed, y0, snapshot, settings):
     return s
 
 
-def update_gains(s, nnrfc, y0):
-    """Per axis, g = d(nu_net')/de from central differences of one doStep."""
+def network_outputs(s, nnrfc):
+    """nu_net [pitch, roll] at the present inputs (nnrfc.fmu evaluates it without a step)."""
+    return np.array(s.getReal([nnrfc.vr[AXES[a][4]] for a in AXES]))
+
+
+def network_slopes(s, nnrfc, y0):
+    """The trained network's slopes at the analysed state: S_m = d(nu_net)/d(MEASURED) by
+    central differences of the output at the present inputs, and S_u = d(nu_net)/d(cyclic
+    applied over the previous step), the network's last two inputs, by one doStep with
+    each excitation input moved (it moves the applied cyclic and nothing else the step
+    reads) and the output read after it. Rows [pitch, roll]; S_u columns CYCLIC order."""
+    inputs = [nnrfc.vr[k] for k in ls.MEASURED]
+    t = s.getRealStatus(2)
+    S_m = np.zeros((2, len(ls.MEASURED)))
+    for j in range(len(ls.MEASURED)):
+        after = []
+        for sign in (1.0, -1.0):
+            y = np.array(y0, dtype=float)
+            y[j] += sign * PROBE
+            s.setReal(inputs, list(y))
+            after.append(network_outputs(s, nnrfc))
+        S_m[:, j] = (after[0] - after[1]) / (2.0 * PROBE)
+    s.setReal(inputs, list(y0))
+    start = s.getFMUstate()
+    S_u = np.zeros((2, 2))
+    excitation = [nnrfc.vr["excitation.lon"], nnrfc.vr["excitation.lat"]]
+    for j in range(2):
+        after = []
+        for sign in (1.0, -1.0):
+            s.setFMUstate(start)
+            x = [0.0, 0.0]
+            x[j] = sign * PROBE
+            s.setReal(excitation, x)
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=H)
+            s.setReal(excitation, [0.0, 0.0])
+            after.append(network_outputs(s, nnrfc))
+        S_u[:, j] = (after[0] - after[1]) / (2.0 * PROBE)
+    s.setFMUstate(start)
+    s.freeFMUstate(start)
+    return S_m, S_u
+
+
+def update_gains(s, nnrfc, y0, K, S_m, S_u):
+    """Per axis, g = d(nu_net')/de, the weight update's own part: the change of nu_net over
+    one doStep with one measurement moved (central differences), less what the network's
+    slopes give at once (S_m for the measurement, S_u for the applied cyclic it moves by K)."""
     inputs = [nnrfc.vr[k] for k in ls.MEASURED]
     t = s.getRealStatus(2)  # fmi2LastSuccessfulTime: the time of the analysed state
     start = s.getFMUstate()
     gains = {}
-    for axis, (_, rows, _, _, out) in AXES.items():
+    for k, (axis, (_, rows, _, _, out)) in enumerate(AXES.items()):
         g = []
         for row in rows:
             after = []
@@ -82,8 +132,10 @@ def update_gains(s, nnrfc, y0):
                 s.setReal(inputs, list(y))
                 s.doStep(currentCommunicationPoint=t, communicationStepSize=H)
                 after.append(s.getReal([nnrfc.vr[out]])[0])
+            moved = (after[0] - after[1]) / (2.0 * PROBE)
+            static = S_m[k, row] + S_u[k] @ K[:, row]
             # The measurement moved by +PROBE is an error of -PROBE.
-            g.append(-(after[0] - after[1]) / (2.0 * PROBE * H))
+            g.append(-(moved - static) / H)
         gains[axis] = np.array(g)
     s.setFMUstate(start)
     s.setReal(inputs, list(y0))
@@ -93,16 +145,22 @@ def update_gains(s, nnrfc, y0):
 
 def controller_model(s, nnrfc, y0, gain_scale=None):
     """The controller as the co-simulation runs it: a discrete-time system at the step H from
-    the MEASURED outputs y_k (read at t_k) to the cyclic u_k the plant holds over
-    [t_k, t_k+1] (the value nnrfc.fmu output after its previous step: Jacobi's one step).
-    `gain_scale` (axis -> factor) multiplies that axis's measured update gains, as a learning
-    rate that many times the FMU's would.
+    the MEASURED outputs y_k (read at t_k) and the cyclic u_k the plant holds over
+    [t_k, t_k+1] to the controller's part c of the next cyclic (u_k+1 = c_k+1 plus what is
+    injected at the break). `gain_scale` (axis -> factor) multiplies that axis's measured
+    update gains, as a learning rate that many times the FMU's would.
 
-    Per axis, with e = -y(rows), the update gain g, the filter's a = 1 - exp(-w H):
-      nu_net[k+1] = nu_net[k] + H g.e_k             (the update takes the present sample)
-      nu_f[k+1]   = (1-a) nu_f[k] + a nu_net[k+1]   (exact discretization, updated target)
-      c[k+1]      = K y_k - nu_f[k+1] / (spring control)
-      u_k         = c[k]
+    Per step k of nnrfc.fmu, with e = -y(rows), the update gain g, the network's slopes S_m
+    (measurements) and S_u (the cyclic it applied over the previous step, p_k), the
+    filter's a = 1 - exp(-w H), the filtered correction f_k at the start of the step:
+      n[k+1]  = n[k] + H g.e_k                       (the weights' part, present sample)
+      nu_k    = n[k+1] + S_m y_k + S_u p_k           (the network at the updated weights)
+      f[k+1]  = (1-a) f[k] + a nu_k                  (exact discretization)
+      c[k+1]  = K y_k + f[k+1] / (-spring control)   (the outputs read after the step)
+      p_k     = u_k - (f_k - f_k-1) / (-spring control)
+    p_k is what the step before output while it ran (with f_k-1): the plant's u_k less the
+    filter's last increment. Without the low-pass (a = 1) the slopes act at once and are in
+    K (the directional derivatives), so S_m is not counted again.
     """
     unknowns = [nnrfc.vr[k] for k in ls.CYCLIC]
     K = np.zeros((2, len(ls.MEASURED)))
@@ -111,22 +169,44 @@ def controller_model(s, nnrfc, y0, gain_scale=None):
     model = {k: s.getReal([nnrfc.vr["model." + k]])[0] for k in ls.DERIVATIVES}
     adaptation = s.getBoolean([nnrfc.vr["adaptation"]])[0]
     bandwidth = s.getReal([nnrfc.vr["adaptive_bandwidth"]])[0]
-    gains = update_gains(s, nnrfc, y0) if adaptation else {a: np.zeros(3) for a in AXES}
-    gains = {a: g * (gain_scale or {}).get(a, 1.0) for a, g in gains.items()}
     n_y = len(ls.MEASURED)
+    if adaptation:
+        S_m, S_u = network_slopes(s, nnrfc, y0)
+        gains = update_gains(s, nnrfc, y0, K, S_m, S_u)
+    else:
+        S_m, S_u = np.zeros((2, n_y)), np.zeros((2, 2))
+        gains = {a: np.zeros(3) for a in AXES}
+    slopes = {"measured": S_m.tolist(), "cyclic": S_u.tolist()}
+    if bandwidth <= 0.0:
+        S_m = np.zeros((2, n_y))
+    gains = {a: g * (gain_scale or {}).get(a, 1.0) for a, g in gains.items()}
     G = np.zeros((2, n_y))   # nu_net increments per H, rows [pitch, roll]
-    Cm = np.zeros((2, 2))    # nu_f -> cyclic [delta_lon, delta_lat]
+    Cm = np.zeros((2, 2))    # f -> cyclic [delta_lon, delta_lat]
     for k, (axis, (cyclic, rows, spring, control, _)) in enumerate(AXES.items()):
         for g, row in zip(gains[axis], rows):
             G[k, row] = -g
         Cm[cyclic, k] = -1.0 / (model[spring] * model[control])
     a = 1.0 - np.exp(-bandwidth * H) if bandwidth > 0.0 else 1.0
     I2, Z2 = np.eye(2), np.zeros((2, 2))
-    # state [nu_net, nu_f, c]
-    A = np.block([[I2, Z2, Z2], [a * I2, (1 - a) * I2, Z2], [a * Cm, (1 - a) * Cm, Z2]])
-    B = np.vstack([H * G, a * H * G, K + a * H * Cm @ G])
-    C = np.hstack([Z2, Z2, I2])
-    return ct.ss(A, B, C, np.zeros((2, n_y)), H), K, gains, model, bandwidth
+    # nu_k = n_k + (H G + S_m) y_k + S_u u_k - S_u Cm f_k + S_u Cm fprev_k
+    Y = H * G + S_m
+    SC = S_u @ Cm
+    # state [n, f, fprev, c]; input [y, u]
+    A = np.block([
+        [I2, Z2, Z2, Z2],
+        [a * I2, (1 - a) * I2 - a * SC, a * SC, Z2],
+        [Z2, I2, Z2, Z2],
+        [Cm @ (a * I2), Cm @ ((1 - a) * I2 - a * SC), a * Cm @ SC, Z2],
+    ])
+    B = np.block([
+        [H * G, Z2],
+        [a * Y, a * S_u],
+        [np.zeros((2, n_y)), Z2],
+        [K + a * Cm @ Y, a * Cm @ S_u],
+    ])
+    C = np.hstack([Z2, Z2, Z2, I2])
+    controller = ct.ss(A, B, C, np.zeros((2, n_y + 2)), H)
+    return controller, K, gains, model, bandwidth, slopes
 
 
 # Frequencies of the margins, up to just below the Nyquist frequency of the 50 Hz loop.
@@ -141,9 +221,18 @@ def frequency_margins(loop):
     return ls.gain_margins(response), pm, wgc
 
 
+def sampled_plant(plant):
+    """The plant held over each step (ZOH) with its input passed through beside its outputs:
+    outputs [MEASURED, cyclic], the inputs `controller_model` takes."""
+    d = ct.c2d(plant, H, method="zoh")
+    n_u = d.B.shape[1]
+    return ct.ss(d.A, d.B, np.vstack([d.C, np.zeros((n_u, d.A.shape[0]))]),
+                 np.vstack([d.D, np.eye(n_u)]), H)
+
+
 def closed_loop_eigenvalues(plant_d, controller):
     """Eigenvalues of the sampled-data closed loop as continuous-time rates ln|z|/H + j arg z/H
-    (the plant discretized already, `plant_d`)."""
+    (the plant as `sampled_plant` gives it)."""
     closed = ct.feedback(plant_d, controller, sign=1)
     z = np.linalg.eigvals(closed.A)
     return np.log(np.maximum(np.abs(z), 1e-300)) / H + 1j * np.angle(z) / H
@@ -153,7 +242,7 @@ def analyse(plant, controller):
     """Eigenvalues of the sampled-data closed loop (as continuous-time rates, ln|z|/H) and
     per-axis margins at the actuator breaks: plant held over each step (ZOH), controller as
     `controller_model` gives it."""
-    plant_d = ct.c2d(plant, H, method="zoh")
+    plant_d = sampled_plant(plant)
     eig = closed_loop_eigenvalues(plant_d, controller)
     axes = {}
     for axis, i in (("pitch", 0), ("roll", 1)):
@@ -186,13 +275,14 @@ def run(heli_path, nnrfc_path, cases):
             speed, snapshot = case["speed"], case.get("snapshot")
             A, B, C, D, y0 = ls.plant_linearization(heli, speed, case.get("plant"))
             s = controller_state(nnrfc, speed, y0, snapshot, case.get("controller", {}))
-            controller, K, gains, model, bandwidth = controller_model(s, nnrfc, y0)
+            controller, K, gains, model, bandwidth, slopes = controller_model(s, nnrfc, y0)
             s.terminate(); s.freeInstance()
             eig, axes = analyse(ct.ss(A, B, C, D), controller)
             results.append({
                 "speed": speed, "state": case.get("label") or snapshot or "trim, zero weights",
                 "plant": case.get("plant", {}),
                 "adaptive_bandwidth": bandwidth, "update_gains": {a: g.tolist() for a, g in gains.items()},
+                "network_slopes": slopes,
                 "model": model, "max_real_eigenvalue": float(np.max(eig.real)), **axes,
             })
     finally:

@@ -66,7 +66,7 @@ def margins(heli_path, nnrfc_path, speeds):
     try:
         for speed in speeds:
             A, B, C, D, y0 = ls.plant_linearization(heli, speed)
-            plant_d = ct.c2d(ct.ss(A, B, C, D), al.H, method="zoh")
+            plant_d = al.sampled_plant(ct.ss(A, B, C, D))
             s = al.controller_state(nnrfc, speed, y0, None, {})
             learning_rate = {a: s.getReal([nnrfc.vr[a + ".learning_rate"]])[0] for a in al.AXES}
             start = s.getFMUstate()

@@ -244,6 +244,9 @@ pub struct Extras {
     pub toml: String,
     /// Signals recorded beyond the case's.
     pub record: Vec<String>,
+    /// Fly on past the case's [`DURATION`] to this time (s), the manoeuvres and the
+    /// excitation over.
+    pub stop: Option<f64>,
 }
 
 /// The scenario file of `case` flown by `variant`.
@@ -256,8 +259,11 @@ pub fn scenario_with(case: &Case, variant: &Variant, extras: &Extras) -> String 
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "description = \"{} at {} m/s, {}\"\n\n[experiment]\nstart = 0.0\nstop = {DURATION:?}\nstep = 0.02\nalgorithm = \"jacobi\"\n\n[parameters]",
-        case.name, case.speed, variant.name
+        "description = \"{} at {} m/s, {}\"\n\n[experiment]\nstart = 0.0\nstop = {:?}\nstep = 0.02\nalgorithm = \"jacobi\"\n\n[parameters]",
+        case.name,
+        case.speed,
+        variant.name,
+        extras.stop.unwrap_or(DURATION)
     );
     let (w20, noise) = if case.noisy { (7.6, 0.05) } else { (0.0, 0.0) };
     let mut parameters: Vec<(String, String)> = [
@@ -309,12 +315,16 @@ pub fn scenario_with(case: &Case, variant: &Variant, extras: &Extras) -> String 
         ("excitation_lon", EXCITATION_HALF_PERIOD[0]),
     ];
     for (target, half_period) in excitation.into_iter().filter(|_| !extras.no_excitation) {
-        let fields = [
+        let mut fields = vec![
             ("start", 0.0),
             ("amplitude", EXCITATION_AMPLITUDE),
             ("duration", half_period),
             ("period", 2.0 * half_period),
         ];
+        if extras.stop.is_some() {
+            // Flown on past the case, the excitation ends with it.
+            fields.push(("end", DURATION));
+        }
         signal(&mut s, target, "doublet", false, &fields);
     }
     match case.fault {

@@ -76,29 +76,45 @@ pub fn scenario_with(speed: f64, axis: Axis, omega: f64, parameters: &[(&str, &s
     scenario_in(speed, axis, omega, &named)
 }
 
+/// The scenario input at the loop break of `axis`: added to the controller's cyclic after
+/// its law.
+pub fn break_input(axis: Axis) -> &'static str {
+    match axis {
+        Axis::Roll => "excitation_lat",
+        Axis::Pitch => "excitation_lon",
+    }
+}
+
+/// The scenario's `[[signal]]` of one sweep point: a sine of [`AMPLITUDE`] at `omega` on the
+/// loop break of `axis` from `start` (s) for [`duration`].
+pub fn sine_signal(axis: Axis, omega: f64, start: f64) -> String {
+    format!(
+        "[[signal]]\ntarget = \"{}\"\nkind = \"sine_sweep\"\nstart = {start:?}\n\
+         amplitude = {AMPLITUDE:?}\nduration = {:?}\nf0 = {f:?}\nf1 = {f:?}\n",
+        break_input(axis),
+        duration(omega),
+        f = omega / (2.0 * PI),
+    )
+}
+
 /// The scenario of one sweep point with any component's `parameters` (full
 /// `component.variable` names: a plant fault, turbulence and noise, controller settings).
 pub fn scenario_in(speed: f64, axis: Axis, omega: f64, parameters: &[(String, String)]) -> String {
-    let target = match axis {
-        Axis::Roll => "excitation_lat",
-        Axis::Pitch => "excitation_lon",
-    };
+    let target = break_input(axis);
     let mut s = String::new();
     let _ = write!(
         s,
         "description = \"loop-break sweep, {} at {omega} rad/s, {speed} m/s\"\n\
          [experiment]\nstart = 0.0\nstop = {stop:?}\nstep = 0.02\nalgorithm = \"jacobi\"\n\
          [parameters]\n\"heli.trim_speed\" = {speed:?}\n\"nnrfc.trim_speed\" = {speed:?}\n{controller}\
-         [[signal]]\ntarget = \"{target}\"\nkind = \"sine_sweep\"\nstart = 0.0\n\
-         amplitude = {AMPLITUDE:?}\nduration = {stop:?}\nf0 = {f:?}\nf1 = {f:?}\n\
-         [record]\nsignals = [\"{target}\", \"nnrfc.delta_lon\", \"nnrfc.delta_lat\"]\n",
+         {sine}[record]\nsignals = [\"{target}\", \"nnrfc.delta_lon\", \"nnrfc.delta_lat\"]\n",
         axis.name(),
         controller = parameters
             .iter()
             .map(|(k, v)| format!("\"{k}\" = {v}\n"))
             .collect::<String>(),
         stop = duration(omega),
-        f = omega / (2.0 * PI),
+        sine = sine_signal(axis, omega, 0.0),
     );
     s
 }
@@ -152,15 +168,21 @@ pub fn fit(times: &[f64], values: &[f64], omega: f64, from: f64) -> Phasor {
 }
 
 /// The controller's part C and the total cyclic U at `omega`, fitted from a sweep run's
-/// table (`axis`'s injected signal and cyclic).
-pub fn loop_phasors(table: &Table, axis: Axis, omega: f64) -> Result<(Phasor, Phasor), EvalError> {
-    let (x, delta) = match axis {
-        Axis::Roll => ("excitation_lat", "nnrfc.delta_lat"),
-        Axis::Pitch => ("excitation_lon", "nnrfc.delta_lon"),
+/// table (`axis`'s injected signal and cyclic) over the last 60% of the sine that began at
+/// `onset` (s) and lasted [`duration`].
+pub fn loop_phasors(
+    table: &Table,
+    axis: Axis,
+    omega: f64,
+    onset: f64,
+) -> Result<(Phasor, Phasor), EvalError> {
+    let delta = match axis {
+        Axis::Roll => "nnrfc.delta_lat",
+        Axis::Pitch => "nnrfc.delta_lon",
     };
-    let (x, u) = (table.column(x)?, table.column(delta)?);
+    let (x, u) = (table.column(break_input(axis))?, table.column(delta)?);
     let c: Vec<f64> = u.iter().zip(&x).map(|(u, x)| u - x).collect();
-    let from = 0.4 * duration(omega);
+    let from = onset + 0.4 * duration(omega);
     Ok((
         fit(&table.times, &c, omega, from),
         fit(&table.times, &u, omega, from),
@@ -169,7 +191,7 @@ pub fn loop_phasors(table: &Table, axis: Axis, omega: f64) -> Result<(Phasor, Ph
 
 /// L(jω) = −C/U from a sweep run's table (`axis`'s injected signal and cyclic).
 pub fn loop_transfer(table: &Table, axis: Axis, omega: f64) -> Result<Phasor, EvalError> {
-    let (c, u) = loop_phasors(table, axis, omega)?;
+    let (c, u) = loop_phasors(table, axis, omega, 0.0)?;
     Ok(ensemble_transfer(&[(c, u)]))
 }
 

@@ -30,7 +30,7 @@ fn snapshot_times(case: &Case) -> &'static [f64] {
 }
 
 /// The plant as it is at `time` in `case`: speed, and fault inputs once the fault struck.
-fn plant_at(case: &Case, time: f64) -> (f64, BTreeMap<String, f64>) {
+pub(super) fn plant_at(case: &Case, time: f64) -> (f64, BTreeMap<String, f64>) {
     let mut plant = BTreeMap::new();
     let struck = time >= evaluation::closed_loop_cases::FAULT_TIME;
     match case.fault {
@@ -147,7 +147,7 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
     write(out, "flights.md", &md)?;
     let table = linear_table(&linear, out)?;
     let md = format!(
-        "# The loop with the adaptive element, at trim and along the flights\n\n`evaluation/python/adaptive_loop.py`: heli.fmu linearized through Model Exchange at its trim (with the flight's fault once it struck), nnrfc.fmu's law through its directional derivatives at the saved state (the network's slope at its weights), the weight update linearized as a dynamic path; the loop in discrete time as the 50 Hz co-simulation runs it (plant held over each step, the cyclic applied one step after its measurements, the update and the low-pass in the form nnrfc.fmu steps them); one loop broken at a time at its actuator, the other closed; margins and disk margins (python-control) from the frequency response up to the Nyquist frequency. Specs: max Re(λ) ≤ 0 (λ = ln z / 0.02 s), GM+ ≥ 6 dB and GM− ≤ −6 dB (− where there is no such crossing), PM ≥ 45°, ωc ≤ 10 rad/s. The snapshots are the NN-RFC's in `flights.md`. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only flights`.\n\n{table}"
+        "# The loop with the adaptive element, at trim and along the flights\n\n`evaluation/python/adaptive_loop.py`: heli.fmu linearized through Model Exchange at its trim (with the flight's fault once it struck), nnrfc.fmu's law through its directional derivatives at the saved state, the adaptive element as a dynamic path (the weight update and the trained network's slopes to the measurements and to the cyclic it applied, measured on the FMU); the loop in discrete time as the 50 Hz co-simulation runs it (plant held over each step, the cyclic applied one step after its measurements, the update and the low-pass in the form nnrfc.fmu steps them); one loop broken at a time at its actuator, the other closed; margins and disk margins (python-control) from the frequency response up to the Nyquist frequency. Specs: max Re(λ) ≤ 0 (λ = ln z / 0.02 s), GM+ ≥ 6 dB and GM− ≤ −6 dB (− where there is no such crossing), PM ≥ 45°, ωc ≤ 10 rad/s. The snapshots are the NN-RFC's in `flights.md`. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only flights`.\n\n{table}"
     );
     write(out, "linear.md", &md)
 }

@@ -7,6 +7,7 @@
 //! - `linear.md`: the loop with the adaptive element's update law, at trim and from
 //!   controller snapshots taken in those flights (trained, before and after each fault);
 //! - `sweep.md`: the broken-loop sine sweep;
+//! - `sweep_trained.md`: the same sweep from the states the flights leave the controller in;
 //! - `margins.md`: gain and time-delay margins by simulation (bisection);
 //! - `bad_estimates.md`: estimator outputs replaced by 1/4, 4× and oscillating values;
 //! - `model_error.md`: the plant's inertias, hub stiffness, mass and flapping time constant
@@ -35,6 +36,8 @@ enum Study {
     Flights,
     /// The broken-loop sine sweep, shipped and plain DI.
     Sweep,
+    /// The broken-loop sine sweep of the shipped controller from trained states.
+    TrainedSweep,
     /// Gain and delay margins by simulation.
     Margins,
     /// Deliberately bad estimates.
@@ -67,7 +70,7 @@ fn evaluate(o: &Options) -> Result<(), EvalError> {
         .unwrap_or_else(|| workspace_root().join("out/closed_loop/robustness"));
     let ssp = packaged("target/ssp/closed_loop.ssp")?;
     let wanted = |s: Study| o.only.is_empty() || o.only.contains(&s);
-    if wanted(Study::Flights) || wanted(Study::ModelError) {
+    if wanted(Study::Flights) || wanted(Study::ModelError) || wanted(Study::TrainedSweep) {
         // Their linear analysis runs python-control: say so before the flights.
         venv_python()?;
     }
@@ -78,6 +81,9 @@ fn evaluate(o: &Options) -> Result<(), EvalError> {
     }
     if wanted(Study::Sweep) {
         sweep::study(&ssp, &out)?;
+    }
+    if wanted(Study::TrainedSweep) {
+        sweep::trained_study(&ssp, &out, &snapshots)?;
     }
     if wanted(Study::Margins) {
         margins::study(&ssp, &out)?;
