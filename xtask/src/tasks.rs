@@ -144,8 +144,11 @@ pub fn test(quick: bool) -> Result<(), TaskError> {
     crate::system::ensure_packages(crate::system::TEST_PACKAGES)?;
     if !quick {
         run(cargo().args(["fmt", "--all", "--", "--check"]))?;
+        // In the release profile: the proc macros and build scripts it compiles are then the
+        // ones the release build and tests below reuse, instead of a second, debug set.
         run(cargo().args([
             "clippy",
+            "--release",
             "--workspace",
             "--all-targets",
             "--features",
