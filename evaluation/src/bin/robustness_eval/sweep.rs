@@ -36,6 +36,11 @@ const CONTROLLERS: [(&str, &[(&str, &str)]); 2] = [
 /// (`ensemble_transfer`).
 const TURBULENCE_SEEDS: usize = 4;
 
+/// The seeds each point of a sweep in turbulence is flown with.
+fn turbulence_seeds() -> Vec<u64> {
+    (0..TURBULENCE_SEEDS as u64).map(|i| SEED + i).collect()
+}
+
 /// One condition swept: its name, speed, plant parameters, the turbulence seeds (none in
 /// calm air) and whether plain DI is swept beside the shipped controller (calm air only:
 /// there it is the linearization's check).
@@ -67,7 +72,7 @@ fn conditions() -> Vec<Condition> {
                 ("heli.turbulence_W20".into(), "7.6".into()),
                 ("heli.sensor_noise".into(), "0.05".into()),
             ],
-            seeds: (0..TURBULENCE_SEEDS as u64).map(|i| SEED + i).collect(),
+            seeds: turbulence_seeds(),
             with_plain_di: false,
         });
     }
@@ -111,18 +116,28 @@ fn sweep(
     } else {
         condition.seeds.iter().copied().map(Some).collect()
     };
-    let jobs: Vec<(f64, Option<u64>)> = FREQUENCIES
-        .iter()
-        .flat_map(|&w| seeds.iter().map(move |&s| (w, s)))
-        .collect();
-    let runs = parallel::map(&jobs, |&(w, seed)| {
+    swept(&seeds, |w, seed| {
         let mut named = named.clone();
         if let Some(seed) = seed {
             named.push(("heli.seed".into(), seed.to_string()));
         }
         let run = run_master(ssp, &scenario_in(condition.speed, axis, w, &named), &dir)?;
         loop_phasors(&run.table, axis, w, 0.0)
-    });
+    })
+}
+
+/// The margins of a sweep: `fly(ω, seed)` for every frequency of [`FREQUENCIES`] and every
+/// one of `seeds`, on all cores, the seeds' phasors at each frequency averaged by
+/// [`ensemble_transfer`].
+fn swept<S: Copy + Send + Sync>(
+    seeds: &[S],
+    fly: impl Fn(f64, S) -> Result<(Phasor, Phasor), EvalError> + Sync,
+) -> Result<SweepMargins, EvalError> {
+    let jobs: Vec<(f64, S)> = FREQUENCIES
+        .iter()
+        .flat_map(|&w| seeds.iter().map(move |&s| (w, s)))
+        .collect();
+    let runs = parallel::map(&jobs, |&(w, seed)| fly(w, seed));
     Ok(margins(&ensemble_points(runs, seeds.len())?))
 }
 
@@ -175,28 +190,22 @@ fn trained_sweep(
     axis: Axis,
 ) -> Result<SweepMargins, EvalError> {
     let dir = workspace_root().join("scenarios");
-    let seeds: Vec<u64> = if case.noisy {
-        (0..TURBULENCE_SEEDS as u64).map(|i| SEED + i).collect()
+    let seeds = if case.noisy {
+        turbulence_seeds()
     } else {
         vec![SEED]
     };
-    let jobs: Vec<(f64, u64)> = FREQUENCIES
-        .iter()
-        .flat_map(|&w| seeds.iter().map(move |&s| (w, s)))
-        .collect();
-    let runs = parallel::map(&jobs, |&(w, seed)| {
-        let length = duration(w);
+    swept(&seeds, |w, seed| {
         let extras = Extras {
             no_excitation: !excitation,
             parameters: vec![("heli.seed".into(), seed.to_string())],
             toml: format!("\n{}", sine_signal(axis, w, DURATION)),
             record: vec![break_input(axis).into()],
-            stop: Some(DURATION + length),
+            stop: Some(DURATION + duration(w)),
         };
         let run = run_master(ssp, &scenario_with(case, &VARIANTS[3], &extras), &dir)?;
         loop_phasors(&run.table, axis, w, DURATION)
-    });
-    Ok(margins(&ensemble_points(runs, seeds.len())?))
+    })
 }
 
 /// Sweeps the shipped controller in every condition (plain DI beside it in calm air);
