@@ -486,6 +486,64 @@ mod tests {
     }
 
     #[test]
+    fn reads_units_categories_interfaces_and_every_model_structure_section() {
+        let text = GOOD
+            .replace(
+                "<CoSimulation",
+                r#"<ModelExchange modelIdentifier="m_me"/>
+  <UnitDefinitions><Unit name="rad"/><Unit name="m/s"/></UnitDefinitions>
+  <LogCategories><Category name="logAll"/></LogCategories>
+  <CoSimulation"#,
+            )
+            .replace(
+                r#"name="z" valueReference="3" causality="output"><Real/>"#,
+                r#"name="z" valueReference="3" causality="output"><Real derivative="2"/>"#,
+            )
+            .replace(
+                "</Outputs>",
+                r#"</Outputs><Derivatives><Unknown index="3" dependencies="2"/></Derivatives><InitialUnknowns><Unknown index="2"/></InitialUnknowns>"#,
+            );
+        let md = ModelDescription::parse(&text).expect("parses");
+        assert_eq!(md.units, ["rad", "m/s"]);
+        assert_eq!(md.log_categories, ["logAll"]);
+        assert_eq!(md.model_identifiers(), ["m_me", "m"]);
+        assert_eq!(
+            md.capability("CoSimulation", "canHandleVariableCommunicationStepSize"),
+            Some("true")
+        );
+        assert_eq!(
+            md.capability("ModelExchange", "canHandleVariableCommunicationStepSize"),
+            None
+        );
+        assert_eq!(md.variable("z").and_then(|v| v.derivative), Some(2));
+        assert_eq!(
+            md.derivatives,
+            [Unknown {
+                index: 3,
+                dependencies: Some(vec![2])
+            }]
+        );
+        assert_eq!(
+            md.initial_unknowns,
+            [Unknown {
+                index: 2,
+                dependencies: None
+            }]
+        );
+        // A section's index outside the variables is refused with its line, like Outputs'.
+        let bad = text.replace(
+            r#"<Unknown index="2"/></InitialUnknowns>"#,
+            r#"<Unknown index="9"/></InitialUnknowns>"#,
+        );
+        let e = ModelDescription::parse(&bad).expect_err("index out of range");
+        assert!(
+            e.to_string()
+                .contains("InitialUnknowns/Unknown has no index within 1..3"),
+            "{e}"
+        );
+    }
+
+    #[test]
     fn ranges_come_from_the_variable_its_declared_type_or_the_enumeration_items() {
         let text = GOOD
             .replace(
