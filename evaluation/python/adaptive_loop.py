@@ -144,6 +144,13 @@ def update_gains(s, nnrfc, y0, K, S_m, S_u):
 
 
 def controller_model(s, nnrfc, y0, gain_scale=None):
+    """`controller_system` of what `measure_controller` measures at the state of `s`."""
+    measured = measure_controller(s, nnrfc, y0)
+    return (controller_system(measured, gain_scale), measured["K"], measured["gains"],
+            measured["model"], measured["bandwidth"], measured["slopes"])
+
+
+def controller_system(measured, gain_scale=None):
     """The controller as the co-simulation runs it: a discrete-time system at the step H from
     the MEASURED outputs y_k (read at t_k) and the cyclic u_k the plant holds over
     [t_k, t_k+1] to the controller's part c of the next cyclic (u_k+1 = c_k+1 plus what is
@@ -162,23 +169,12 @@ def controller_model(s, nnrfc, y0, gain_scale=None):
     filter's last increment. Without the low-pass (a = 1) the slopes act at once and are in
     K (the directional derivatives), so S_m is not counted again.
     """
-    unknowns = [nnrfc.vr[k] for k in ls.CYCLIC]
-    K = np.zeros((2, len(ls.MEASURED)))
-    for j, name in enumerate(ls.MEASURED):
-        K[:, j] = s.getDirectionalDerivative(unknowns, [nnrfc.vr[name]], [1.0])
-    model = {k: s.getReal([nnrfc.vr["model." + k]])[0] for k in ls.DERIVATIVES}
-    adaptation = s.getBoolean([nnrfc.vr["adaptation"]])[0]
-    bandwidth = s.getReal([nnrfc.vr["adaptive_bandwidth"]])[0]
+    K, model, bandwidth = measured["K"], measured["model"], measured["bandwidth"]
+    S_m, S_u = measured["S_m"], measured["S_u"]
     n_y = len(ls.MEASURED)
-    if adaptation:
-        S_m, S_u = network_slopes(s, nnrfc, y0)
-        gains = update_gains(s, nnrfc, y0, K, S_m, S_u)
-    else:
-        S_m, S_u = np.zeros((2, n_y)), np.zeros((2, 2))
-        gains = {a: np.zeros(3) for a in AXES}
-    slopes = {"measured": S_m.tolist(), "cyclic": S_u.tolist()}
     if bandwidth <= 0.0:
         S_m = np.zeros((2, n_y))
+    gains = measured["gains"]
     gains = {a: g * (gain_scale or {}).get(a, 1.0) for a, g in gains.items()}
     G = np.zeros((2, n_y))   # nu_net increments per H, rows [pitch, roll]
     Cm = np.zeros((2, 2))    # f -> cyclic [delta_lon, delta_lat]
@@ -206,7 +202,29 @@ def controller_model(s, nnrfc, y0, gain_scale=None):
     ])
     C = np.hstack([Z2, Z2, Z2, I2])
     controller = ct.ss(A, B, C, np.zeros((2, n_y + 2)), H)
-    return controller, K, gains, model, bandwidth, slopes
+    return controller
+
+
+def measure_controller(s, nnrfc, y0):
+    """What `controller_system` is built from, measured on nnrfc.fmu at the state of `s`: the
+    static law K (directional derivatives), the model in use, the low-pass bandwidth, the
+    update gains and the network's slopes S_m and S_u (zero without adaptation)."""
+    unknowns = [nnrfc.vr[k] for k in ls.CYCLIC]
+    K = np.zeros((2, len(ls.MEASURED)))
+    for j, name in enumerate(ls.MEASURED):
+        K[:, j] = s.getDirectionalDerivative(unknowns, [nnrfc.vr[name]], [1.0])
+    model = {k: s.getReal([nnrfc.vr["model." + k]])[0] for k in ls.DERIVATIVES}
+    adaptation = s.getBoolean([nnrfc.vr["adaptation"]])[0]
+    bandwidth = s.getReal([nnrfc.vr["adaptive_bandwidth"]])[0]
+    n_y = len(ls.MEASURED)
+    if adaptation:
+        S_m, S_u = network_slopes(s, nnrfc, y0)
+        gains = update_gains(s, nnrfc, y0, K, S_m, S_u)
+    else:
+        S_m, S_u = np.zeros((2, n_y)), np.zeros((2, 2))
+        gains = {a: np.zeros(3) for a in AXES}
+    return {"K": K, "model": model, "bandwidth": bandwidth, "gains": gains, "S_m": S_m,
+            "S_u": S_u, "slopes": {"measured": S_m.tolist(), "cyclic": S_u.tolist()}}
 
 
 # Frequencies of the margins, up to just below the Nyquist frequency of the 50 Hz loop.

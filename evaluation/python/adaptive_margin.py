@@ -69,25 +69,22 @@ def margins(heli_path, nnrfc_path, speeds):
             plant_d = al.sampled_plant(ct.ss(A, B, C, D))
             s = al.controller_state(nnrfc, speed, y0, None, {})
             learning_rate = {a: s.getReal([nnrfc.vr[a + ".learning_rate"]])[0] for a in al.AXES}
-            start = s.getFMUstate()
+            measured = al.measure_controller(s, nnrfc, y0)
+            s.terminate()
+            s.freeInstance()
             for axis in al.AXES:
                 def controller_at(k):
-                    s.setFMUstate(start)
-                    return al.controller_model(s, nnrfc, y0, {axis: k})[0]
+                    return al.controller_system(measured, {axis: k})
 
-                gains = al.controller_model(s, nnrfc, y0)[2][axis]
                 found = critical_factor(plant_d, controller_at)
                 k, eig = found if found else (float("inf"), complex(float("nan"), float("nan")))
                 results.append({
                     "speed": speed, "axis": axis, "learning_rate": learning_rate[axis],
-                    "update_gains": gains.tolist(),
+                    "update_gains": measured["gains"][axis].tolist(),
                     "learning_rate_margin": float(k),
                     "critical_learning_rate": float(k * learning_rate[axis]),
                     "oscillation_rad_s": float(abs(eig.imag)),
                 })
-            s.freeFMUstate(start)
-            s.terminate()
-            s.freeInstance()
     finally:
         heli.close(); nnrfc.close()
     return results
