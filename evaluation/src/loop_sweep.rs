@@ -12,10 +12,15 @@ use crate::EvalError;
 use crate::cosim::Table;
 use crate::loop_metrics::Axis;
 
-/// Frequencies of the broken-loop sweep (rad/s): log-spaced over the crossovers and the
-/// phase crossovers.
-pub const FREQUENCIES: [f64; 17] = [
-    0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0, 5.6, 8.0, 10.0, 12.5, 16.0, 20.0, 25.0, 28.0, 32.0, 40.0,
+/// Frequencies of the broken-loop sweep (rad/s): log-spaced over the crossovers, and 1-2
+/// rad/s apart from 12.5 to 25 rad/s, where the rotor-fuselage modes hold the loop's phase
+/// within a few degrees of -180 deg and it may cross there more than once (with the
+/// shipped roll loop at 30 rad/s of adaptive bandwidth the linear analysis crosses at 14.4
+/// rad/s, 9.2 dB, and again at 24 rad/s, 12.7 dB; a grid of 12.5, 16, 20, 25 rad/s saw
+/// only the second).
+pub const FREQUENCIES: [f64; 23] = [
+    0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0, 5.6, 8.0, 10.0, 12.5, 14.0, 15.0, 16.0, 17.0, 18.0, 20.0,
+    22.0, 24.0, 25.0, 28.0, 32.0, 40.0,
 ];
 
 /// Amplitude of the injected sine (rad of cyclic): small enough to stay linear.

@@ -64,14 +64,18 @@ fn the_shipped_loop_meets_the_specifications_by_the_sweep_and_the_linear_analysi
         };
         assert!(l.meets(), "linear {speed} m/s {axis:?}: {l:?}");
         // Agreement within what the linear model leaves out (the network's slope at the
-        // weights the sweep trains, the estimator, the sweep's fit): measured 0.3-1.4 dB,
-        // 1.2-2.2 deg and 1-5% at these speeds and axes.
+        // weights the sweep trains, the estimator, the sweep's fit). The gain margin is the
+        // gain where the phase crosses -180 deg, and from 14 to 26 rad/s the roll loop's
+        // phase stays within about 10 deg of it: the two may read it at different crossings
+        // (20 m/s roll: the sweep 9.5 dB at 24 rad/s, the linear analysis 11.5 dB at 16
+        // rad/s, where its gain at 24 rad/s is -12 dB). Measured 0.5-2.0 dB, 1.2-2.3 deg and
+        // 1-6% at these speeds and axes on the 23-point grid.
         let (gm, pm, wc) = (
             m.gain_margin_db.expect("sweep GM"),
             m.phase_margin.expect("sweep PM"),
             m.crossover.expect("sweep crossover"),
         );
-        let close = (l.gain_margin_db.expect("linear GM") - gm).abs() <= 2.0
+        let close = (l.gain_margin_db.expect("linear GM") - gm).abs() <= 2.5
             && (l.phase_margin_deg.expect("linear PM") - pm).abs() <= 5.0
             && (l.crossover_rad_s.expect("linear crossover") / wc - 1.0).abs() <= 0.1;
         assert!(close, "{speed} m/s {axis:?}: sweep {m:?}, linear {l:?}");
