@@ -4,13 +4,13 @@
 use std::time::Instant;
 
 use fmu_estimator::{Config as EstimatorConfig, Estimator};
-use fmu_heli::plant::{Plant, PlantConfig};
-use fmu_heli::yaw_gyro::YawGyro;
-use fmu_heli::{Controls, Faults, Params};
 use fmu_nnrfc::controller::Commands;
 use fmu_nnrfc::derivatives::NAMES;
 use fmu_nnrfc::gate::Estimate;
 use fmu_nnrfc::{Config, Controller, Measurements};
+use xcell::plant::{Plant, PlantConfig};
+use xcell::yaw_gyro::YawGyro;
+use xcell::{Controls, Faults, Params};
 
 use crate::EvalError;
 

@@ -9,9 +9,9 @@
 
 use fmu_estimator::signals::{DERIVATIVES, N_CHANNELS, N_DERIVATIVES, N_INPUTS};
 use fmu_estimator::{Config, DerivativeOutput, Estimator, Method, Mode};
-use fmu_heli::plant::{Plant, PlantConfig};
-use fmu_heli::yaw_gyro::YawGyro;
-use fmu_heli::{Controls, Faults, Params};
+use xcell::plant::{Plant, PlantConfig};
+use xcell::yaw_gyro::YawGyro;
+use xcell::{Controls, Faults, Params};
 
 use crate::EvalError;
 

@@ -1,12 +1,12 @@
 //! The nominal servo models of thesis 2.4.7 (S9402 on the cyclic and collective, S9450 on the
 //! tail rotor), run on the commanded control deltas so that the networks see the deflections
 //! the rotor gets rather than the commands, which lead them by about 50 ms. The servo data are
-//! the plant's published hardware (the `fmu_heli::servo` models). The throttle has no servo: it
+//! the plant's published hardware (the `xcell::servo` models). The throttle has no servo: it
 //! is delayed by one step, since the channels sampled at t_k were computed with the throttle
 //! held over the step before.
 
-use fmu_heli::servo::{S9402, S9450, SERVO_STATES, Servo};
-use fmu_heli::yaw_gyro::YawGyro;
+use xcell::servo::{S9402, S9450, SERVO_STATES, Servo};
+use xcell::yaw_gyro::YawGyro;
 
 use crate::signals::FIRST_CONTROL;
 

@@ -193,7 +193,7 @@ impl Estimator {
         Ok(Self {
             window: Window::new(config.window),
             servos: if config.variant.gyro_model {
-                ServoFilters::with_gyro(fmu_heli::yaw_gyro::YawGyro::default())
+                ServoFilters::with_gyro(xcell::yaw_gyro::YawGyro::default())
             } else {
                 ServoFilters::default()
             },

@@ -10,8 +10,8 @@ use fmi2_export::state_fuzz::{fuzz_deserialize, reseal};
 use fmi2_export::{Fmi2Model, FmuKind, Instance, InstanceInfo, Logger, Status};
 use fmu_estimator::fmu::EstimatorFmu;
 use fmu_estimator::signals::{CHANNELS, INPUTS};
-use fmu_heli::plant::{Plant, PlantConfig};
-use fmu_heli::{Faults, Params, yaw_gyro::YawGyro};
+use xcell::plant::{Plant, PlantConfig};
+use xcell::{Faults, Params, yaw_gyro::YawGyro};
 
 const H: f64 = 0.02;
 

@@ -1,10 +1,10 @@
 //! The a priori model: trim and derivatives of the nominal X-Cell .60 (thesis Table 2.2) at
-//! the flight condition the controller is set up for, from fmu-heli's own trim and
+//! the flight condition the controller is set up for, from the plant's own (`xcell`) trim and
 //! linearization, so plain dynamic inversion has the best model one could have offline.
 
-use fmu_heli::params::Params;
-use fmu_heli::report::trim_report;
 use serde::{Deserialize, Serialize};
+use xcell::params::Params;
+use xcell::report::trim_report;
 
 use crate::derivatives::AttitudeDerivatives;
 

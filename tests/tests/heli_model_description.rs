@@ -6,11 +6,11 @@ use std::str::FromStr;
 
 use fmi2_export::{Causality, Fmi2Model, FmuKind, InstanceInfo, Logger};
 use fmu_heli::fmu::HeliFmu;
-use fmu_heli::state::{N_PLANT, STATE_NAMES};
 use testbed_tests::model_description::{
     self, ModelDescription, assert_agrees_with_table, assert_header,
 };
 use testbed_tests::workspace_root;
+use xcell::state::{N_PLANT, STATE_NAMES};
 
 fn facts() -> ModelDescription {
     let path = workspace_root().join("modelDescription/heli/modelDescription.xml");

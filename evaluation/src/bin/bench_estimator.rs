@@ -25,9 +25,9 @@ use evaluation::paths::{python_tool, venv_python};
 use fmu_estimator::ols::{OlsWorkspace, Stop};
 use fmu_estimator::signals::{N_CHANNELS, N_INPUTS};
 use fmu_estimator::{Config, Estimator, MODES, Method};
-use fmu_heli::plant::{Plant, PlantConfig};
-use fmu_heli::yaw_gyro::YawGyro;
-use fmu_heli::{Controls, Faults, Params};
+use xcell::plant::{Plant, PlantConfig};
+use xcell::yaw_gyro::YawGyro;
+use xcell::{Controls, Faults, Params};
 
 /// (control, start s, amplitude) of the hover estimation flight.
 const FLIGHT: [(usize, f64, f64); 4] = [

@@ -12,9 +12,9 @@ use std::collections::HashMap;
 use evaluation::EvalError;
 use evaluation::bench::{median, write_report};
 use evaluation::paths::packaged;
-use fmu_heli::plant::{Plant, PlantConfig};
-use fmu_heli::{Faults, Params, yaw_gyro::YawGyro};
 use master::fmu::Fmu;
+use xcell::plant::{Plant, PlantConfig};
+use xcell::{Faults, Params, yaw_gyro::YawGyro};
 
 const H: f64 = 0.02;
 const STEPS_PER_BLOCK: usize = 3000; // 60 s of flight
@@ -57,7 +57,7 @@ fn bench() -> Result<(), EvalError> {
             .copied()
             .ok_or_else(|| EvalError::Model(format!("heli.fmu has no variable {n}")))
     };
-    let sensed = fmu_heli::sensors::SENSED
+    let sensed = xcell::sensors::SENSED
         .iter()
         .map(|n| by_name(n))
         .collect::<Result<Vec<u32>, _>>()?;

@@ -18,13 +18,13 @@ use evaluation::EvalError;
 use evaluation::bench::{median, write_report};
 use evaluation::cosim::package_ssp;
 use evaluation::paths::{packaged, python_tool, venv_python, workspace_root};
-use fmu_heli::plant::{Plant, PlantConfig};
-use fmu_heli::{Faults, Params, yaw_gyro::YawGyro};
 use master::engine::{RowSink, RunOptions, Simulation};
 use master::error::CosimError;
 use master::record::CsvSink;
 use master::scenario::Scenario;
 use master::system::ResolvedSystem;
+use xcell::plant::{Plant, PlantConfig};
+use xcell::{Faults, Params, yaw_gyro::YawGyro};
 
 const BLOCKS: usize = 7;
 
@@ -83,7 +83,7 @@ fn direct(scenario: &Scenario, columns: usize, csv: &Path) -> Result<f64, EvalEr
         for (i, s) in &by_input {
             c[*i] = s.apply(t, c[*i]);
         }
-        plant.controls = fmu_heli::Controls::from_array(c);
+        plant.controls = xcell::Controls::from_array(c);
         plant.step(h).map_err(|e| EvalError::Model(e.to_string()))?;
         let o = plant.outputs();
         for (j, r) in row.iter_mut().enumerate() {

@@ -18,9 +18,9 @@ use evaluation::closed_loop::{FaultEvent, Run, fly};
 use evaluation::closed_loop_cases::{VARIANTS, excitation, fault_cases, scenario};
 use evaluation::cosim::run_master;
 use evaluation::paths::{packaged, workspace_root};
-use fmu_heli::Faults;
-use fmu_heli::plant::PlantConfig;
 use fmu_nnrfc::Config;
+use xcell::Faults;
+use xcell::plant::PlantConfig;
 
 const REPEATS: usize = 5;
 const DURATION: f64 = 40.0;

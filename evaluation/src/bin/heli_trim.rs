@@ -4,8 +4,8 @@
 use std::process::ExitCode;
 
 use clap::Parser;
-use fmu_heli::Params;
-use fmu_heli::report::trim_report;
+use xcell::Params;
+use xcell::report::trim_report;
 
 /// Trim, reference derivatives and natural modes of the X-Cell .60.
 #[derive(Parser)]

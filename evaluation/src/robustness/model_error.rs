@@ -2,7 +2,7 @@
 //! a priori model is built on (nnrfc.fmu trims and linearizes the nominal helicopter
 //! whatever heli.fmu is given).
 
-use fmu_heli::params::PARAM_META;
+use xcell::params::PARAM_META;
 
 /// One plant dispersion: a heli.fmu parameter scaled from its Table 2.2 value.
 #[derive(Debug, Clone, Copy, PartialEq)]

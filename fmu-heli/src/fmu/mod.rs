@@ -14,12 +14,12 @@ use fmi2_export::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::params::Params;
-use crate::plant::{Plant, PlantConfig};
-use crate::sensors::NoiseScales;
-use crate::state::*;
-use crate::yaw_gyro::YawGyro;
 use variables::{ConfigField, ExtraOutput, Slot, VARIABLES};
+use xcell::params::Params;
+use xcell::plant::{Plant, PlantConfig};
+use xcell::sensors::NoiseScales;
+use xcell::state::*;
+use xcell::yaw_gyro::YawGyro;
 
 /// The GUID of `modelDescription/heli/modelDescription.xml`.
 pub const GUID: &str = "{6c1a0f1e-58b2-4e0c-9d1a-7e3b2a6f0c01}";
@@ -234,7 +234,7 @@ fn trim_value(plant: &Plant, i: usize) -> f64 {
     values.get(i).copied().unwrap_or(0.0)
 }
 
-fn step_failure(e: crate::plant::StepError) -> ModelError {
+fn step_failure(e: xcell::plant::StepError) -> ModelError {
     ModelError::Discard(e.to_string())
 }
 

@@ -13,10 +13,10 @@ use fmi2_export::{
 
 use super::structure;
 
-use crate::linearize::DERIVATIVES;
-use crate::params::PARAM_META;
-use crate::sensors::{N_SENSED, SENSED, SENSED_DESCRIPTIONS, SENSED_UNITS};
-use crate::state::{N_PLANT, STATE_NAMES};
+use xcell::linearize::DERIVATIVES;
+use xcell::params::PARAM_META;
+use xcell::sensors::{N_SENSED, SENSED, SENSED_DESCRIPTIONS, SENSED_UNITS};
+use xcell::state::{N_PLANT, STATE_NAMES};
 
 /// Where a variable's value lives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -296,7 +296,7 @@ fn build() -> HeliVariables {
                 Continuous,
             )
             .start(Start::Real(0.0))
-            .bounds(0.0, crate::delay::MAX_DELAY)
+            .bounds(0.0, xcell::delay::MAX_DELAY)
             .unit("s")
             .describe(static_name(format!(
                 "transport delay of delta_{axis} at the plant (Co-Simulation; a latency fault, and how a time-delay margin is measured): the rotor sees the cyclic commanded this long before, at the integration step's resolution"
@@ -634,7 +634,7 @@ fn build() -> HeliVariables {
                 "{}, in effect now: ref.{} with the exact effect of the fault inputs now applied (eff_* scale their control's column, fault_hub_stiffness the hub spring in L_b1 and M_a1, fault_engine_power N_thr); what an estimate should be compared with",
                 d.description, d.name
             )))
-            .depends_on(crate::fault_effects::fault_inputs(d.name)),
+            .depends_on(xcell::fault_effects::fault_inputs(d.name)),
             Slot::InEffect(i),
         );
     }
@@ -647,7 +647,7 @@ fn build() -> HeliVariables {
         )
         .unit("1/s")
         .describe("yaw damping with the gyro's proportional path, in effect now (faults applied)")
-        .depends_on(crate::fault_effects::fault_inputs("N_r_gyro")),
+        .depends_on(xcell::fault_effects::fault_inputs("N_r_gyro")),
         Slot::InEffect(DERIVATIVES.len()),
     );
     // Each derivative names its state by value reference (resolved now all states exist).

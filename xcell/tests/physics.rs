@@ -1,14 +1,14 @@
 //! Physics invariants of the plant: trim, force balance, modes, control signs, the
 //! flight-control hardware, integration and determinism.
 
-use fmu_heli::dynamics::{BodyState, airframe};
-use fmu_heli::linearize::{STATES, linearize_full, linearize_reduced};
-use fmu_heli::modes::modes;
-use fmu_heli::plant::{Plant, PlantConfig};
-use fmu_heli::report::MODE_SCALES;
-use fmu_heli::state::*;
-use fmu_heli::yaw_gyro::YawGyro;
-use fmu_heli::{Helicopter, Params, TrimError, solve_trim, trim};
+use xcell::dynamics::{BodyState, airframe};
+use xcell::linearize::{STATES, linearize_full, linearize_reduced};
+use xcell::modes::modes;
+use xcell::plant::{Plant, PlantConfig};
+use xcell::report::MODE_SCALES;
+use xcell::state::*;
+use xcell::yaw_gyro::YawGyro;
+use xcell::{Helicopter, Params, TrimError, solve_trim, trim};
 
 fn plant(config: PlantConfig) -> Plant {
     Plant::new(
