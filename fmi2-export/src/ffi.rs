@@ -185,12 +185,12 @@ fn boolean(b: bool) -> RawBoolean {
 }
 
 /// `fmi2GetTypesPlatform`.
-pub extern "C" fn get_types_platform() -> *const c_char {
+pub fn get_types_platform<M: Fmi2Model>() -> *const c_char {
     c"default".as_ptr()
 }
 
 /// `fmi2GetVersion`.
-pub extern "C" fn get_version() -> *const c_char {
+pub fn get_version<M: Fmi2Model>() -> *const c_char {
     c"2.0".as_ptr()
 }
 
@@ -1059,369 +1059,39 @@ status_call!(
 /// Emits the 44 FMI 2.0 symbols of Model Exchange and Co-Simulation for a model type.
 ///
 /// Invoke it once, in the cdylib crate of an FMU, behind the feature that builds the FMU
-/// (two FMUs linked into one binary would otherwise share `fmi2DoStep`). Each symbol is one
-/// line forwarding to this module; each is also checked at compile time against the function
-/// types of [`abi`](crate::abi), which a C test checks against the standard's headers.
+/// (two FMUs linked into one binary would otherwise share `fmi2DoStep`). The symbols are made
+/// from [`fmi2_function_table!`](fmi2_abi::fmi2_function_table), the one place their
+/// signatures are written: each is an `unsafe extern "C"` function of the standard's
+/// signature that forwards to the generic function of this module of the same name.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
         const _: () = {
-            use ::std::ffi::{c_char, c_int, c_uint, c_void};
-            use $crate::abi;
+            use $crate::abi::*;
             use $crate::ffi as f;
             type Fmu = $model;
-
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
-                f::get_types_platform()
-            }
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetVersion() -> *const c_char {
-                f::get_version()
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetDebugLogging(
-                c: *mut c_void,
-                on: c_int,
-                n: usize,
-                cat: *const *const c_char,
-            ) -> c_uint {
-                unsafe { f::set_debug_logging::<Fmu>(c, on, n, cat) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2Instantiate(
-                name: *const c_char,
-                kind: c_uint,
-                guid: *const c_char,
-                res: *const c_char,
-                cb: *const f::CallbackFunctions,
-                visible: c_int,
-                log: c_int,
-            ) -> *mut c_void {
-                unsafe { f::instantiate::<Fmu>(name, kind, guid, res, cb, visible, log) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2FreeInstance(c: *mut c_void) {
-                unsafe { f::free_instance::<Fmu>(c) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetupExperiment(
-                c: *mut c_void,
-                tol_def: c_int,
-                tol: f64,
-                start: f64,
-                stop_def: c_int,
-                stop: f64,
-            ) -> c_uint {
-                unsafe { f::setup_experiment::<Fmu>(c, tol_def, tol, start, stop_def, stop) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> c_uint {
-                unsafe { f::enter_initialization_mode::<Fmu>(c) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> c_uint {
-                unsafe { f::exit_initialization_mode::<Fmu>(c) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2Terminate(c: *mut c_void) -> c_uint {
-                unsafe { f::terminate::<Fmu>(c) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2Reset(c: *mut c_void) -> c_uint {
-                unsafe { f::reset::<Fmu>(c) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetReal(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                v: *mut f64,
-            ) -> c_uint {
-                unsafe { f::get_real::<Fmu>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetInteger(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                v: *mut c_int,
-            ) -> c_uint {
-                unsafe { f::get_integer::<Fmu>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetBoolean(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                v: *mut c_int,
-            ) -> c_uint {
-                unsafe { f::get_boolean::<Fmu>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetString(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                v: *mut *const c_char,
-            ) -> c_uint {
-                unsafe { f::get_string::<Fmu>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetReal(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                v: *const f64,
-            ) -> c_uint {
-                unsafe { f::set_real::<Fmu>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetInteger(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                v: *const c_int,
-            ) -> c_uint {
-                unsafe { f::set_integer::<Fmu>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetBoolean(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                v: *const c_int,
-            ) -> c_uint {
-                unsafe { f::set_boolean::<Fmu>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetString(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                v: *const *const c_char,
-            ) -> c_uint {
-                unsafe { f::set_string::<Fmu>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetFMUstate(c: *mut c_void, s: *mut *mut c_void) -> c_uint {
-                unsafe { f::get_fmu_state::<Fmu>(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetFMUstate(c: *mut c_void, s: *mut c_void) -> c_uint {
-                unsafe { f::set_fmu_state::<Fmu>(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2FreeFMUstate(c: *mut c_void, s: *mut *mut c_void) -> c_uint {
-                unsafe { f::free_fmu_state::<Fmu>(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SerializedFMUstateSize(
-                c: *mut c_void,
-                s: *mut c_void,
-                size: *mut usize,
-            ) -> c_uint {
-                unsafe { f::serialized_fmu_state_size::<Fmu>(c, s, size) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SerializeFMUstate(
-                c: *mut c_void,
-                s: *mut c_void,
-                b: *mut c_char,
-                size: usize,
-            ) -> c_uint {
-                unsafe { f::serialize_fmu_state::<Fmu>(c, s, b, size) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2DeSerializeFMUstate(
-                c: *mut c_void,
-                b: *const c_char,
-                size: usize,
-                s: *mut *mut c_void,
-            ) -> c_uint {
-                unsafe { f::deserialize_fmu_state::<Fmu>(c, b, size, s) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetDirectionalDerivative(
-                c: *mut c_void,
-                u: *const c_uint,
-                nu: usize,
-                k: *const c_uint,
-                nk: usize,
-                dk: *const f64,
-                du: *mut f64,
-            ) -> c_uint {
-                unsafe { f::get_directional_derivative::<Fmu>(c, u, nu, k, nk, dk, du) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2EnterEventMode(c: *mut c_void) -> c_uint {
-                unsafe { f::enter_event_mode::<Fmu>(c) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2NewDiscreteStates(
-                c: *mut c_void,
-                ev: *mut f::EventInfoC,
-            ) -> c_uint {
-                unsafe { f::new_discrete_states::<Fmu>(c, ev) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2EnterContinuousTimeMode(c: *mut c_void) -> c_uint {
-                unsafe { f::enter_continuous_time_mode::<Fmu>(c) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2CompletedIntegratorStep(
-                c: *mut c_void,
-                no_set: c_int,
-                ev: *mut c_int,
-                stop: *mut c_int,
-            ) -> c_uint {
-                unsafe { f::completed_integrator_step::<Fmu>(c, no_set, ev, stop) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetTime(c: *mut c_void, t: f64) -> c_uint {
-                unsafe { f::set_time::<Fmu>(c, t) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetContinuousStates(
-                c: *mut c_void,
-                x: *const f64,
-                n: usize,
-            ) -> c_uint {
-                unsafe { f::set_continuous_states::<Fmu>(c, x, n) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetDerivatives(c: *mut c_void, dx: *mut f64, n: usize) -> c_uint {
-                unsafe { f::get_derivatives::<Fmu>(c, dx, n) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetEventIndicators(
-                c: *mut c_void,
-                z: *mut f64,
-                n: usize,
-            ) -> c_uint {
-                unsafe { f::get_event_indicators::<Fmu>(c, z, n) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetContinuousStates(
-                c: *mut c_void,
-                x: *mut f64,
-                n: usize,
-            ) -> c_uint {
-                unsafe { f::get_continuous_states::<Fmu>(c, x, n) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetNominalsOfContinuousStates(
-                c: *mut c_void,
-                x: *mut f64,
-                n: usize,
-            ) -> c_uint {
-                unsafe { f::get_nominals_of_continuous_states::<Fmu>(c, x, n) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetRealInputDerivatives(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                o: *const c_int,
-                v: *const f64,
-            ) -> c_uint {
-                unsafe { f::set_real_input_derivatives::<Fmu>(c, vr, n, o, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetRealOutputDerivatives(
-                c: *mut c_void,
-                vr: *const c_uint,
-                n: usize,
-                o: *const c_int,
-                v: *mut f64,
-            ) -> c_uint {
-                unsafe { f::get_real_output_derivatives::<Fmu>(c, vr, n, o, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2DoStep(c: *mut c_void, t: f64, h: f64, no_set: c_int) -> c_uint {
-                unsafe { f::do_step::<Fmu>(c, t, h, no_set) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2CancelStep(c: *mut c_void) -> c_uint {
-                unsafe { f::cancel_step::<Fmu>(c) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetStatus(c: *mut c_void, k: c_uint, v: *mut c_uint) -> c_uint {
-                unsafe { f::get_status::<Fmu>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetRealStatus(c: *mut c_void, k: c_uint, v: *mut f64) -> c_uint {
-                unsafe { f::get_real_status::<Fmu>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetIntegerStatus(
-                c: *mut c_void,
-                k: c_uint,
-                v: *mut c_int,
-            ) -> c_uint {
-                unsafe { f::get_integer_status::<Fmu>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetBooleanStatus(
-                c: *mut c_void,
-                k: c_uint,
-                v: *mut c_int,
-            ) -> c_uint {
-                unsafe { f::get_boolean_status::<Fmu>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            #[allow(clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetStringStatus(
-                c: *mut c_void,
-                k: c_uint,
-                v: *mut *const c_char,
-            ) -> c_uint {
-                unsafe { f::get_string_status::<Fmu>(c, k, v) }
-            }
-
-            $crate::abi_check!();
+            $crate::abi_table!($crate::export_fmi2_symbols);
         };
+    };
+}
+
+/// From the table: one `#[no_mangle]` symbol per row, forwarding to `ffi::<rust name>`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! export_fmi2_symbols {
+    ($($name:ident $rust:ident ($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty;)*) => {
+        $(
+            #[doc = concat!("`", stringify!($name), "`: see the FMI 2.0 standard.")]
+            ///
+            /// # Safety
+            /// The importer keeps the standard's pointer contract (`fmi2_export::ffi`).
+            #[unsafe(no_mangle)]
+            #[allow(unused_unsafe)]
+            pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
+                // SAFETY: the caller's contract, forwarded.
+                unsafe { f::$rust::<Fmu>($($arg),*) }
+            }
+        )*
     };
 }
 

@@ -6,8 +6,8 @@
 //! process, `fmi2Reset` and bit-exact FMU state get/set/serialize. All export-side `unsafe`
 //! is in [`ffi`].
 
+pub use fmi2_abi::fmi2_function_table as abi_table;
 pub use fmi2_abi::functions as abi;
-mod abi_check;
 pub mod description;
 pub mod ffi;
 pub mod instance;

@@ -42,12 +42,26 @@ fn generate_header(dir: &Path) -> PathBuf {
             "FMI2RS_EVENT_INFO_SIZE".into(),
         ])
         .collect();
+    // The function table as Rust source (the types cbindgen translates), with the two
+    // struct sizes the C side checks.
+    let source = dir.join("fmi2rs_abi.rs");
+    let sizes = format!(
+        "pub const FMI2RS_CALLBACK_FUNCTIONS_SIZE: usize = {};\n\
+         pub const FMI2RS_EVENT_INFO_SIZE: usize = {};\n",
+        fmi2_export::abi::FMI2RS_CALLBACK_FUNCTIONS_SIZE,
+        fmi2_export::abi::FMI2RS_EVENT_INFO_SIZE,
+    );
+    std::fs::write(
+        &source,
+        format!("{}{sizes}", fmi2_export::abi::DECLARATIONS),
+    )
+    .expect("write the declarations");
     let header = dir.join("fmi2rs_abi.h");
     cbindgen::Builder::new()
-        .with_crate(workspace_root().join("fmi2-abi"))
+        .with_src(&source)
         .with_config(config)
         .generate()
-        .expect("cbindgen parses the fmi2-abi crate")
+        .expect("cbindgen parses the function table")
         .write_to_file(&header);
     header
 }

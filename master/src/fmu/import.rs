@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
 pub use fmi2_abi::Status;
-use fmi2_abi::functions as f;
+use fmi2_abi::functions::fn_types as t;
 use fmi2_abi::types::{CallbackFunctions, Component, RawEnum};
 use fmi2_abi::{FUNCTION_NAMES, FmuKind, MODEL_EXCHANGE_ONLY, StatusKind};
 
@@ -66,27 +66,27 @@ pub struct CallError {
 /// The functions the master calls, with the standard's types; the other Co-Simulation
 /// functions are checked present.
 struct Api {
-    instantiate: f::fmi2InstantiateRS,
-    free_instance: f::fmi2FreeInstanceRS,
-    setup_experiment: f::fmi2SetupExperimentRS,
-    enter_initialization_mode: f::fmi2EnterInitializationModeRS,
-    exit_initialization_mode: f::fmi2ExitInitializationModeRS,
-    terminate: f::fmi2TerminateRS,
-    reset: f::fmi2ResetRS,
-    get_real: f::fmi2GetRealRS,
-    set_real: f::fmi2SetRealRS,
-    get_integer: f::fmi2GetIntegerRS,
-    set_integer: f::fmi2SetIntegerRS,
-    get_boolean: f::fmi2GetBooleanRS,
-    set_boolean: f::fmi2SetBooleanRS,
-    set_string: f::fmi2SetStringRS,
-    do_step: f::fmi2DoStepRS,
-    get_real_status: f::fmi2GetRealStatusRS,
-    get_boolean_status: f::fmi2GetBooleanStatusRS,
-    get_fmu_state: f::fmi2GetFMUstateRS,
-    free_fmu_state: f::fmi2FreeFMUstateRS,
-    serialized_fmu_state_size: f::fmi2SerializedFMUstateSizeRS,
-    serialize_fmu_state: f::fmi2SerializeFMUstateRS,
+    instantiate: t::fmi2Instantiate,
+    free_instance: t::fmi2FreeInstance,
+    setup_experiment: t::fmi2SetupExperiment,
+    enter_initialization_mode: t::fmi2EnterInitializationMode,
+    exit_initialization_mode: t::fmi2ExitInitializationMode,
+    terminate: t::fmi2Terminate,
+    reset: t::fmi2Reset,
+    get_real: t::fmi2GetReal,
+    set_real: t::fmi2SetReal,
+    get_integer: t::fmi2GetInteger,
+    set_integer: t::fmi2SetInteger,
+    get_boolean: t::fmi2GetBoolean,
+    set_boolean: t::fmi2SetBoolean,
+    set_string: t::fmi2SetString,
+    do_step: t::fmi2DoStep,
+    get_real_status: t::fmi2GetRealStatus,
+    get_boolean_status: t::fmi2GetBooleanStatus,
+    get_fmu_state: t::fmi2GetFMUstate,
+    free_fmu_state: t::fmi2FreeFMUstate,
+    serialized_fmu_state_size: t::fmi2SerializedFMUstateSize,
+    serialize_fmu_state: t::fmi2SerializeFMUstate,
 }
 
 /// The 34 functions of FMI 2.0 Co-Simulation (common and CS): all but the Model Exchange
