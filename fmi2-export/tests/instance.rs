@@ -1,7 +1,7 @@
 //! Behavioural tests of [`Instance`]: the FMI 2.0 call sequence, instantiation, settability,
 //! reset, FMU states, `fmi2DoStep` and logging, against a small damped-oscillator model.
 //!
-//! Everything here is safe code; the C glue is tested inside `src/ffi.rs`.
+//! Everything here is safe code; the C glue is tested inside `src/ffi/tests.rs`.
 
 use std::sync::{Arc, LazyLock, Mutex};
 
