@@ -1,7 +1,7 @@
 //! The controller's settings, their defaults (and why), and their checks.
 
-use fmi2_export::setting;
-use fmi2_export::settings::{Access, Setting};
+use fmi2_export::field;
+use fmi2_export::fields::Field;
 use serde::{Deserialize, Serialize};
 
 /// A third-order characteristic polynomial (s + a)(s² + 2ζωs + ω²): the error dynamics the
@@ -175,8 +175,8 @@ pub enum ConfigError {
 /// Every setting, in the order that gives their value references (append new ones at the
 /// end): name, bounds, unit, description and the field, read and written through one
 /// accessor. [`Config::check`] and the FMU's parameters both come from it.
-pub const SETTINGS: &[Setting<Config>] = &[
-    setting!(
+pub const SETTINGS: &[Field<Config>] = &[
+    field!(
         Config,
         "trim_speed",
         trim_speed,
@@ -184,19 +184,19 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "m/s",
         "forward speed of the flight condition the a priori model is trimmed at"
     ),
-    setting!(
+    field!(
         Config,
         "use_estimates",
         use_estimates,
         "use the estimator's derivatives while valid (false: a priori only)"
     ),
-    setting!(
+    field!(
         Config,
         "adaptation",
         adaptation,
         "run the neural-network adaptive element (false: plain dynamic inversion)"
     ),
-    setting!(
+    field!(
         Config,
         "roll.pole",
         roll.pole,
@@ -204,7 +204,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "rad/s",
         "roll error dynamics: real pole"
     ),
-    setting!(
+    field!(
         Config,
         "roll.zeta",
         roll.zeta,
@@ -212,7 +212,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "roll error dynamics: damping of the complex pair"
     ),
-    setting!(
+    field!(
         Config,
         "roll.omega_ratio",
         roll.omega_ratio,
@@ -220,7 +220,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "roll error dynamics: frequency of the complex pair over sqrt(L_b1)"
     ),
-    setting!(
+    field!(
         Config,
         "pitch.pole",
         pitch.pole,
@@ -228,7 +228,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "rad/s",
         "pitch error dynamics: real pole"
     ),
-    setting!(
+    field!(
         Config,
         "pitch.zeta",
         pitch.zeta,
@@ -236,7 +236,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "pitch error dynamics: damping of the complex pair"
     ),
-    setting!(
+    field!(
         Config,
         "pitch.omega_ratio",
         pitch.omega_ratio,
@@ -244,7 +244,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "pitch error dynamics: frequency of the complex pair over sqrt(M_a1)"
     ),
-    setting!(
+    field!(
         Config,
         "reference.pole",
         reference.pole,
@@ -252,7 +252,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "rad/s",
         "attitude command filter: real pole"
     ),
-    setting!(
+    field!(
         Config,
         "reference.zeta",
         reference.zeta,
@@ -260,7 +260,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "attitude command filter: damping of the complex pair"
     ),
-    setting!(
+    field!(
         Config,
         "reference.omega",
         reference.omega,
@@ -268,7 +268,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "rad/s",
         "attitude command filter: frequency of the complex pair"
     ),
-    setting!(
+    field!(
         Config,
         "cyclic_limit",
         cyclic_limit,
@@ -276,7 +276,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "rad",
         "cyclic authority the controller uses, each way (hedged beyond)"
     ),
-    setting!(
+    field!(
         Config,
         "e_modification",
         e_modification,
@@ -284,7 +284,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "e-modification gain of the weight update"
     ),
-    setting!(
+    field!(
         Config,
         "weight_bound",
         weight_bound,
@@ -292,7 +292,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "rad/s3",
         "projection bound on each output's weight norm"
     ),
-    setting!(
+    field!(
         Config,
         "estimate_tau",
         estimate_tau,
@@ -300,7 +300,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "s",
         "time constant with which the model moves to an accepted estimate"
     ),
-    setting!(
+    field!(
         Config,
         "estimate_ratio",
         estimate_ratio,
@@ -308,13 +308,13 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "an estimate is accepted only up to this factor above its a priori value, same sign (the inversion divides by it: a high estimate lowers the loop gain)"
     ),
-    setting!(
+    field!(
         Config,
         "measured_acceleration",
         measured_acceleration,
         "track the sensed p_dot, q_dot (false: the model's L_b1 b1, M_a1 a1, as the thesis's model)"
     ),
-    setting!(
+    field!(
         Config,
         "rotor_ratio",
         rotor_ratio,
@@ -322,7 +322,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "the flapping terms A_a1, B_b1 (rotor properties) are accepted only within this factor of a priori"
     ),
-    setting!(
+    field!(
         Config,
         "roll.rate_error_weight",
         roll.rate_error_weight,
@@ -330,7 +330,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "roll: weight of the rate and acceleration errors in the adaptive element's training signal (Q = diag(k0^2, (w k1)^2, (w k2)^2))"
     ),
-    setting!(
+    field!(
         Config,
         "pitch.rate_error_weight",
         pitch.rate_error_weight,
@@ -338,7 +338,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "pitch: weight of the rate and acceleration errors in the adaptive element's training signal"
     ),
-    setting!(
+    field!(
         Config,
         "roll.learning_rate",
         roll.learning_rate,
@@ -346,7 +346,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "roll adaptive output's learning rate: a constant inversion error is learnt at half this rate (1/s)"
     ),
-    setting!(
+    field!(
         Config,
         "pitch.learning_rate",
         pitch.learning_rate,
@@ -354,7 +354,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1",
         "pitch adaptive output's learning rate: a constant inversion error is learnt at half this rate (1/s)"
     ),
-    setting!(
+    field!(
         Config,
         "adaptive_bandwidth",
         adaptive_bandwidth,
@@ -362,7 +362,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "rad/s",
         "bandwidth of the first-order low-pass between the adaptive element and the pseudo-control (0: none)"
     ),
-    setting!(
+    field!(
         Config,
         "gain_rise_rate",
         gain_rise_rate,
@@ -370,7 +370,7 @@ pub const SETTINGS: &[Setting<Config>] = &[
         "1/s",
         "the fastest the loop gain may rise through a derivative in use falling in magnitude (logarithmic rate: ln 2 = doubling in one second; 0: no limit)"
     ),
-    setting!(
+    field!(
         Config,
         "estimate_floor",
         estimate_floor,
@@ -385,16 +385,13 @@ impl Config {
     /// the error.
     pub fn check(&self) -> Result<(), ConfigError> {
         for s in SETTINGS {
-            if let Access::Real { get, min, max, .. } = s.access {
-                let v = get(self);
-                if !(min..=max).contains(&v) {
-                    return Err(ConfigError::OutOfRange {
-                        name: s.name.to_string(),
-                        value: v,
-                        min,
-                        max,
-                    });
-                }
+            if let Some((value, min, max)) = s.out_of_range(self) {
+                return Err(ConfigError::OutOfRange {
+                    name: s.name.to_string(),
+                    value,
+                    min,
+                    max,
+                });
             }
         }
         Ok(())

@@ -87,6 +87,41 @@ pub struct Commands {
     pub excitation: [f64; 2],
 }
 
+/// Everything the law reads from the importer: the measurements and the commands. Also the
+/// shape of a row of [`Controller::jacobian`], each field then holding the cyclic's
+/// derivative with respect to that input.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// The sensed states.
+    pub measured: Measurements,
+    /// The attitude commands and the excitation.
+    pub commands: Commands,
+}
+
+impl Inputs {
+    /// A row of the Jacobian in its column order (φ, θ, p, q, a1, b1, p', q', φ_ref, θ_ref,
+    /// excitation_lon, excitation_lat), by name.
+    fn from_columns(r: &[f64; N_JACOBIAN_INPUTS]) -> Self {
+        Self {
+            measured: Measurements {
+                phi: r[0],
+                theta: r[1],
+                p: r[2],
+                q: r[3],
+                a1: r[4],
+                b1: r[5],
+                p_dot: r[6],
+                q_dot: r[7],
+            },
+            commands: Commands {
+                phi_ref: r[8],
+                theta_ref: r[9],
+                excitation: [r[10], r[11]],
+            },
+        }
+    }
+}
+
 /// What the controller gives, and why (index 0 roll, 1 pitch where paired).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
@@ -463,10 +498,16 @@ impl Controller {
         ev.outputs
     }
 
-    /// d[δ_lon, δ_lat]/d[φ, θ, p, q, a1, b1, p', q', φ_ref, θ_ref, excitation_lon,
-    /// excitation_lat] at the present inputs (a cyclic law at its limit does not move: only
-    /// the excitation does).
-    pub fn jacobian(&self, m: &Measurements, c: &Commands) -> [[f64; N_JACOBIAN_INPUTS]; 2] {
+    /// d[δ_lon, δ_lat]/d(each input) at the present inputs, one row per cyclic, each field
+    /// the derivative with respect to that input (a cyclic law at its limit does not move:
+    /// only the excitation does).
+    pub fn jacobian(&self, m: &Measurements, c: &Commands) -> [Inputs; 2] {
+        self.jacobian_columns(m, c)
+            .map(|row| Inputs::from_columns(&row))
+    }
+
+    /// [`Self::jacobian`] in the column order of [`Inputs::from_columns`].
+    fn jacobian_columns(&self, m: &Measurements, c: &Commands) -> [[f64; N_JACOBIAN_INPUTS]; 2] {
         let mut j = [[0.0; N_JACOBIAN_INPUTS]; 2];
         j[0][10] = 1.0;
         j[1][11] = 1.0;

@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::Config;
 use crate::config::SETTINGS;
-use crate::controller::{Commands, Controller, Measurements, Outputs};
+use crate::controller::{Controller, Inputs, Outputs};
 use crate::derivatives::N_DERIVATIVES;
 use crate::gate::Estimate;
 use variables::{INPUTS, Out, Slot, VARIABLES};
@@ -34,7 +34,7 @@ const LOGGED_HOLDS: u64 = 10;
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct NnrfcFmu {
     config: Config,
-    inputs: [f64; INPUTS.len()],
+    inputs: Inputs,
     estimates: [f64; N_DERIVATIVES],
     estimate_ok: [bool; N_DERIVATIVES],
     controller: Option<Controller>,
@@ -43,39 +43,17 @@ pub struct NnrfcFmu {
 }
 
 impl NnrfcFmu {
-    fn measurements(&self) -> Measurements {
-        let x = &self.inputs;
-        Measurements {
-            phi: x[0],
-            theta: x[1],
-            p: x[2],
-            q: x[3],
-            a1: x[4],
-            b1: x[5],
-            p_dot: x[6],
-            q_dot: x[7],
-        }
-    }
-
-    fn commands(&self) -> Commands {
-        Commands {
-            phi_ref: self.inputs[8],
-            theta_ref: self.inputs[9],
-            excitation: [self.inputs[10], self.inputs[11]],
-        }
-    }
-
     fn outputs(&self) -> Option<Outputs> {
         self.controller
             .as_ref()
-            .map(|c| c.outputs(&self.measurements(), &self.commands()))
+            .map(|c| c.outputs(&self.inputs.measured, &self.inputs.commands))
     }
 
     fn read_real(&self, slot: Slot) -> f64 {
         let ctl = self.controller.as_ref();
         let o = |f: fn(&Outputs) -> f64| self.outputs().as_ref().map_or(0.0, f);
         match slot {
-            Slot::Input(i) => self.inputs[i],
+            Slot::Input(i) => INPUTS[i].real(&self.inputs).unwrap_or(0.0),
             Slot::Estimate(k) => self.estimates[k],
             Slot::Setting(i) => SETTINGS[i].real(&self.config).unwrap_or(0.0),
             Slot::Trim(i) => ctl.map_or(0.0, |c| {
@@ -89,10 +67,10 @@ impl NnrfcFmu {
             Slot::Output(Out::NuAdRoll) => o(|o| o.nu_ad[0]),
             Slot::Output(Out::NuAdPitch) => o(|o| o.nu_ad[1]),
             Slot::Output(Out::NetworkRoll) => {
-                ctl.map_or(0.0, |c| c.network_output(&self.measurements())[0])
+                ctl.map_or(0.0, |c| c.network_output(&self.inputs.measured)[0])
             }
             Slot::Output(Out::NetworkPitch) => {
-                ctl.map_or(0.0, |c| c.network_output(&self.measurements())[1])
+                ctl.map_or(0.0, |c| c.network_output(&self.inputs.measured)[1])
             }
             Slot::Output(Out::HedgeRoll) => o(|o| o.hedge[0]),
             Slot::Output(Out::HedgePitch) => o(|o| o.hedge[1]),
@@ -136,7 +114,8 @@ impl NnrfcFmu {
             }
         };
         Ok(column.map_or(0.0, |c| {
-            controller.jacobian(&self.measurements(), &self.commands())[row][c]
+            let rows = controller.jacobian(&self.inputs.measured, &self.inputs.commands);
+            INPUTS[c].real(&rows[row]).unwrap_or(0.0)
         }))
     }
 }
@@ -175,7 +154,7 @@ impl Fmi2Model for NnrfcFmu {
     fn instantiate(_info: &InstanceInfo) -> Result<Self, ModelError> {
         Ok(Self {
             config: Config::default(),
-            inputs: [0.0; INPUTS.len()],
+            inputs: Inputs::default(),
             estimates: [0.0; N_DERIVATIVES],
             estimate_ok: [false; N_DERIVATIVES],
             controller: None,
@@ -211,7 +190,9 @@ impl Fmi2Model for NnrfcFmu {
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) {
         for (vr, &v) in vrs.iter().zip(values) {
             match VARIABLES.slot(VarType::Real, *vr) {
-                Some(Slot::Input(i)) => self.inputs[i] = v,
+                Some(Slot::Input(i)) => {
+                    INPUTS[i].set_real(&mut self.inputs, v);
+                }
                 Some(Slot::Estimate(k)) => self.estimates[k] = v,
                 Some(Slot::Setting(i)) => {
                     SETTINGS[i].set_real(&mut self.config, v);
@@ -264,8 +245,8 @@ impl Fmi2Model for NnrfcFmu {
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> Result<(), ModelError> {
-        let m = self.measurements();
-        let c = self.commands();
+        let m = self.inputs.measured;
+        let c = self.inputs.commands;
         let estimates: [Option<Estimate>; N_DERIVATIVES] = std::array::from_fn(|k| {
             Some(Estimate {
                 value: self.estimates[k],

@@ -2,12 +2,14 @@
 
 use std::sync::LazyLock;
 
+use fmi2_export::fields::Field;
 use fmi2_export::{
     Causality, Initial, SlotBuilder, SlottedVariables, Start, VarType, Variability, VariableSpec,
-    static_name,
+    field, static_name,
 };
 
 use crate::config::{Config, SETTINGS};
+use crate::controller::Inputs;
 use crate::derivatives::{N_DERIVATIVES, NAMES, UNITS};
 
 /// Where a variable's value lives.
@@ -93,35 +95,74 @@ fn output_dependencies(out: Out) -> &'static [&'static str] {
     }
 }
 
-/// The real inputs: sensed states, the attitude commands, the cyclic excitation.
-pub const INPUTS: [(&str, &str, &str); 12] = [
-    ("phi", "rad", "roll angle (sensed)"),
-    ("theta", "rad", "pitch angle (sensed)"),
-    ("p", "rad/s", "roll rate (sensed)"),
-    ("q", "rad/s", "pitch rate (sensed)"),
-    ("a1", "rad", "longitudinal flapping (sensed)"),
-    ("b1", "rad", "lateral flapping (sensed)"),
-    ("p_dot", "rad/s2", "roll acceleration (sensed)"),
-    ("q_dot", "rad/s2", "pitch acceleration (sensed)"),
-    (
+/// The real inputs, each read and written through its field: sensed states, the attitude
+/// commands, the cyclic excitation.
+pub const INPUTS: [Field<Inputs>; 12] = [
+    field!(Inputs, "phi", measured.phi, "rad", "roll angle (sensed)"),
+    field!(
+        Inputs,
+        "theta",
+        measured.theta,
+        "rad",
+        "pitch angle (sensed)"
+    ),
+    field!(Inputs, "p", measured.p, "rad/s", "roll rate (sensed)"),
+    field!(Inputs, "q", measured.q, "rad/s", "pitch rate (sensed)"),
+    field!(
+        Inputs,
+        "a1",
+        measured.a1,
+        "rad",
+        "longitudinal flapping (sensed)"
+    ),
+    field!(
+        Inputs,
+        "b1",
+        measured.b1,
+        "rad",
+        "lateral flapping (sensed)"
+    ),
+    field!(
+        Inputs,
+        "p_dot",
+        measured.p_dot,
+        "rad/s2",
+        "roll acceleration (sensed)"
+    ),
+    field!(
+        Inputs,
+        "q_dot",
+        measured.q_dot,
+        "rad/s2",
+        "pitch acceleration (sensed)"
+    ),
+    field!(
+        Inputs,
         "phi_ref",
+        commands.phi_ref,
         "rad",
-        "roll attitude command about trim.phi (0 holds the trim)",
+        "roll attitude command about trim.phi (0 holds the trim)"
     ),
-    (
+    field!(
+        Inputs,
         "theta_ref",
+        commands.theta_ref,
         "rad",
-        "pitch attitude command about trim.theta (0 holds the trim)",
+        "pitch attitude command about trim.theta (0 holds the trim)"
     ),
-    (
+    field!(
+        Inputs,
         "excitation.lon",
+        commands.excitation[0],
         "rad",
-        "added to delta_lon after the law and its limit (test input)",
+        "added to delta_lon after the law and its limit (test input)"
     ),
-    (
+    field!(
+        Inputs,
         "excitation.lat",
+        commands.excitation[1],
         "rad",
-        "added to delta_lat after the law and its limit (test input)",
+        "added to delta_lat after the law and its limit (test input)"
     ),
 ];
 
@@ -154,12 +195,11 @@ fn build() -> NnrfcVariables {
     use Causality::*;
     use Variability::*;
     let mut b = SlotBuilder::default();
-    for (i, (name, unit, doc)) in INPUTS.iter().enumerate() {
+    let at_rest = Inputs::default();
+    for (i, input) in INPUTS.iter().enumerate() {
         b.push(
-            VariableSpec::real(name, vr::INPUTS + i as u32, Input, Continuous)
-                .start(Start::Real(0.0))
-                .unit(unit)
-                .describe(doc)
+            input
+                .input(vr::INPUTS + i as u32, Continuous, &at_rest)
                 .non_finite_allowed(),
             Slot::Input(i),
         );
@@ -191,7 +231,7 @@ fn build() -> NnrfcVariables {
     let defaults = Config::default();
     for (i, setting) in SETTINGS.iter().enumerate() {
         b.push(
-            setting.spec(vr::PARAMS + i as u32, &defaults),
+            setting.parameter(vr::PARAMS + i as u32, &defaults),
             Slot::Setting(i),
         );
     }
