@@ -19,7 +19,7 @@ use crate::config::{Config, MODES};
 use crate::estimator::Estimator;
 use crate::extract::Method;
 use crate::signals::{N_CHANNELS, N_INPUTS};
-use variables::{Param, Slot, VARIABLES};
+use variables::{SETTINGS, Slot, VARIABLES};
 
 /// The GUID of `modelDescription/estimator/modelDescription.xml`.
 pub const GUID: &str = "{4f9e2c61-8a3b-4d17-b5e0-2c7a9d1e6f38}";
@@ -27,9 +27,9 @@ pub const GUID: &str = "{4f9e2c61-8a3b-4d17-b5e0-2c7a9d1e6f38}";
 /// Refused samples after the first that are logged one by one; later ones every 100th.
 const LOGGED_REFUSALS: u64 = 10;
 
-/// The settings as the importer set them.
+/// The settings as the importer set them (read and written through [`SETTINGS`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-struct Settings {
+pub struct Settings {
     mode: i32,
     method: i32,
     window: i32,
@@ -131,12 +131,7 @@ impl EstimatorFmu {
         match slot {
             Slot::Input(i) => self.inputs[i],
             Slot::Channel(i) => self.channels[i],
-            Slot::Param(Param::Spread) => s.spread,
-            Slot::Param(Param::Goal) => s.goal,
-            Slot::Param(Param::GoalRDot) => s.goal_r_dot,
-            Slot::Param(Param::ValidationMse) => s.validation_mse,
-            Slot::Param(Param::ExcitationGate) => s.excitation_gate,
-            Slot::Param(Param::PrefilterHz) => s.prefilter_hz,
+            Slot::Setting(i) => SETTINGS[i].real(s).unwrap_or(0.0),
             Slot::Value(k) => out(k).map_or(0.0, |o| o.value),
             Slot::Ci95(k) => out(k).map_or(0.0, |o| o.ci95),
             _ => 0.0,
@@ -148,10 +143,7 @@ impl EstimatorFmu {
         let e = self.estimator.as_ref();
         let clamp = |v: u64| i32::try_from(v).unwrap_or(i32::MAX);
         Some(match slot {
-            Slot::Param(Param::Mode) => s.mode,
-            Slot::Param(Param::Method) => s.method,
-            Slot::Param(Param::Window) => s.window,
-            Slot::Param(Param::MaxNeurons) => s.max_neurons,
+            Slot::Setting(i) => return SETTINGS[i].integer(s),
             Slot::NetSize(c) => e.map_or(0, |e| clamp(e.net_size(c) as u64)),
             Slot::MemoryBytes => e.map_or(0, |e| clamp(e.memory_bytes() as u64)),
             Slot::Retrains => e.map_or(0, |e| clamp(e.retrains())),
@@ -227,12 +219,9 @@ impl Fmi2Model for EstimatorFmu {
             match VARIABLES.slot(VarType::Real, *vr) {
                 Some(Slot::Input(i)) => self.inputs[i] = v,
                 Some(Slot::Channel(i)) => self.channels[i] = v,
-                Some(Slot::Param(Param::Spread)) => s.spread = v,
-                Some(Slot::Param(Param::Goal)) => s.goal = v,
-                Some(Slot::Param(Param::GoalRDot)) => s.goal_r_dot = v,
-                Some(Slot::Param(Param::ValidationMse)) => s.validation_mse = v,
-                Some(Slot::Param(Param::ExcitationGate)) => s.excitation_gate = v,
-                Some(Slot::Param(Param::PrefilterHz)) => s.prefilter_hz = v,
+                Some(Slot::Setting(i)) => {
+                    SETTINGS[i].set_real(s, v);
+                }
                 // Outputs are refused by the export layer before they get here.
                 _ => {}
             }
@@ -247,13 +236,9 @@ impl Fmi2Model for EstimatorFmu {
 
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {
         for (vr, &v) in vrs.iter().zip(values) {
-            let s = &mut self.settings;
-            match VARIABLES.slot(VarType::Integer, *vr) {
-                Some(Slot::Param(Param::Mode)) => s.mode = v,
-                Some(Slot::Param(Param::Method)) => s.method = v,
-                Some(Slot::Param(Param::Window)) => s.window = v,
-                Some(Slot::Param(Param::MaxNeurons)) => s.max_neurons = v,
-                _ => {}
+            // Outputs are refused by the export layer before they get here.
+            if let Some(Slot::Setting(i)) = VARIABLES.slot(VarType::Integer, *vr) {
+                SETTINGS[i].set_integer(&mut self.settings, v);
             }
         }
     }
@@ -261,7 +246,7 @@ impl Fmi2Model for EstimatorFmu {
     fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), ModelError> {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
             *out = match VARIABLES.slot(VarType::Boolean, *vr) {
-                Some(Slot::Param(Param::GyroModel)) => self.settings.gyro_model,
+                Some(Slot::Setting(i)) => SETTINGS[i].boolean(&self.settings).unwrap_or(false),
                 Some(Slot::Enable(c)) => self.settings.channels[c],
                 Some(Slot::Ok(k)) => self.estimator.as_ref().is_some_and(|e| e.outputs()[k].ok),
                 _ => return Err(ModelError::Failed(format!("no Boolean variable {vr}"))),
@@ -273,7 +258,9 @@ impl Fmi2Model for EstimatorFmu {
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) {
         for (vr, &v) in vrs.iter().zip(values) {
             match VARIABLES.slot(VarType::Boolean, *vr) {
-                Some(Slot::Param(Param::GyroModel)) => self.settings.gyro_model = v,
+                Some(Slot::Setting(i)) => {
+                    SETTINGS[i].set_boolean(&mut self.settings, v);
+                }
                 Some(Slot::Enable(c)) => self.settings.channels[c] = v,
                 _ => {}
             }

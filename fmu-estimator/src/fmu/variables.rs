@@ -2,10 +2,13 @@
 
 use std::sync::LazyLock;
 
+use fmi2_export::fields::Field;
 use fmi2_export::{
     Causality, Initial, SlotBuilder, SlottedVariables, Start, VarType, Variability, VariableSpec,
-    static_name,
+    field, static_name,
 };
+
+use super::Settings;
 
 use crate::signals::{CHANNELS, DERIVATIVES, INPUTS};
 
@@ -16,8 +19,8 @@ pub enum Slot {
     Input(usize),
     /// An identified channel's measured value (index into [`CHANNELS`]).
     Channel(usize),
-    /// A setting.
-    Param(Param),
+    /// A setting (index into [`SETTINGS`]).
+    Setting(usize),
     /// Whether a channel is identified (index into [`CHANNELS`]).
     Enable(usize),
     /// A derivative's estimate (index into [`DERIVATIVES`]).
@@ -36,22 +39,92 @@ pub enum Slot {
     Samples,
 }
 
-/// The settings.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[allow(missing_docs)] // each is the FMU parameter of the same name
-pub enum Param {
-    Mode,
-    Method,
-    Window,
-    MaxNeurons,
-    Spread,
-    Goal,
-    GoalRDot,
-    ValidationMse,
-    ExcitationGate,
-    PrefilterHz,
-    GyroModel,
-}
+/// The settings, each read and written through its field, in the order that gives their
+/// value references (append new ones at the end).
+pub const SETTINGS: [Field<Settings>; 11] = [
+    field!(
+        Settings,
+        "mode",
+        mode,
+        integer 0..=6,
+        "0 thesis (appendix C), 1 scaled, 2 linear, 3 filtered, 4 adaptive, 5 variable window, 6 equation-error least squares (the flight-test peer)"
+    ),
+    field!(
+        Settings,
+        "method",
+        method,
+        integer 0..=1,
+        "0 Delta Method (absolute values), 1 Modified Delta Method (differences)"
+    ),
+    field!(
+        Settings,
+        "window",
+        window,
+        integer 10..=500,
+        "moving window length in samples (thesis: 50, 100, 150)"
+    ),
+    field!(
+        Settings,
+        "max_neurons",
+        max_neurons,
+        integer 1..=500,
+        "neuron limit of each network (newrb: the number of samples)"
+    ),
+    field!(
+        Settings,
+        "spread",
+        spread,
+        1e-3..=1e3,
+        "1",
+        "newrb spread: a neuron gives 0.5 at this distance (input units; standard deviations in the modes that scale)"
+    ),
+    field!(
+        Settings,
+        "goal",
+        goal,
+        0.0..=1.0,
+        "1",
+        "training MSE goal of every channel but r_dot (appendix C: 1e-7)"
+    ),
+    field!(
+        Settings,
+        "goal_r_dot",
+        goal_r_dot,
+        0.0..=1.0,
+        "1",
+        "training MSE goal of r_dot (appendix C: 1e-5)"
+    ),
+    field!(
+        Settings,
+        "validation_mse",
+        validation_mse,
+        0.0..=1.0,
+        "1",
+        "a stored network is kept while its MSE on the new window is at most this"
+    ),
+    field!(
+        Settings,
+        "excitation_gate",
+        excitation_gate,
+        0.0..=1.0,
+        "1",
+        "modes past the thesis: an estimate is updated only while its input's spread is at least this fraction of the largest seen"
+    ),
+    field!(
+        Settings,
+        "prefilter_hz",
+        prefilter_hz,
+        0.01..=1e3,
+        "Hz",
+        "modes filtered, adaptive and variable: cut-off of the low-pass on every signal"
+    ),
+    field!(
+        Settings,
+        "gyro_model",
+        gyro_model,
+        "modes past the thesis: model the heading-lock gyro between pedal and tail servo"
+    ),
+];
 
 /// Value reference blocks, unique across types.
 pub mod vr {
@@ -107,14 +180,6 @@ const CHANNEL_DOCS: [(&str, &str); 8] = [
 /// The table and the slot of each variable.
 pub type EstimatorVariables = SlottedVariables<Slot>;
 
-fn integer(name: &'static str, vr: u32, start: i32, min: f64, max: f64) -> VariableSpec {
-    VariableSpec::parameter(name, vr, Start::Integer(start)).bounds(min, max)
-}
-
-fn real_param(name: &'static str, vr: u32, start: f64, min: f64, max: f64) -> VariableSpec {
-    VariableSpec::parameter(name, vr, Start::Real(start)).bounds(min, max)
-}
-
 fn build() -> EstimatorVariables {
     use Causality::*;
     use Variability::*;
@@ -144,76 +209,12 @@ fn build() -> EstimatorVariables {
             Slot::Channel(i),
         );
     }
-    let p = vr::PARAMS;
-    let params = [
-        (
-            integer("mode", p, 4, 0.0, 6.0).describe(
-                "0 thesis (appendix C), 1 scaled, 2 linear, 3 filtered, 4 adaptive, 5 variable window, 6 equation-error least squares (the flight-test peer)",
-            ),
-            Param::Mode,
-        ),
-        (
-            integer("method", p + 1, 1, 0.0, 1.0)
-                .describe("0 Delta Method (absolute values), 1 Modified Delta Method (differences)"),
-            Param::Method,
-        ),
-        (
-            integer("window", p + 2, 100, 10.0, 500.0)
-                .describe("moving window length in samples (thesis: 50, 100, 150)"),
-            Param::Window,
-        ),
-        (
-            integer("max_neurons", p + 3, 150, 1.0, 500.0)
-                .describe("neuron limit of each network (newrb: the number of samples)"),
-            Param::MaxNeurons,
-        ),
-        (
-            real_param("spread", p + 4, 0.8326, 1e-3, 1e3).unit("1").describe(
-                "newrb spread: a neuron gives 0.5 at this distance (input units; standard deviations in the modes that scale)",
-            ),
-            Param::Spread,
-        ),
-        (
-            real_param("goal", p + 5, 1e-7, 0.0, 1.0)
-                .unit("1")
-                .describe("training MSE goal of every channel but r_dot (appendix C: 1e-7)"),
-            Param::Goal,
-        ),
-        (
-            real_param("goal_r_dot", p + 6, 1e-5, 0.0, 1.0)
-                .unit("1")
-                .describe("training MSE goal of r_dot (appendix C: 1e-5)"),
-            Param::GoalRDot,
-        ),
-        (
-            real_param("validation_mse", p + 7, 1e-5, 0.0, 1.0)
-                .unit("1")
-                .describe("a stored network is kept while its MSE on the new window is at most this"),
-            Param::ValidationMse,
-        ),
-        (
-            real_param("excitation_gate", p + 8, crate::config::EXCITATION_GATE, 0.0, 1.0)
-                .unit("1")
-                .describe(
-                    "modes past the thesis: an estimate is updated only while its input's spread is at least this fraction of the largest seen",
-                ),
-            Param::ExcitationGate,
-        ),
-        (
-            real_param("prefilter_hz", p + 9, crate::config::PREFILTER_HZ, 0.01, 1e3)
-                .unit("Hz")
-                .describe("modes filtered, adaptive and variable: cut-off of the low-pass on every signal"),
-            Param::PrefilterHz,
-        ),
-        (
-            VariableSpec::parameter("gyro_model", p + 10, Start::Boolean(false)).describe(
-                    "modes past the thesis: model the heading-lock gyro between pedal and tail servo",
-                ),
-            Param::GyroModel,
-        ),
-    ];
-    for (spec, param) in params {
-        b.push(spec, Slot::Param(param));
+    let defaults = Settings::default();
+    for (i, setting) in SETTINGS.iter().enumerate() {
+        b.push(
+            setting.parameter(vr::PARAMS + i as u32, &defaults),
+            Slot::Setting(i),
+        );
     }
     for (i, name) in CHANNELS.iter().enumerate() {
         b.push(
