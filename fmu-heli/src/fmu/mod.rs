@@ -14,23 +14,31 @@ use fmi2_export::{
 };
 use serde::{Deserialize, Serialize};
 
-use variables::{ConfigField, ExtraOutput, Slot, VARIABLES};
+use variables::{ExtraOutput, FAULTS, SETTINGS, SWITCHES, Slot, TRIM, VARIABLES};
 use xcell::params::Params;
 use xcell::plant::{Plant, PlantConfig};
-use xcell::sensors::NoiseScales;
 use xcell::state::*;
 use xcell::yaw_gyro::YawGyro;
 
 /// The GUID of `modelDescription/heli/modelDescription.xml`.
 pub const GUID: &str = "{6c1a0f1e-58b2-4e0c-9d1a-7e3b2a6f0c01}";
 
+/// The scenario settings: the plant's configuration and the heading-lock gyro's (read and
+/// written through [`variables::SETTINGS`] and [`variables::SWITCHES`]).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct Scenario {
+    /// Heading-lock gyro gains and switch.
+    pub gyro: YawGyro,
+    /// Trim speed, altitude, turbulence, noise, integration step, seed.
+    pub config: PlantConfig,
+}
+
 /// The FMU model: parameters and inputs as set by the importer, and the plant once trimmed.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct HeliFmu {
     kind: FmuKind,
     params: Params,
-    gyro: YawGyro,
-    config: PlantConfig,
+    scenario: Scenario,
     controls: Controls,
     faults: Faults,
     wind_ned: [f64; 3],
@@ -49,13 +57,13 @@ impl HeliFmu {
     /// The trimmed plant, building it from the current parameters if needed.
     fn plant(&mut self, log: &mut Logger) -> Result<&mut Plant, ModelError> {
         if self.plant.is_none() {
-            let mut config = self.config.clone();
+            let mut config = self.scenario.config.clone();
             if self.is_me() {
                 config.turbulence_w20 = 0.0;
                 config.sensor_noise = 0.0;
                 config.imu_suspension = false;
             }
-            let plant = Plant::new(self.params.clone(), self.gyro, config, self.faults)
+            let plant = Plant::new(self.params.clone(), self.scenario.gyro, config, self.faults)
                 .map_err(|e| ModelError::Failed(format!("trim failed: {e}")))?;
             let t = plant.trim_point();
             log.debug("logTrim", || {
@@ -100,29 +108,13 @@ impl HeliFmu {
         Ok(plant)
     }
 
-    fn config_real(&mut self, field: ConfigField) -> Option<&mut f64> {
-        let c = &mut self.config;
-        Some(match field {
-            ConfigField::TrimSpeed => &mut c.trim_speed,
-            ConfigField::Altitude => &mut c.altitude,
-            ConfigField::TurbulenceW20 => &mut c.turbulence_w20,
-            ConfigField::TurbulenceVMin => &mut c.turbulence_v_min,
-            ConfigField::SensorNoise => &mut c.sensor_noise,
-            ConfigField::IntegrationStep => &mut c.integration_step,
-            ConfigField::GyroKp => &mut self.gyro.kp,
-            ConfigField::GyroKi => &mut self.gyro.ki,
-            ConfigField::NoiseScale(i) => noise_scale(&mut c.noise_scales, i)?,
-            ConfigField::Seed | ConfigField::ImuSuspension | ConfigField::GyroOn => return None,
-        })
-    }
-
     fn read_real(&mut self, slot: Slot, log: &mut Logger) -> Result<f64, ModelError> {
         Ok(match slot {
             Slot::Control(i) => self.controls.to_array()[i],
-            Slot::Fault(i) => fault_array(&self.faults)[i],
+            Slot::Fault(i) => FAULTS[i].real(&self.faults).unwrap_or(0.0),
             Slot::Wind(i) => self.wind_ned[i],
             Slot::Delay(i) => self.delays[i],
-            Slot::Config(field) => self.config_real(field).map(|v| *v).unwrap_or(0.0),
+            Slot::Setting(i) => SETTINGS[i].real(&self.scenario).unwrap_or(0.0),
             Slot::Vehicle(i) => self.params.get(i).unwrap_or(0.0),
             Slot::Sensed(i) => self.sync(log)?.outputs().sensed[i],
             Slot::Truth(i) => self.sync(log)?.outputs().truth[i],
@@ -134,7 +126,7 @@ impl HeliFmu {
                 dx[i]
             }
             Slot::Extra(e) => extra(self.sync(log)?, e),
-            Slot::Trim(i) => trim_value(self.plant(log)?, i),
+            Slot::Trim(i) => (TRIM[i].read)(self.plant(log)?.trim_point()),
             Slot::Reference(i) => self
                 .plant(log)?
                 .reference_derivatives()
@@ -147,44 +139,10 @@ impl HeliFmu {
                 .get(i)
                 .map(|d| d.value)
                 .unwrap_or(0.0),
+            // Integer and Boolean variables: not read as Real.
+            Slot::Switch(_) | Slot::Seed => 0.0,
         })
     }
-}
-
-fn noise_scale(s: &mut NoiseScales, i: usize) -> Option<&mut f64> {
-    Some(match i {
-        0 => &mut s.velocity,
-        1 => &mut s.attitude,
-        2 => &mut s.rate,
-        3 => &mut s.flapping,
-        4 => &mut s.acceleration,
-        5 => &mut s.angular_acceleration,
-        6 => &mut s.flapping_rate,
-        _ => return None,
-    })
-}
-
-fn fault_array(f: &Faults) -> [f64; 6] {
-    [
-        f.eff_lon,
-        f.eff_lat,
-        f.eff_col,
-        f.eff_ped,
-        f.hub_stiffness,
-        f.engine_power,
-    ]
-}
-
-fn fault_mut(f: &mut Faults, i: usize) -> Option<&mut f64> {
-    Some(match i {
-        0 => &mut f.eff_lon,
-        1 => &mut f.eff_lat,
-        2 => &mut f.eff_col,
-        3 => &mut f.eff_ped,
-        4 => &mut f.hub_stiffness,
-        5 => &mut f.engine_power,
-        _ => return None,
-    })
 }
 
 fn extra(plant: &Plant, e: ExtraOutput) -> f64 {
@@ -206,32 +164,6 @@ fn extra(plant: &Plant, e: ExtraOutput) -> f64 {
         ExtraOutput::Airspeed => af.airspeed,
         ExtraOutput::InflowRatio => af.lambda0,
     }
-}
-
-fn trim_value(plant: &Plant, i: usize) -> f64 {
-    let t = plant.trim_point();
-    let a = t.actuators;
-    let values = [
-        a.lon,
-        a.lat,
-        a.col,
-        a.tail,
-        a.throttle,
-        t.velocity[0],
-        t.velocity[1],
-        t.velocity[2],
-        t.phi,
-        t.theta,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        t.flapping[0],
-        t.flapping[1],
-        t.airframe.thrust,
-        t.airframe.engine_power,
-    ];
-    values.get(i).copied().unwrap_or(0.0)
 }
 
 fn step_failure(e: xcell::plant::StepError) -> ModelError {
@@ -290,8 +222,7 @@ impl Fmi2Model for HeliFmu {
         Ok(Self {
             kind: info.kind,
             params: Params::default(),
-            gyro: YawGyro::default(),
-            config: PlantConfig::default(),
+            scenario: Scenario::default(),
             controls: Controls::default(),
             faults: Faults::default(),
             wind_ned: [0.0; 3],
@@ -342,16 +273,12 @@ impl Fmi2Model for HeliFmu {
                     self.controls = Controls::from_array(c);
                 }
                 Slot::Fault(i) => {
-                    if let Some(f) = fault_mut(&mut self.faults, i) {
-                        *f = v;
-                    }
+                    FAULTS[i].set_real(&mut self.faults, v);
                 }
                 Slot::Wind(i) => self.wind_ned[i] = v,
                 Slot::Delay(i) => self.delays[i] = v,
-                Slot::Config(field) => {
-                    if let Some(c) = self.config_real(field) {
-                        *c = v;
-                    }
+                Slot::Setting(i) => {
+                    SETTINGS[i].set_real(&mut self.scenario, v);
                     self.plant = None;
                 }
                 Slot::Vehicle(i) => {
@@ -371,7 +298,7 @@ impl Fmi2Model for HeliFmu {
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), ModelError> {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
             *out = match VARIABLES.slot(VarType::Integer, *vr) {
-                Some(Slot::Config(ConfigField::Seed)) => self.config.seed as i32,
+                Some(Slot::Seed) => self.scenario.config.seed as i32,
                 _ => return Err(ModelError::Failed(format!("no Integer variable {vr}"))),
             };
         }
@@ -380,8 +307,8 @@ impl Fmi2Model for HeliFmu {
 
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) {
         for (vr, &v) in vrs.iter().zip(values) {
-            if let Some(Slot::Config(ConfigField::Seed)) = VARIABLES.slot(VarType::Integer, *vr) {
-                self.config.seed = v.max(0) as u64;
+            if let Some(Slot::Seed) = VARIABLES.slot(VarType::Integer, *vr) {
+                self.scenario.config.seed = v.max(0) as u64;
                 self.plant = None;
             }
         }
@@ -390,8 +317,7 @@ impl Fmi2Model for HeliFmu {
     fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), ModelError> {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
             *out = match VARIABLES.slot(VarType::Boolean, *vr) {
-                Some(Slot::Config(ConfigField::ImuSuspension)) => self.config.imu_suspension,
-                Some(Slot::Config(ConfigField::GyroOn)) => self.gyro.on,
+                Some(Slot::Switch(i)) => SWITCHES[i].boolean(&self.scenario).unwrap_or(false),
                 _ => return Err(ModelError::Failed(format!("no Boolean variable {vr}"))),
             };
         }
@@ -401,8 +327,9 @@ impl Fmi2Model for HeliFmu {
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) {
         for (vr, &v) in vrs.iter().zip(values) {
             match VARIABLES.slot(VarType::Boolean, *vr) {
-                Some(Slot::Config(ConfigField::ImuSuspension)) => self.config.imu_suspension = v,
-                Some(Slot::Config(ConfigField::GyroOn)) => self.gyro.on = v,
+                Some(Slot::Switch(i)) => {
+                    SWITCHES[i].set_boolean(&mut self.scenario, v);
+                }
                 _ => continue,
             }
             self.plant = None;

@@ -6,12 +6,15 @@
 
 use std::sync::LazyLock;
 
+use fmi2_export::fields::Field;
 use fmi2_export::{
     Causality, Initial, SlotBuilder, SlottedVariables, Start, VarType, Variability, VariableSpec,
-    static_name, static_names,
+    field, static_name, static_names,
 };
+use xcell::state::Faults;
+use xcell::trim::TrimPoint;
 
-use super::structure;
+use super::{Scenario, structure};
 
 use xcell::linearize::DERIVATIVES;
 use xcell::params::PARAM_META;
@@ -23,14 +26,18 @@ use xcell::state::{N_PLANT, STATE_NAMES};
 pub enum Slot {
     /// Control perturbation `delta_*` (index into [lon, lat, col, ped, thr]).
     Control(usize),
-    /// Fault multiplier (index into [`FAULT_INPUTS`]).
+    /// Fault multiplier (index into [`FAULTS`]).
     Fault(usize),
     /// Steady wind, north-east-down component.
     Wind(usize),
     /// Transport delay of the cyclic input [lon, lat].
     Delay(usize),
-    /// A scenario parameter.
-    Config(ConfigField),
+    /// A scenario setting (index into [`SETTINGS`]).
+    Setting(usize),
+    /// A scenario switch (index into [`SWITCHES`]).
+    Switch(usize),
+    /// The seed of turbulence and noise.
+    Seed,
     /// A vehicle parameter (index into [`PARAM_META`]).
     Vehicle(usize),
     /// A sensed signal (index into [`SENSED`]).
@@ -43,30 +50,12 @@ pub enum Slot {
     Derivative(usize),
     /// Another output.
     Extra(ExtraOutput),
-    /// A trim value (index into [`TRIM_NAMES`]).
+    /// A trim value (index into [`TRIM`]).
     Trim(usize),
     /// A reference derivative (index into the reference list: [`DERIVATIVES`], then N_r_gyro).
     Reference(usize),
     /// A derivative in effect now, faults applied (index as for [`Slot::Reference`]).
     InEffect(usize),
-}
-
-/// Scenario parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[allow(missing_docs)] // each is the FMU parameter of the same name
-pub enum ConfigField {
-    TrimSpeed,
-    Altitude,
-    TurbulenceW20,
-    TurbulenceVMin,
-    SensorNoise,
-    IntegrationStep,
-    GyroKp,
-    GyroKi,
-    NoiseScale(usize),
-    Seed,
-    ImuSuspension,
-    GyroOn,
 }
 
 /// Outputs beyond the sensed signals and states.
@@ -89,74 +78,294 @@ pub enum ExtraOutput {
     InflowRatio,
 }
 
-/// Fault inputs, in [`Slot::Fault`] order: name, largest value accepted, description. The
-/// effectiveness multipliers go to 4 (+12 dB) so that a gain margin can be found by
-/// simulation beyond the +6 dB specification.
-pub const FAULT_INPUTS: [(&str, f64, &str); 6] = [
-    (
+/// A row of [`SETTINGS`] for one sensor noise group's reference magnitude.
+macro_rules! noise_scale {
+    ($name:literal, $field:ident, $unit:literal) => {
+        field!(
+            Scenario,
+            $name,
+            config.noise_scales.$field,
+            0.0..=1000.0,
+            $unit,
+            "reference magnitude of the additive sensor noise of this signal group"
+        )
+    };
+}
+
+/// Fault inputs, each read and written through its field of [`Faults`]: name, largest value
+/// accepted, description. The effectiveness multipliers go to 4 (+12 dB) so that a gain
+/// margin can be found by simulation beyond the +6 dB specification.
+pub const FAULTS: [Field<Faults>; 6] = [
+    field!(
+        Faults,
         "eff_lon",
-        4.0,
-        "effectiveness of delta_lon: multiplies the perturbation about trim",
+        eff_lon,
+        0.0..=4.0,
+        "1",
+        "effectiveness of delta_lon: multiplies the perturbation about trim"
     ),
-    (
+    field!(
+        Faults,
         "eff_lat",
-        4.0,
-        "effectiveness of delta_lat: multiplies the perturbation about trim",
+        eff_lat,
+        0.0..=4.0,
+        "1",
+        "effectiveness of delta_lat: multiplies the perturbation about trim"
     ),
-    (
+    field!(
+        Faults,
         "eff_col",
-        4.0,
-        "effectiveness of delta_col: multiplies the perturbation about trim",
+        eff_col,
+        0.0..=4.0,
+        "1",
+        "effectiveness of delta_col: multiplies the perturbation about trim"
     ),
-    (
+    field!(
+        Faults,
         "eff_ped",
-        4.0,
-        "effectiveness of the tail rotor pitch perturbation (pedal and gyro)",
+        eff_ped,
+        0.0..=4.0,
+        "1",
+        "effectiveness of the tail rotor pitch perturbation (pedal and gyro)"
     ),
-    (
+    field!(
+        Faults,
         "fault_hub_stiffness",
-        2.0,
-        "multiplier on the hub torsional stiffness K_beta",
+        hub_stiffness,
+        0.0..=2.0,
+        "1",
+        "multiplier on the hub torsional stiffness K_beta"
     ),
-    (
+    field!(
+        Faults,
         "fault_engine_power",
-        2.0,
-        "multiplier on the engine's maximum power P_eng_max",
+        engine_power,
+        0.0..=2.0,
+        "1",
+        "multiplier on the engine's maximum power P_eng_max"
     ),
 ];
 
-/// Trim values, in [`Slot::Trim`] order: actuators, then the 11 states of the reduced model.
-pub const TRIM_NAMES: [(&str, &str, &str); 18] = [
-    ("trim.delta_lon", "rad", "longitudinal cyclic at trim"),
-    ("trim.delta_lat", "rad", "lateral cyclic at trim"),
-    (
-        "trim.delta_col",
-        "rad",
-        "main rotor collective pitch at trim",
+/// The scenario settings, each read and written through its field of [`Scenario`], at
+/// value references from [`vr::CONFIG`] in this order (append new ones at the end).
+pub const SETTINGS: [Field<Scenario>; 15] = [
+    field!(
+        Scenario,
+        "trim_speed",
+        config.trim_speed,
+        0.0..=25.0,
+        "m/s",
+        "forward speed of the level trim computed at initialization"
     ),
-    (
-        "trim.delta_ped",
-        "rad",
-        "tail rotor blade pitch at trim (held by the heading-lock gyro)",
+    field!(
+        Scenario,
+        "altitude",
+        config.altitude,
+        3.0..=300.0,
+        "m",
+        "height above ground: start position and turbulence scale lengths"
     ),
-    (
-        "trim.delta_thr",
+    field!(
+        Scenario,
+        "turbulence_W20",
+        config.turbulence_w20,
+        0.0..=30.0,
+        "m/s",
+        "wind speed at 6 m of the Dryden model: 0 calm, 7.6 light, 15.3 moderate, 22.9 severe"
+    ),
+    field!(
+        Scenario,
+        "turbulence_V_min",
+        config.turbulence_v_min,
+        0.5..=30.0,
+        "m/s",
+        "least mean speed of the frozen-field turbulence (hover uses it)"
+    ),
+    field!(
+        Scenario,
+        "sensor_noise",
+        config.sensor_noise,
+        0.0..=0.5,
         "1",
-        "throttle at trim (held by the governor)",
+        "sensor noise fraction: y (1 + f n1) + f scale n2 (0.05 in the thesis's noisy case)"
     ),
-    ("trim.u", "m/s", "body velocity u at trim"),
-    ("trim.v", "m/s", "body velocity v at trim"),
-    ("trim.w", "m/s", "body velocity w at trim"),
-    ("trim.phi", "rad", "roll angle at trim"),
-    ("trim.theta", "rad", "pitch angle at trim"),
-    ("trim.psi", "rad", "heading at trim (north)"),
-    ("trim.p", "rad/s", "roll rate at trim"),
-    ("trim.q", "rad/s", "pitch rate at trim"),
-    ("trim.r", "rad/s", "yaw rate at trim"),
-    ("trim.a1", "rad", "longitudinal flapping at trim"),
-    ("trim.b1", "rad", "lateral flapping at trim"),
-    ("trim.thrust", "N", "main rotor thrust at trim"),
-    ("trim.power", "W", "engine power at trim"),
+    field!(
+        Scenario,
+        "integration_step",
+        config.integration_step,
+        1e-4..=0.02,
+        "s",
+        "largest RK4 step inside a communication step"
+    ),
+    field!(
+        Scenario,
+        "gyro_Kp",
+        gyro.kp,
+        0.001..=1.0,
+        "s",
+        "heading-lock gyro: tail pitch per yaw rate"
+    ),
+    field!(
+        Scenario,
+        "gyro_Ki",
+        gyro.ki,
+        0.0..=10.0,
+        "1",
+        "heading-lock gyro: tail pitch per heading error"
+    ),
+    noise_scale!("noise_scale.velocity", velocity, "m/s"),
+    noise_scale!("noise_scale.attitude", attitude, "rad"),
+    noise_scale!("noise_scale.rate", rate, "rad/s"),
+    noise_scale!("noise_scale.flapping", flapping, "rad"),
+    noise_scale!("noise_scale.acceleration", acceleration, "m/s2"),
+    noise_scale!(
+        "noise_scale.angular_acceleration",
+        angular_acceleration,
+        "rad/s2"
+    ),
+    noise_scale!("noise_scale.flapping_rate", flapping_rate, "rad/s"),
+];
+
+/// The scenario switches, at value references from [`vr::SWITCHES`].
+pub const SWITCHES: [Field<Scenario>; 2] = [
+    field!(
+        Scenario,
+        "imu_suspension",
+        config.imu_suspension,
+        "rate gyros on the resonant avionics suspension (f_p_s, f_q_s, f_r_s, xi_s); Co-Simulation only"
+    ),
+    field!(
+        Scenario,
+        "gyro_on",
+        gyro.on,
+        "heading-lock gyro in the loop; off, delta_ped drives the tail servo directly"
+    ),
+];
+
+/// One trim value: its variable and where it is read from the trim point.
+#[derive(Debug, Clone, Copy)]
+pub struct TrimValue {
+    /// Variable name.
+    pub name: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// Description.
+    pub description: &'static str,
+    /// Reads it.
+    pub read: fn(&TrimPoint) -> f64,
+}
+
+/// Trim values: actuators, then the 11 states of the reduced model (a level trim has no
+/// heading or body rates).
+pub const TRIM: [TrimValue; 18] = [
+    TrimValue {
+        name: "trim.delta_lon",
+        unit: "rad",
+        description: "longitudinal cyclic at trim",
+        read: |t| t.actuators.lon,
+    },
+    TrimValue {
+        name: "trim.delta_lat",
+        unit: "rad",
+        description: "lateral cyclic at trim",
+        read: |t| t.actuators.lat,
+    },
+    TrimValue {
+        name: "trim.delta_col",
+        unit: "rad",
+        description: "main rotor collective pitch at trim",
+        read: |t| t.actuators.col,
+    },
+    TrimValue {
+        name: "trim.delta_ped",
+        unit: "rad",
+        description: "tail rotor blade pitch at trim (held by the heading-lock gyro)",
+        read: |t| t.actuators.tail,
+    },
+    TrimValue {
+        name: "trim.delta_thr",
+        unit: "1",
+        description: "throttle at trim (held by the governor)",
+        read: |t| t.actuators.throttle,
+    },
+    TrimValue {
+        name: "trim.u",
+        unit: "m/s",
+        description: "body velocity u at trim",
+        read: |t| t.velocity[0],
+    },
+    TrimValue {
+        name: "trim.v",
+        unit: "m/s",
+        description: "body velocity v at trim",
+        read: |t| t.velocity[1],
+    },
+    TrimValue {
+        name: "trim.w",
+        unit: "m/s",
+        description: "body velocity w at trim",
+        read: |t| t.velocity[2],
+    },
+    TrimValue {
+        name: "trim.phi",
+        unit: "rad",
+        description: "roll angle at trim",
+        read: |t| t.phi,
+    },
+    TrimValue {
+        name: "trim.theta",
+        unit: "rad",
+        description: "pitch angle at trim",
+        read: |t| t.theta,
+    },
+    TrimValue {
+        name: "trim.psi",
+        unit: "rad",
+        description: "heading at trim (north)",
+        read: |_| 0.0,
+    },
+    TrimValue {
+        name: "trim.p",
+        unit: "rad/s",
+        description: "roll rate at trim",
+        read: |_| 0.0,
+    },
+    TrimValue {
+        name: "trim.q",
+        unit: "rad/s",
+        description: "pitch rate at trim",
+        read: |_| 0.0,
+    },
+    TrimValue {
+        name: "trim.r",
+        unit: "rad/s",
+        description: "yaw rate at trim",
+        read: |_| 0.0,
+    },
+    TrimValue {
+        name: "trim.a1",
+        unit: "rad",
+        description: "longitudinal flapping at trim",
+        read: |t| t.flapping[0],
+    },
+    TrimValue {
+        name: "trim.b1",
+        unit: "rad",
+        description: "lateral flapping at trim",
+        read: |t| t.flapping[1],
+    },
+    TrimValue {
+        name: "trim.thrust",
+        unit: "N",
+        description: "main rotor thrust at trim",
+        read: |t| t.airframe.thrust,
+    },
+    TrimValue {
+        name: "trim.power",
+        unit: "W",
+        description: "engine power at trim",
+        read: |t| t.airframe.engine_power,
+    },
 ];
 
 /// Value reference blocks, unique across types: inputs 1.., scenario 100.. (Integer and
@@ -172,8 +381,10 @@ pub mod vr {
     pub const WIND: u32 = 12;
     /// First cyclic delay input.
     pub const DELAY: u32 = 15;
-    /// First scenario parameter.
+    /// First scenario setting.
     pub const CONFIG: u32 = 100;
+    /// First scenario switch.
+    pub const SWITCHES: u32 = 121;
     /// First vehicle parameter.
     pub const VEHICLE: u32 = 200;
     /// First sensed output.
@@ -239,19 +450,6 @@ const CONTROL_INPUTS: [(&str, f64, &str); 5] = [
     ),
 ];
 
-const NOISE_SCALES: [(&str, &str); 7] = [
-    ("noise_scale.velocity", "m/s"),
-    ("noise_scale.attitude", "rad"),
-    ("noise_scale.rate", "rad/s"),
-    ("noise_scale.flapping", "rad"),
-    ("noise_scale.acceleration", "m/s2"),
-    ("noise_scale.angular_acceleration", "rad/s2"),
-    ("noise_scale.flapping_rate", "rad/s"),
-];
-
-/// Default noise scales, in [`NOISE_SCALES`] order.
-pub const NOISE_SCALE_DEFAULTS: [f64; 7] = [1.0, 0.05, 0.2, 0.01, 1.0, 5.0, 0.1];
-
 fn build() -> HeliVariables {
     use Causality::*;
     use Variability::*;
@@ -267,13 +465,10 @@ fn build() -> HeliVariables {
             Slot::Control(i),
         );
     }
-    for (i, (name, max, doc)) in FAULT_INPUTS.iter().enumerate() {
+    let healthy = Faults::default();
+    for (i, fault) in FAULTS.iter().enumerate() {
         b.push(
-            real(name, vr::FAULTS + i as u32, Input, Continuous)
-                .start(Start::Real(1.0))
-                .bounds(0.0, *max)
-                .unit("1")
-                .describe(doc),
+            fault.input(vr::FAULTS + i as u32, Continuous, &healthy),
             Slot::Fault(i),
         );
     }
@@ -304,98 +499,11 @@ fn build() -> HeliVariables {
             Slot::Delay(i),
         );
     }
-    let configs: [(&str, f64, f64, f64, &str, &str, ConfigField); 8] = [
-        (
-            "trim_speed",
-            0.0,
-            0.0,
-            25.0,
-            "m/s",
-            "forward speed of the level trim computed at initialization",
-            ConfigField::TrimSpeed,
-        ),
-        (
-            "altitude",
-            30.0,
-            3.0,
-            300.0,
-            "m",
-            "height above ground: start position and turbulence scale lengths",
-            ConfigField::Altitude,
-        ),
-        (
-            "turbulence_W20",
-            0.0,
-            0.0,
-            30.0,
-            "m/s",
-            "wind speed at 6 m of the Dryden model: 0 calm, 7.6 light, 15.3 moderate, 22.9 severe",
-            ConfigField::TurbulenceW20,
-        ),
-        (
-            "turbulence_V_min",
-            5.0,
-            0.5,
-            30.0,
-            "m/s",
-            "least mean speed of the frozen-field turbulence (hover uses it)",
-            ConfigField::TurbulenceVMin,
-        ),
-        (
-            "sensor_noise",
-            0.0,
-            0.0,
-            0.5,
-            "1",
-            "sensor noise fraction: y (1 + f n1) + f scale n2 (0.05 in the thesis's noisy case)",
-            ConfigField::SensorNoise,
-        ),
-        (
-            "integration_step",
-            0.004,
-            1e-4,
-            0.02,
-            "s",
-            "largest RK4 step inside a communication step",
-            ConfigField::IntegrationStep,
-        ),
-        (
-            "gyro_Kp",
-            0.08,
-            0.001,
-            1.0,
-            "s",
-            "heading-lock gyro: tail pitch per yaw rate",
-            ConfigField::GyroKp,
-        ),
-        (
-            "gyro_Ki",
-            0.2,
-            0.0,
-            10.0,
-            "1",
-            "heading-lock gyro: tail pitch per heading error",
-            ConfigField::GyroKi,
-        ),
-    ];
-    for (i, (name, start, lo, hi, unit, doc, field)) in configs.into_iter().enumerate() {
+    let defaults = Scenario::default();
+    for (i, setting) in SETTINGS.iter().enumerate() {
         b.push(
-            real(name, vr::CONFIG + i as u32, Parameter, Fixed)
-                .start(Start::Real(start))
-                .bounds(lo, hi)
-                .unit(unit)
-                .describe(doc),
-            Slot::Config(field),
-        );
-    }
-    for (i, (name, unit)) in NOISE_SCALES.iter().enumerate() {
-        b.push(
-            real(name, vr::CONFIG + 8 + i as u32, Parameter, Fixed)
-                .start(Start::Real(NOISE_SCALE_DEFAULTS[i]))
-                .bounds(0.0, 1000.0)
-                .unit(unit)
-                .describe("reference magnitude of the additive sensor noise of this signal group"),
-            Slot::Config(ConfigField::NoiseScale(i)),
+            setting.parameter(vr::CONFIG + i as u32, &defaults),
+            Slot::Setting(i),
         );
     }
     b.push(
@@ -404,24 +512,14 @@ fn build() -> HeliVariables {
             .start(Start::Integer(1))
             .bounds(0.0, f64::from(i32::MAX))
             .describe("seed of turbulence and sensor noise: same seed, same result, bit for bit"),
-        Slot::Config(ConfigField::Seed),
+        Slot::Seed,
     );
-    b.push(
-        real("imu_suspension", vr::CONFIG + 21, Parameter, Fixed)
-            .of_type(VarType::Boolean)
-            .start(Start::Boolean(false))
-            .describe("rate gyros on the resonant avionics suspension (f_p_s, f_q_s, f_r_s, xi_s); Co-Simulation only"),
-        Slot::Config(ConfigField::ImuSuspension),
-    );
-    b.push(
-        real("gyro_on", vr::CONFIG + 22, Parameter, Fixed)
-            .of_type(VarType::Boolean)
-            .start(Start::Boolean(true))
-            .describe(
-                "heading-lock gyro in the loop; off, delta_ped drives the tail servo directly",
-            ),
-        Slot::Config(ConfigField::GyroOn),
-    );
+    for (i, switch) in SWITCHES.iter().enumerate() {
+        b.push(
+            switch.parameter(vr::SWITCHES + i as u32, &defaults),
+            Slot::Switch(i),
+        );
+    }
     for (i, meta) in PARAM_META.iter().enumerate() {
         b.push(
             real(meta.name, vr::VEHICLE + i as u32, Parameter, Fixed)
@@ -589,11 +687,11 @@ fn build() -> HeliVariables {
             Slot::Derivative(state),
         );
     }
-    for (i, (name, unit, doc)) in TRIM_NAMES.iter().enumerate() {
+    for (i, value) in TRIM.iter().enumerate() {
         b.push(
-            real(name, vr::TRIM + i as u32, CalculatedParameter, Fixed)
-                .unit(unit)
-                .describe(doc),
+            real(value.name, vr::TRIM + i as u32, CalculatedParameter, Fixed)
+                .unit(value.unit)
+                .describe(value.description),
             Slot::Trim(i),
         );
     }
