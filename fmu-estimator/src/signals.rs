@@ -3,24 +3,65 @@
 //! derivatives of the parametrized model of thesis 4.5.6 with the channel and input each is
 //! read from.
 
+/// A measured signal: its variable name, unit and description.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Signal {
+    /// The variable name (as heli.fmu publishes it).
+    pub name: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// Description.
+    pub description: &'static str,
+}
+
+const fn signal(name: &'static str, unit: &'static str, description: &'static str) -> Signal {
+    Signal {
+        name,
+        unit,
+        description,
+    }
+}
+
+/// The names of `signals`, in their order.
+const fn names<const N: usize>(signals: [Signal; N]) -> [&'static str; N] {
+    let mut out = [""; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = signals[i].name;
+        i += 1;
+    }
+    out
+}
+
 /// Network inputs, in this order in every sample (SI units, radians).
-pub const INPUTS: [&str; 15] = [
-    "u",
-    "v",
-    "w",
-    "p",
-    "q",
-    "r",
-    "phi",
-    "theta",
-    "a1",
-    "b1",
-    "delta_lon",
-    "delta_lat",
-    "delta_col",
-    "delta_ped",
-    "delta_thr",
+pub const INPUT_SIGNALS: [Signal; 15] = [
+    signal("u", "m/s", "body velocity u (sensed)"),
+    signal("v", "m/s", "body velocity v (sensed)"),
+    signal("w", "m/s", "body velocity w (sensed)"),
+    signal("p", "rad/s", "roll rate p (sensed)"),
+    signal("q", "rad/s", "pitch rate q (sensed)"),
+    signal("r", "rad/s", "yaw rate r (sensed)"),
+    signal("phi", "rad", "roll angle phi (sensed)"),
+    signal("theta", "rad", "pitch angle theta (sensed)"),
+    signal("a1", "rad", "longitudinal flapping a1 (sensed)"),
+    signal("b1", "rad", "lateral flapping b1 (sensed)"),
+    signal(
+        "delta_lon",
+        "rad",
+        "longitudinal cyclic perturbation as commanded",
+    ),
+    signal(
+        "delta_lat",
+        "rad",
+        "lateral cyclic perturbation as commanded",
+    ),
+    signal("delta_col", "rad", "collective perturbation as commanded"),
+    signal("delta_ped", "rad", "pedal perturbation as commanded"),
+    signal("delta_thr", "1", "throttle perturbation as commanded"),
 ];
+
+/// Their names.
+pub const INPUTS: [&str; 15] = names(INPUT_SIGNALS);
 
 /// Number of network inputs.
 pub const N_INPUTS: usize = INPUTS.len();
@@ -32,9 +73,19 @@ pub const R: usize = input("r");
 pub const FIRST_CONTROL: usize = 10;
 
 /// Identified channels (outputs), one network each.
-pub const CHANNELS: [&str; 8] = [
-    "ax", "ay", "az", "p_dot", "q_dot", "r_dot", "a1_dot", "b1_dot",
+pub const CHANNEL_SIGNALS: [Signal; 8] = [
+    signal("ax", "m/s2", "body acceleration u' (sensed)"),
+    signal("ay", "m/s2", "body acceleration v' (sensed)"),
+    signal("az", "m/s2", "body acceleration w' (sensed)"),
+    signal("p_dot", "rad/s2", "roll acceleration (sensed)"),
+    signal("q_dot", "rad/s2", "pitch acceleration (sensed)"),
+    signal("r_dot", "rad/s2", "yaw acceleration (sensed)"),
+    signal("a1_dot", "rad/s", "longitudinal flapping rate (sensed)"),
+    signal("b1_dot", "rad/s", "lateral flapping rate (sensed)"),
 ];
+
+/// Their names.
+pub const CHANNELS: [&str; 8] = names(CHANNEL_SIGNALS);
 
 /// Number of channels.
 pub const N_CHANNELS: usize = CHANNELS.len();

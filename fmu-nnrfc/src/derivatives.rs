@@ -12,15 +12,37 @@ use serde::{Deserialize, Serialize};
 /// Number of derivatives the inversion uses.
 pub const N_DERIVATIVES: usize = 6;
 
+/// Their names, as estimator.fmu outputs them, and units, in
+/// [`AttitudeDerivatives::to_array`] order.
+const NAMED: [(&str, &str); N_DERIVATIVES] = [
+    ("L_b1", "1/s2"),
+    ("M_a1", "1/s2"),
+    ("A_a1", "1/s"),
+    ("B_b1", "1/s"),
+    ("A_lon", "1/s"),
+    ("B_lat", "1/s"),
+];
+
+/// Column `k` of [`NAMED`].
+const fn column(k: usize) -> [&'static str; N_DERIVATIVES] {
+    let mut out = [""; N_DERIVATIVES];
+    let mut i = 0;
+    while i < N_DERIVATIVES {
+        out[i] = if k == 0 { NAMED[i].0 } else { NAMED[i].1 };
+        i += 1;
+    }
+    out
+}
+
 /// Their names, as estimator.fmu outputs them, in [`AttitudeDerivatives::to_array`] order.
-pub const NAMES: [&str; N_DERIVATIVES] = ["L_b1", "M_a1", "A_a1", "B_b1", "A_lon", "B_lat"];
+pub const NAMES: [&str; N_DERIVATIVES] = column(0);
 
 /// Indices in [`NAMES`] of the flapping terms A_a1 and B_b1 (−1/τ_e, τ_e = 16/(γΩ) of
 /// thesis 2.3: set by the rotor's Lock number and speed, which the governor holds).
 pub const FLAPPING_TERMS: [usize; 2] = [2, 3];
 
 /// Their units, in the same order.
-pub const UNITS: [&str; N_DERIVATIVES] = ["1/s2", "1/s2", "1/s", "1/s", "1/s", "1/s"];
+pub const UNITS: [&str; N_DERIVATIVES] = column(1);
 
 /// The rotor and flapping derivatives of the roll and pitch axes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -10,7 +10,7 @@ use fmi2_export::{
 
 use super::Settings;
 
-use crate::signals::{CHANNELS, DERIVATIVES, INPUTS};
+use crate::signals::{CHANNEL_SIGNALS, CHANNELS, DERIVATIVES, INPUT_SIGNALS, INPUTS};
 
 /// Where a variable's value lives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -146,37 +146,6 @@ pub mod vr {
     pub const HEALTH: u32 = 510;
 }
 
-/// Unit, description of each network input.
-const INPUT_DOCS: [(&str, &str); 15] = [
-    ("m/s", "body velocity u (sensed)"),
-    ("m/s", "body velocity v (sensed)"),
-    ("m/s", "body velocity w (sensed)"),
-    ("rad/s", "roll rate p (sensed)"),
-    ("rad/s", "pitch rate q (sensed)"),
-    ("rad/s", "yaw rate r (sensed)"),
-    ("rad", "roll angle phi (sensed)"),
-    ("rad", "pitch angle theta (sensed)"),
-    ("rad", "longitudinal flapping a1 (sensed)"),
-    ("rad", "lateral flapping b1 (sensed)"),
-    ("rad", "longitudinal cyclic perturbation as commanded"),
-    ("rad", "lateral cyclic perturbation as commanded"),
-    ("rad", "collective perturbation as commanded"),
-    ("rad", "pedal perturbation as commanded"),
-    ("1", "throttle perturbation as commanded"),
-];
-
-/// Unit, description of each channel.
-const CHANNEL_DOCS: [(&str, &str); 8] = [
-    ("m/s2", "body acceleration u' (sensed)"),
-    ("m/s2", "body acceleration v' (sensed)"),
-    ("m/s2", "body acceleration w' (sensed)"),
-    ("rad/s2", "roll acceleration (sensed)"),
-    ("rad/s2", "pitch acceleration (sensed)"),
-    ("rad/s2", "yaw acceleration (sensed)"),
-    ("rad/s", "longitudinal flapping rate (sensed)"),
-    ("rad/s", "lateral flapping rate (sensed)"),
-];
-
 /// The table and the slot of each variable.
 pub type EstimatorVariables = SlottedVariables<Slot>;
 
@@ -184,27 +153,27 @@ fn build() -> EstimatorVariables {
     use Causality::*;
     use Variability::*;
     let mut b = SlotBuilder::default();
-    for (i, (name, (unit, doc))) in INPUTS.iter().zip(INPUT_DOCS).enumerate() {
+    for (i, input) in INPUT_SIGNALS.iter().enumerate() {
         b.push(
-            VariableSpec::real(name, vr::INPUTS + i as u32, Input, Continuous)
+            VariableSpec::real(input.name, vr::INPUTS + i as u32, Input, Continuous)
                 .start(Start::Real(0.0))
-                .unit(unit)
-                .describe(doc)
+                .unit(input.unit)
+                .describe(input.description)
                 .non_finite_allowed(),
             Slot::Input(i),
         );
     }
-    for (i, (name, (unit, doc))) in CHANNELS.iter().zip(CHANNEL_DOCS).enumerate() {
+    for (i, channel) in CHANNEL_SIGNALS.iter().enumerate() {
         b.push(
             VariableSpec::real(
-                name,
+                channel.name,
                 vr::INPUTS + (INPUTS.len() + i) as u32,
                 Input,
                 Continuous,
             )
             .start(Start::Real(0.0))
-            .unit(unit)
-            .describe(doc)
+            .unit(channel.unit)
+            .describe(channel.description)
             .non_finite_allowed(),
             Slot::Channel(i),
         );
