@@ -3,13 +3,14 @@
 //!
 //! [`fmu`] opens FMUs (all import-side `unsafe` is in [`fmu::import`]); [`ssp`] and
 //! [`scenario`] read what to run; [`system`] resolves and checks it and [`order`] orders it; [`limits`] bounds its
-//! size; [`engine`] runs it; [`record`], [`plot`] and [`report`] write what came out, into
+//! size; [`engine`] runs it; [`metrics`] measures it as it records; [`record`], [`plot`] and [`report`] write what came out, into
 //! the folder [`output`] clears first; [`show`] formats numbers for people.
 
 pub mod engine;
 pub mod error;
 pub mod fmu;
 pub mod limits;
+pub mod metrics;
 pub mod order;
 pub mod output;
 pub mod plot;

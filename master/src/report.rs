@@ -2,8 +2,11 @@
 
 use serde::Serialize;
 
+use std::collections::BTreeMap;
+
 use crate::engine::{RunOutcome, Settings};
 use crate::fmu::import::LogMessage;
+use crate::metrics::MetricValue;
 
 /// One FMU of the run.
 #[derive(Debug, Clone, Serialize)]
@@ -58,10 +61,13 @@ pub struct Summary {
     pub files: Vec<String>,
     /// FMU messages with a status other than OK.
     pub messages: Vec<LogMessage>,
+    /// The scenario's metrics by name (`[[metric]]`; null: no sample in the window, or a
+    /// settling time that never came).
+    pub metrics: BTreeMap<String, MetricValue>,
 }
 
 impl Summary {
-    /// Assembles the summary of a run.
+    /// Assembles the summary of a run (its metrics are set apart: [`Summary::metrics`]).
     pub fn new(
         system: String,
         scenario: (Option<String>, Option<String>),
@@ -118,6 +124,7 @@ impl Summary {
                 .cloned()
                 .collect(),
             settings,
+            metrics: BTreeMap::new(),
         }
     }
 }

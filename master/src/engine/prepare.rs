@@ -288,6 +288,24 @@ impl Simulation {
                 )));
             }
         }
+        for m in &scenario.metrics {
+            for s in std::iter::once(&m.signal).chain(&m.minus) {
+                if !recorded.iter().any(|&r| slots[r] == *s) {
+                    return Err(invalid(format!(
+                        "metric {}: {s} is not recorded (add it to [record] add)",
+                        m.name
+                    )));
+                }
+            }
+            if let Some(to) = m.to
+                && to <= start
+            {
+                return Err(invalid(format!(
+                    "metric {}: to = {to} is not after the run's start ({start} s)",
+                    m.name
+                )));
+            }
+        }
         let _ = origin;
         let settings = Settings {
             start,

@@ -5,6 +5,7 @@
 //! typo (`amplitdue`) cannot silently fall back to a default.
 
 mod conflicts;
+pub mod metric;
 pub mod signal;
 
 use std::collections::BTreeMap;
@@ -14,6 +15,7 @@ use serde::Deserialize;
 
 use crate::fmu::description::{VarType, Variable};
 use crate::ssp::ParameterValue;
+pub use metric::{Metric, MetricKind};
 pub use signal::{Interpolation, Mode, Origin, Shape, Signal, Sweep};
 
 /// Why a scenario cannot be used.
@@ -174,6 +176,8 @@ struct ScenarioFile {
     plot: Vec<Plot>,
     #[serde(default)]
     snapshots: Snapshots,
+    #[serde(default)]
+    metric: Vec<metric::MetricSpec>,
 }
 
 /// A parameter override value.
@@ -260,6 +264,8 @@ pub struct Scenario {
     pub plots: Vec<Plot>,
     /// FMU states to save during the run.
     pub snapshots: Snapshots,
+    /// What the run measures (summary.json `metrics`).
+    pub metrics: Vec<Metric>,
 }
 
 fn need(spec: &SignalSpec, i: usize, field: &str, v: Option<f64>) -> Result<f64, String> {
@@ -561,6 +567,17 @@ impl Scenario {
                 return Err(invalid(format!("plot \"{}\" names no signals", p.title)));
             }
         }
+        let mut metrics: Vec<Metric> = Vec::new();
+        for spec in &raw.metric {
+            let m = spec.check().map_err(invalid)?;
+            if metrics.iter().any(|other| other.name == m.name) {
+                return Err(invalid(format!(
+                    "metric {}: two metrics have this name",
+                    m.name
+                )));
+            }
+            metrics.push(m);
+        }
         Ok(Self {
             path: None,
             description: raw.description,
@@ -570,6 +587,7 @@ impl Scenario {
             record: raw.record,
             plots: raw.plot,
             snapshots: raw.snapshots,
+            metrics,
         })
     }
 }

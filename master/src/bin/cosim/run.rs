@@ -2,12 +2,14 @@
 //! run is prepared, every ending writes summary.json (failures before the first step too),
 //! after what an earlier run left in the folder is cleared.
 
+use std::collections::BTreeMap;
 use std::io::IsTerminal;
 use std::path::Path;
 use std::process::ExitCode;
 
 use master::engine::{Ending, RunOutcome, Simulation};
 use master::error::{CosimError, EXIT_OUTPUT};
+use master::metrics::{MetricSink, MetricValue};
 use master::output;
 use master::plot;
 use master::record::CsvSink;
@@ -37,17 +39,25 @@ pub fn run(
         .collect();
     let csv_path = out.join(output::RESULTS);
     let mut files = Vec::new();
+    let mut metrics = BTreeMap::new();
     let (outcome, rows, sink) = match CsvSink::create(&csv_path, &keep) {
         Ok(mut sink) => {
             files.push(csv_path.display().to_string());
             let mut bar = Bar::new(!quiet && std::io::stderr().is_terminal());
+            let mut measured = MetricSink::new(&mut sink, &sim.scenario().metrics);
             let result = sim.run_interruptible(
-                &mut sink,
+                &mut measured,
                 &mut |t, s| bar.update(t, s.start, s.stop),
                 &|| signals.received(),
             );
             bar.done();
             let mut outcome = result.unwrap_or_else(|e| not_run(&sim, &e));
+            let reached = if outcome.ending == Ending::Completed {
+                f64::INFINITY
+            } else {
+                outcome.final_time
+            };
+            metrics = measured.values(reached);
             let rows = match sink.finish() {
                 Ok(rows) => rows,
                 Err(e) => {
@@ -97,7 +107,16 @@ pub fn run(
         }
     }
     files.push(out.join(output::SUMMARY).display().to_string());
-    let summary = summarize(setup, &sim, &outcome, rows, files.clone());
+    if metrics.is_empty() {
+        // A run that never recorded still says what it was to measure.
+        metrics = sim
+            .scenario()
+            .metrics
+            .iter()
+            .map(|m| (m.name.clone(), MetricValue::None))
+            .collect();
+    }
+    let summary = summarize(setup, &sim, &outcome, rows, files.clone(), metrics);
     let written = output::write_summary(out, &summary);
     for m in &summary.messages {
         warn!(
@@ -140,6 +159,7 @@ fn summarize(
     outcome: &RunOutcome,
     rows: u64,
     files: Vec<String>,
+    metrics: BTreeMap<String, MetricValue>,
 ) -> Summary {
     let fmus_info = sim
         .system()
@@ -155,7 +175,7 @@ fn summarize(
             )
         })
         .collect();
-    Summary::new(
+    let mut summary = Summary::new(
         setup.system.display().to_string(),
         (
             setup.scenario.as_ref().map(|p| p.display().to_string()),
@@ -166,7 +186,9 @@ fn summarize(
         fmus_info,
         rows,
         files,
-    )
+    );
+    summary.metrics = metrics;
+    summary
 }
 
 /// Says how the run ended: on stdout when it completed, as an error on stderr otherwise.
