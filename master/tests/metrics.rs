@@ -118,7 +118,10 @@ fn a_run_writes_its_metrics_and_they_are_those_of_the_recorded_signals() {
         let a = a.as_f64().expect("a number");
         (a - b).abs() <= 1e-12 * b.abs().max(1.0)
     };
-    assert!(close(&m["roll_minus_pitch_rms_deg"], rms), "{m} against {rms}");
+    assert!(
+        close(&m["roll_minus_pitch_rms_deg"], rms),
+        "{m} against {rms}"
+    );
     let peak = phi.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     assert!(close(&m["roll_peak"], peak), "{m} against {peak}");
     assert!(close(&m["roll_final"], phi[phi.len() - 1]));
