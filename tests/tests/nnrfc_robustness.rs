@@ -3,7 +3,7 @@
 //! broken-loop sweep through cosim; and the margins by simulation (gain 0.5 and 2 and a
 //! 100 ms delay at each actuator and both held, a gain of 4 lost, so the judge can tell; a
 //! gain of 2 held with the derivatives frozen at a priori, where no estimate makes up for
-//! it).
+//! it); and two trained states (after flights as users fly them) by the linear analysis.
 
 use evaluation::cosim::run_master;
 use evaluation::loop_metrics::Axis;
@@ -129,5 +129,71 @@ fn the_shipped_loop_holds_half_and_twice_the_gain_and_100_ms_at_every_actuator()
         )
         .expect("run");
         assert!(!o.held, "{speed} m/s: k = 4 held: {o:?}");
+    }
+}
+
+#[test]
+fn trained_states_meet_the_specifications_by_the_linear_analysis() {
+    // Users fly the controller after it has learnt: the state nnrfc is in at the end of a
+    // flight (the network trained, the estimates as the closed-loop data gave them, a fault
+    // in effect since 20 s), analysed with its update law in the loop. Two of the trained
+    // states robustness-eval sweeps, flown as users fly (no square-wave excitation): the
+    // lateral effectiveness fault at hover and the calm 10 deg steps at 20 m/s, measured at
+    // 48.6 deg / 10.8 dB (roll) and 49.8 deg / 7.2 dB (pitch) there.
+    use evaluation::closed_loop_cases::{
+        DURATION, Extras, Fault, VARIANTS, attitude_case, fault_cases,
+    };
+    let ssp = closed_loop_ssp();
+    let work = tempfile::tempdir().expect("work dir");
+    let lateral = fault_cases()
+        .into_iter()
+        .find(|c| matches!(c.fault, Some(Fault::Input("eff_lat", _))))
+        .expect("the lateral fault case");
+    let mut cases = Vec::new();
+    for (n, case) in [lateral, attitude_case(20.0, 10.0, false)]
+        .iter()
+        .enumerate()
+    {
+        let extras = Extras {
+            no_excitation: true,
+            stop: Some(DURATION + 0.1),
+            ..Extras::default()
+        };
+        let stem = format!("trained{n}");
+        let flight = evaluation::robustness::fly(
+            &ssp,
+            case,
+            &VARIANTS[3],
+            &extras,
+            Some((&[DURATION], work.path(), &stem)),
+        )
+        .expect("flight");
+        let (_, file) = flight
+            .snapshots
+            .first()
+            .cloned()
+            .expect("a snapshot at 40 s");
+        let mut plant = std::collections::BTreeMap::new();
+        if let Some(Fault::Input(name, value)) = case.fault {
+            plant.insert(name.to_string(), value);
+        }
+        cases.push(LinearCase {
+            label: stem,
+            speed: case.speed,
+            snapshot: Some(file),
+            plant,
+            controller: Default::default(),
+        });
+    }
+    let results = linear::analyse(&cases, work.path()).expect("adaptive_loop.py");
+    for (case, r) in cases.iter().zip(&results) {
+        assert!(
+            r.meets(),
+            "{}: max Re {:?}, roll {:?}, pitch {:?}",
+            case.label,
+            r.max_real_eigenvalue,
+            r.roll,
+            r.pitch
+        );
     }
 }
