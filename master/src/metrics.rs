@@ -37,12 +37,11 @@ struct Accumulator {
     peak: f64,
     last: f64,
     within: u64,
-    /// Time of the first sample and of the last sample outside the band, and the sample
-    /// after it (when the band was entered for good).
+    /// Time of the window's first sample.
     first_time: Option<f64>,
-    outside: bool,
+    /// Time of the first sample of the last run of samples within the band (none while
+    /// outside it).
     settled_at: Option<f64>,
-    last_time: f64,
 }
 
 impl Accumulator {
@@ -59,9 +58,7 @@ impl Accumulator {
             last: f64::NAN,
             within: 0,
             first_time: None,
-            outside: false,
             settled_at: None,
-            last_time: f64::NAN,
         }
     }
 
@@ -93,8 +90,7 @@ impl Accumulator {
         self.smallest = sticky(self.smallest, e, f64::min);
         self.peak = sticky(self.peak, e.abs(), f64::max);
         self.last = e;
-        self.last_time = time;
-        let first = *self.first_time.get_or_insert(time);
+        self.first_time.get_or_insert(time);
         match self.metric.kind {
             MetricKind::Within {
                 tolerance,
@@ -110,12 +106,10 @@ impl Accumulator {
                 }
             }
             MetricKind::SettlingTime { band } => {
-                let inside = e.abs() <= band;
-                if !inside {
-                    self.outside = true;
+                if e.abs() > band {
                     self.settled_at = None;
                 } else if self.settled_at.is_none() {
-                    self.settled_at = Some(if self.outside { time } else { first });
+                    self.settled_at = Some(time);
                 }
             }
             _ => {}

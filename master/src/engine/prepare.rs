@@ -272,9 +272,10 @@ impl Simulation {
                 )));
             }
         }
+        let is_recorded = |name: &str| recorded.iter().any(|&r| slots[r] == name);
         for p in &scenario.plots {
             for s in p.signals.iter().chain(p.valid.values()) {
-                if !recorded.iter().any(|&r| slots[r] == *s) {
+                if !is_recorded(s) {
                     return Err(invalid(format!(
                         "plot \"{}\": {s} is not recorded (add it to [record] add)",
                         p.title
@@ -290,7 +291,7 @@ impl Simulation {
         }
         for m in &scenario.metrics {
             for s in std::iter::once(&m.signal).chain(&m.minus) {
-                if !recorded.iter().any(|&r| slots[r] == *s) {
+                if !is_recorded(s) {
                     return Err(invalid(format!(
                         "metric {}: {s} is not recorded (add it to [record] add)",
                         m.name

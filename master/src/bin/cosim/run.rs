@@ -39,7 +39,13 @@ pub fn run(
         .collect();
     let csv_path = out.join(output::RESULTS);
     let mut files = Vec::new();
-    let mut metrics = BTreeMap::new();
+    // A run that never records still says what it was to measure.
+    let mut metrics: BTreeMap<String, MetricValue> = sim
+        .scenario()
+        .metrics
+        .iter()
+        .map(|m| (m.name.clone(), MetricValue::None))
+        .collect();
     let (outcome, rows, sink) = match CsvSink::create(&csv_path, &keep) {
         Ok(mut sink) => {
             files.push(csv_path.display().to_string());
@@ -107,15 +113,6 @@ pub fn run(
         }
     }
     files.push(out.join(output::SUMMARY).display().to_string());
-    if metrics.is_empty() {
-        // A run that never recorded still says what it was to measure.
-        metrics = sim
-            .scenario()
-            .metrics
-            .iter()
-            .map(|m| (m.name.clone(), MetricValue::None))
-            .collect();
-    }
     let summary = summarize(setup, &sim, &outcome, rows, files.clone(), metrics);
     let written = output::write_summary(out, &summary);
     for m in &summary.messages {
