@@ -173,6 +173,20 @@ pub fn doublet_case(name: &str, speed: f64) -> Case {
     }
 }
 
+/// The plant as it is at `time` in `case`: speed, and fault inputs once the fault struck.
+pub fn plant_at(case: &Case, time: f64) -> (f64, std::collections::BTreeMap<String, f64>) {
+    let mut plant = std::collections::BTreeMap::new();
+    let struck = time >= FAULT_TIME;
+    match case.fault {
+        Some(Fault::Input(name, value)) if struck => {
+            plant.insert(name.to_string(), value);
+            (case.speed, plant)
+        }
+        Some(Fault::Condition { speed, .. }) if struck => (speed, plant),
+        _ => (case.speed, plant),
+    }
+}
+
 /// The four fault scenarios of the issue.
 pub fn fault_cases() -> Vec<Case> {
     // Trim attitude at 10 m/s minus hover (heli-trim: φ 4.34° vs 5.10°, θ −4.19° vs 0°).

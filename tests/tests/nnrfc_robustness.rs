@@ -141,7 +141,7 @@ fn trained_states_meet_the_specifications_by_the_linear_analysis() {
     // lateral effectiveness fault at hover and the calm 10 deg steps at 20 m/s, measured at
     // 48.6 deg / 10.8 dB (roll) and 49.8 deg / 7.2 dB (pitch) there.
     use evaluation::closed_loop_cases::{
-        DURATION, Extras, Fault, VARIANTS, attitude_case, fault_cases,
+        DURATION, Extras, Fault, VARIANTS, attitude_case, fault_cases, plant_at,
     };
     let ssp = closed_loop_ssp();
     let work = tempfile::tempdir().expect("work dir");
@@ -168,18 +168,15 @@ fn trained_states_meet_the_specifications_by_the_linear_analysis() {
             Some((&[DURATION], work.path(), &stem)),
         )
         .expect("flight");
-        let (_, file) = flight
+        let (time, file) = flight
             .snapshots
             .first()
             .cloned()
             .expect("a snapshot at 40 s");
-        let mut plant = std::collections::BTreeMap::new();
-        if let Some(Fault::Input(name, value)) = case.fault {
-            plant.insert(name.to_string(), value);
-        }
+        let (speed, plant) = plant_at(case, time);
         cases.push(LinearCase {
             label: stem,
-            speed: case.speed,
+            speed,
             snapshot: Some(file),
             plant,
             controller: Default::default(),

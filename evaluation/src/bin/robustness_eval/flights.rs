@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use evaluation::EvalError;
-use evaluation::closed_loop_cases::{Case, Extras, Fault, VARIANTS, all_cases, fault_error};
+use evaluation::closed_loop_cases::{Case, Extras, VARIANTS, all_cases, fault_error, plant_at};
 use evaluation::robustness::linear::LinearCase;
 use evaluation::robustness::{Flight, fly, ok_share_and_error};
 
@@ -26,20 +26,6 @@ fn snapshot_times(case: &Case) -> &'static [f64] {
         (true, _) => &[18.0, 38.0],
         (false, false) => &[13.0, 39.0],
         (false, true) => &[39.0],
-    }
-}
-
-/// The plant as it is at `time` in `case`: speed, and fault inputs once the fault struck.
-pub(super) fn plant_at(case: &Case, time: f64) -> (f64, BTreeMap<String, f64>) {
-    let mut plant = BTreeMap::new();
-    let struck = time >= evaluation::closed_loop_cases::FAULT_TIME;
-    match case.fault {
-        Some(Fault::Input(name, value)) if struck => {
-            plant.insert(name.to_string(), value);
-            (case.speed, plant)
-        }
-        Some(Fault::Condition { speed, .. }) if struck => (speed, plant),
-        _ => (case.speed, plant),
     }
 }
 

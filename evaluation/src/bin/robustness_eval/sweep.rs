@@ -6,7 +6,7 @@ use std::path::Path;
 
 use evaluation::EvalError;
 use evaluation::closed_loop_cases::{
-    Case, DURATION, Extras, Fault, SEED, SPEEDS, VARIANTS, attitude_case, fault_cases,
+    Case, DURATION, Extras, Fault, SEED, SPEEDS, VARIANTS, attitude_case, fault_cases, plant_at,
     scenario_with,
 };
 use evaluation::cosim::run_master;
@@ -20,7 +20,6 @@ use evaluation::paths::workspace_root;
 use evaluation::robustness::fly;
 use evaluation::robustness::linear::{LinearCase, analyse};
 
-use super::flights::plant_at;
 use super::{opt, write};
 
 /// The controllers swept: name and `nnrfc` parameters.
