@@ -4,8 +4,10 @@
 //! [`fmu`] opens FMUs (all import-side `unsafe` is in [`fmu::import`]); [`ssp`] and
 //! [`scenario`] read what to run; [`system`] resolves and checks it and [`order`] orders it; [`limits`] bounds its
 //! size; [`engine`] runs it; [`metrics`] measures it as it records; [`record`], [`plot`] and [`report`] write what came out, into
-//! the folder [`output`] clears first; [`show`] formats numbers for people.
+//! the folder [`output`] clears first; [`show`] formats numbers for people; [`campaign`] runs
+//! grid and Monte Carlo studies of many runs.
 
+pub mod campaign;
 pub mod engine;
 pub mod error;
 pub mod fmu;

@@ -204,16 +204,7 @@ impl RowSink for MetricSink<'_> {
 mod tests {
     use super::*;
 
-    /// Rows of one flight: time 0..=10 s by 1 s, x = t, reference y = 2.
-    struct Discard;
-    impl RowSink for Discard {
-        fn header(&mut self, _: &[String]) -> Result<(), CosimError> {
-            Ok(())
-        }
-        fn row(&mut self, _: f64, _: &[f64]) -> Result<(), CosimError> {
-            Ok(())
-        }
-    }
+    use crate::record::NoRecording as Discard;
 
     fn metric(kind: MetricKind, minus: bool, from: Option<f64>, to: Option<f64>) -> Metric {
         Metric {

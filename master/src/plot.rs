@@ -20,7 +20,7 @@ const FONT_PATHS: &[&str] = &[
 static FONT: OnceLock<Result<(), String>> = OnceLock::new();
 
 /// Registers a system font once; `Err` says why plots cannot have text.
-fn font() -> Result<(), String> {
+pub(crate) fn font() -> Result<(), String> {
     FONT.get_or_init(|| {
         let bytes = FONT_PATHS
             .iter()
@@ -38,7 +38,8 @@ fn font() -> Result<(), String> {
     .clone()
 }
 
-const COLOURS: [RGBColor; 6] = [
+/// The series colours, in order.
+pub(crate) const COLOURS: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -161,7 +162,7 @@ pub fn draw(
 
 /// A y tick label: up to six decimals without trailing zeros (tick values carry rounding
 /// noise such as 0.30000000000000004), and "0" rather than "-0" for a tick at zero.
-fn tick_label(v: &f64) -> String {
+pub(crate) fn tick_label(v: &f64) -> String {
     let shown = format!("{v:.6}");
     let shown = shown.trim_end_matches('0').trim_end_matches('.').to_owned();
     if shown == "-0" { "0".to_owned() } else { shown }

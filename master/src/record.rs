@@ -101,3 +101,16 @@ impl RowSink for CsvSink {
         Ok(())
     }
 }
+
+/// A sink that keeps nothing: for a run measured by its scenario's metrics only (a
+/// campaign's runs), wrapped in a [`crate::metrics::MetricSink`].
+pub struct NoRecording;
+
+impl RowSink for NoRecording {
+    fn header(&mut self, _: &[String]) -> Result<(), CosimError> {
+        Ok(())
+    }
+    fn row(&mut self, _: f64, _: &[f64]) -> Result<(), CosimError> {
+        Ok(())
+    }
+}

@@ -29,6 +29,7 @@ macro_rules! warn {
     }};
 }
 
+mod campaign;
 mod inspect;
 mod progress;
 mod run;
@@ -94,6 +95,11 @@ enum Command {
     Check {
         #[command(flatten)]
         setup: Setup,
+    },
+    /// Grid and Monte Carlo studies: many runs of a system, in a local process pool.
+    Campaign {
+        #[command(subcommand)]
+        command: campaign::CampaignCommand,
     },
     /// Print an FMU's variables, units, causalities, start values and capabilities.
     Inspect {
@@ -187,6 +193,12 @@ fn main() -> ExitCode {
             None => ExitCode::SUCCESS,
         }),
         Command::Inspect { fmu } => inspect::inspect(&fmu).map(|_| ExitCode::SUCCESS),
+        Command::Campaign { command } => {
+            return campaign::campaign(command, &signals).unwrap_or_else(|e| {
+                warn!("cosim: {e}");
+                ExitCode::from(e.exit_code())
+            });
+        }
     };
     match result {
         Ok(code) => code,

@@ -1,0 +1,168 @@
+//! The campaign's journal, `runs.jsonl` in its output folder: one JSON line per finished
+//! run, appended and flushed as each run ends, so a campaign that is killed loses at most
+//! the runs in flight. Resuming reads it back; `runs.parquet` is made from it. The local
+//! pool and the Dask driver write the same lines.
+
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use super::CampaignError;
+use super::expand::RunSpec;
+
+/// The journal's file name.
+pub const JOURNAL: &str = "runs.jsonl";
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    /// Ran to its stop time.
+    Ok,
+    /// Refused, stopped early by an FMU, or its worker process died.
+    Failed,
+}
+
+/// One finished run: what defined it and what came out.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Row {
+    /// Run id.
+    pub id: String,
+    /// Position in the campaign's expansion.
+    pub index: usize,
+    /// Scenario name.
+    pub scenario: String,
+    /// Grid point.
+    pub point: usize,
+    /// Sample number.
+    pub sample: Option<usize>,
+    /// Replicate.
+    pub replicate: usize,
+    /// The run's seed.
+    pub seed: Option<u64>,
+    /// Axis name → setting label.
+    pub axes: BTreeMap<String, String>,
+    /// Varied parameter → value.
+    pub parameters: BTreeMap<String, toml::Value>,
+    /// How it ended.
+    pub status: Status,
+    /// Why it failed (the run's ending or the worker's death), if it did.
+    pub error: Option<String>,
+    /// Metric name → number, Boolean, or null (nothing to report).
+    pub metrics: BTreeMap<String, serde_json::Value>,
+    /// Wall-clock time of the run in its worker (s): loading, setting up and running.
+    pub wall_time_s: f64,
+    /// Which worker made it (`local-2`, a Dask worker's address).
+    pub worker: String,
+}
+
+impl Row {
+    /// A row for `spec` with the outcome given.
+    pub fn new(spec: &RunSpec, status: Status, error: Option<String>, worker: &str) -> Self {
+        Self {
+            id: spec.id.clone(),
+            index: spec.index,
+            scenario: spec.scenario.clone(),
+            point: spec.point,
+            sample: spec.sample,
+            replicate: spec.replicate,
+            seed: spec.seed,
+            axes: spec.axes.clone(),
+            parameters: spec.parameters.clone(),
+            status,
+            error,
+            metrics: BTreeMap::new(),
+            wall_time_s: 0.0,
+            worker: worker.to_owned(),
+        }
+    }
+}
+
+/// The journal of a campaign folder: the rows read back, and the file to append to.
+pub struct Journal {
+    path: PathBuf,
+    file: std::fs::File,
+    /// Latest row per run id.
+    rows: BTreeMap<String, Row>,
+    /// Lines that did not parse (a line cut short when a campaign was killed).
+    pub skipped_lines: usize,
+}
+
+fn io(path: &Path, e: std::io::Error) -> CampaignError {
+    CampaignError::Output(format!("{}: {e}", path.display()))
+}
+
+impl Journal {
+    /// Opens (or starts) the journal in `dir`, creating the folder.
+    pub fn open(dir: &Path) -> Result<Self, CampaignError> {
+        std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+        let path = dir.join(JOURNAL);
+        let (rows, skipped_lines) = read_rows(&path)?;
+        let mut file = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&path)
+            .map_err(|e| io(&path, e))?;
+        // A line cut short by a kill is ended, so that the next row starts a line of its own.
+        let cut_short = std::fs::read(&path)
+            .map_err(|e| io(&path, e))?
+            .last()
+            .is_some_and(|&b| b != b'\n');
+        if cut_short {
+            file.write_all(b"\n").map_err(|e| io(&path, e))?;
+        }
+        Ok(Self {
+            path,
+            file,
+            rows,
+            skipped_lines,
+        })
+    }
+
+    /// The latest row of run `id`, if it has finished before.
+    pub fn get(&self, id: &str) -> Option<&Row> {
+        self.rows.get(id)
+    }
+
+    /// Every run's latest row, in expansion order.
+    pub fn rows(&self) -> Vec<&Row> {
+        let mut rows: Vec<&Row> = self.rows.values().collect();
+        rows.sort_by_key(|r| (r.index, r.id.clone()));
+        rows
+    }
+
+    /// Appends a row (one line, flushed) and keeps it as the run's latest.
+    pub fn append(&mut self, row: Row) -> Result<(), CampaignError> {
+        let line = serde_json::to_string(&row)
+            .map_err(|e| CampaignError::Output(format!("a row as JSON: {e}")))?;
+        self.file
+            .write_all(format!("{line}\n").as_bytes())
+            .and_then(|()| self.file.flush())
+            .map_err(|e| io(&self.path, e))?;
+        self.rows.insert(row.id.clone(), row);
+        Ok(())
+    }
+}
+
+/// The rows of a journal file (none if it does not exist), latest per id, and how many
+/// lines did not parse.
+pub fn read_rows(path: &Path) -> Result<(BTreeMap<String, Row>, usize), CampaignError> {
+    let text = match std::fs::read_to_string(path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+        Err(e) => return Err(io(path, e)),
+    };
+    let mut rows = BTreeMap::new();
+    let mut skipped = 0;
+    for line in text.lines().filter(|l| !l.trim().is_empty()) {
+        match serde_json::from_str::<Row>(line) {
+            Ok(row) => {
+                rows.insert(row.id.clone(), row);
+            }
+            Err(_) => skipped += 1,
+        }
+    }
+    Ok((rows, skipped))
+}

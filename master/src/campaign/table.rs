@@ -1,0 +1,271 @@
+//! `runs.parquet`: the journal's rows as one table, a row per run in expansion order. The
+//! fixed columns first (see [`super::file::FIXED_COLUMNS`]), then one per axis (its setting's
+//! label), one per varied parameter and one per metric, each typed by its values: all
+//! Booleans a BOOLEAN column, all integers INT64, numbers DOUBLE, otherwise UTF8 strings;
+//! a run that has no value there (a failed run's metrics) is null.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::sync::Arc;
+
+use parquet::basic::{LogicalType, Repetition, Type as Physical};
+use parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Type};
+use parquet::file::properties::WriterProperties;
+use parquet::file::writer::SerializedFileWriter;
+use parquet::schema::types::Type;
+
+use super::CampaignError;
+use super::journal::{Row, Status};
+
+/// The table's file name.
+pub const TABLE: &str = "runs.parquet";
+
+/// A column's values, one per row.
+enum Column {
+    Text(Vec<Option<String>>),
+    Integer(Vec<Option<i64>>),
+    Real(Vec<Option<f64>>),
+    Flag(Vec<Option<bool>>),
+}
+
+/// A cell before its column's type is known.
+#[derive(Clone)]
+enum Cell {
+    Text(String),
+    Integer(i64),
+    Real(f64),
+    Flag(bool),
+}
+
+impl Cell {
+    fn from_toml(v: &toml::Value) -> Self {
+        match v {
+            toml::Value::Integer(i) => Self::Integer(*i),
+            toml::Value::Float(x) => Self::Real(*x),
+            toml::Value::Boolean(b) => Self::Flag(*b),
+            toml::Value::String(s) => Self::Text(s.clone()),
+            other => Self::Text(other.to_string()),
+        }
+    }
+
+    fn from_json(v: &serde_json::Value) -> Option<Self> {
+        match v {
+            serde_json::Value::Null => None,
+            serde_json::Value::Bool(b) => Some(Self::Flag(*b)),
+            serde_json::Value::Number(n) => Some(match n.as_i64() {
+                Some(i) if !n.is_f64() => Self::Integer(i),
+                _ => Self::Real(n.as_f64().unwrap_or(f64::NAN)),
+            }),
+            serde_json::Value::String(s) => Some(Self::Text(s.clone())),
+            other => Some(Self::Text(other.to_string())),
+        }
+    }
+
+    fn text(&self) -> String {
+        match self {
+            Self::Text(s) => s.clone(),
+            Self::Integer(i) => i.to_string(),
+            Self::Real(x) => x.to_string(),
+            Self::Flag(b) => b.to_string(),
+        }
+    }
+}
+
+/// The narrowest column type that holds every cell.
+fn column(cells: Vec<Option<Cell>>) -> Column {
+    let present = || cells.iter().flatten();
+    if present().all(|c| matches!(c, Cell::Flag(_))) && present().next().is_some() {
+        return Column::Flag(
+            cells
+                .iter()
+                .map(|c| {
+                    c.as_ref().and_then(|c| {
+                        if let Cell::Flag(b) = c {
+                            Some(*b)
+                        } else {
+                            None
+                        }
+                    })
+                })
+                .collect(),
+        );
+    }
+    if present().all(|c| matches!(c, Cell::Integer(_))) && present().next().is_some() {
+        return Column::Integer(
+            cells
+                .iter()
+                .map(|c| {
+                    c.as_ref().and_then(|c| {
+                        if let Cell::Integer(i) = c {
+                            Some(*i)
+                        } else {
+                            None
+                        }
+                    })
+                })
+                .collect(),
+        );
+    }
+    if present().all(|c| matches!(c, Cell::Integer(_) | Cell::Real(_))) {
+        return Column::Real(
+            cells
+                .iter()
+                .map(|c| match c {
+                    Some(Cell::Integer(i)) => Some(*i as f64),
+                    Some(Cell::Real(x)) => Some(*x),
+                    _ => None,
+                })
+                .collect(),
+        );
+    }
+    Column::Text(cells.iter().map(|c| c.as_ref().map(Cell::text)).collect())
+}
+
+/// The table's columns, in order.
+fn columns(rows: &[&Row]) -> Result<Vec<(String, Column)>, CampaignError> {
+    let text =
+        |f: &dyn Fn(&Row) -> Option<String>| Column::Text(rows.iter().map(|r| f(r)).collect());
+    let int =
+        |f: &dyn Fn(&Row) -> Option<i64>| Column::Integer(rows.iter().map(|r| f(r)).collect());
+    let mut out = vec![
+        ("id".to_owned(), text(&|r| Some(r.id.clone()))),
+        ("index".to_owned(), int(&|r| Some(r.index as i64))),
+        ("scenario".to_owned(), text(&|r| Some(r.scenario.clone()))),
+        ("point".to_owned(), int(&|r| Some(r.point as i64))),
+        ("sample".to_owned(), int(&|r| r.sample.map(|s| s as i64))),
+        ("replicate".to_owned(), int(&|r| Some(r.replicate as i64))),
+        ("seed".to_owned(), int(&|r| r.seed.map(|s| s as i64))),
+        (
+            "status".to_owned(),
+            text(&|r| {
+                Some(match r.status {
+                    Status::Ok => "ok".into(),
+                    Status::Failed => "failed".into(),
+                })
+            }),
+        ),
+        ("error".to_owned(), text(&|r| r.error.clone())),
+        (
+            "wall_time_s".to_owned(),
+            Column::Real(rows.iter().map(|r| Some(r.wall_time_s)).collect()),
+        ),
+        ("worker".to_owned(), text(&|r| Some(r.worker.clone()))),
+    ];
+    let names = |f: &dyn Fn(&Row) -> Vec<String>| {
+        let mut all: Vec<String> = rows.iter().flat_map(|r| f(r)).collect();
+        all.sort();
+        all.dedup();
+        all
+    };
+    for axis in names(&|r| r.axes.keys().cloned().collect()) {
+        out.push((axis.clone(), text(&|r| r.axes.get(&axis).cloned())));
+    }
+    for p in names(&|r| r.parameters.keys().cloned().collect()) {
+        let cells = rows
+            .iter()
+            .map(|r| r.parameters.get(&p).map(Cell::from_toml))
+            .collect();
+        out.push((p, column(cells)));
+    }
+    for m in names(&|r| r.metrics.keys().cloned().collect()) {
+        let cells = rows
+            .iter()
+            .map(|r| r.metrics.get(&m).and_then(Cell::from_json))
+            .collect();
+        out.push((m, column(cells)));
+    }
+    let mut seen: BTreeMap<&str, ()> = BTreeMap::new();
+    for (name, _) in &out {
+        if seen.insert(name, ()).is_some() {
+            return Err(CampaignError::Output(format!(
+                "two columns of the results are named \"{name}\" (an axis, parameter or metric); rename one"
+            )));
+        }
+    }
+    Ok(out)
+}
+
+fn failed(e: impl std::fmt::Display) -> CampaignError {
+    CampaignError::Output(format!("{TABLE}: {e}"))
+}
+
+/// Definition levels and the present values of an optional column.
+fn split<T: Clone>(values: &[Option<T>]) -> (Vec<i16>, Vec<T>) {
+    let levels = values.iter().map(|v| i16::from(v.is_some())).collect();
+    let present = values.iter().flatten().cloned().collect();
+    (levels, present)
+}
+
+/// Writes `rows` as `path` (through a temporary file beside it, renamed when complete, so a
+/// reader never sees half a table).
+pub fn write(path: &Path, rows: &[&Row]) -> Result<(), CampaignError> {
+    let cols = columns(rows)?;
+    let fields = cols
+        .iter()
+        .map(|(name, c)| {
+            let (physical, logical) = match c {
+                Column::Text(_) => (Physical::BYTE_ARRAY, Some(LogicalType::String)),
+                Column::Integer(_) => (Physical::INT64, None),
+                Column::Real(_) => (Physical::DOUBLE, None),
+                Column::Flag(_) => (Physical::BOOLEAN, None),
+            };
+            Type::primitive_type_builder(name, physical)
+                .with_repetition(Repetition::OPTIONAL)
+                .with_logical_type(logical)
+                .build()
+                .map(Arc::new)
+                .map_err(failed)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let schema = Type::group_type_builder("runs")
+        .with_fields(fields)
+        .build()
+        .map_err(failed)?;
+    let partial = path.with_extension("parquet.partial");
+    let file = std::fs::File::create(&partial)
+        .map_err(|e| CampaignError::Output(format!("{}: {e}", partial.display())))?;
+    let properties = Arc::new(WriterProperties::builder().build());
+    let mut writer =
+        SerializedFileWriter::new(file, Arc::new(schema), properties).map_err(failed)?;
+    let mut group = writer.next_row_group().map_err(failed)?;
+    for (_, c) in &cols {
+        let Some(mut w) = group.next_column().map_err(failed)? else {
+            return Err(failed("the writer has fewer columns than the schema"));
+        };
+        match c {
+            Column::Text(v) => {
+                let (levels, present) = split(v);
+                let bytes: Vec<ByteArray> = present
+                    .into_iter()
+                    .map(|s| ByteArray::from(s.into_bytes()))
+                    .collect();
+                w.typed::<ByteArrayType>()
+                    .write_batch(&bytes, Some(&levels), None)
+                    .map_err(failed)?;
+            }
+            Column::Integer(v) => {
+                let (levels, present) = split(v);
+                w.typed::<Int64Type>()
+                    .write_batch(&present, Some(&levels), None)
+                    .map_err(failed)?;
+            }
+            Column::Real(v) => {
+                let (levels, present) = split(v);
+                w.typed::<DoubleType>()
+                    .write_batch(&present, Some(&levels), None)
+                    .map_err(failed)?;
+            }
+            Column::Flag(v) => {
+                let (levels, present) = split(v);
+                w.typed::<BoolType>()
+                    .write_batch(&present, Some(&levels), None)
+                    .map_err(failed)?;
+            }
+        }
+        w.close().map_err(failed)?;
+    }
+    group.close().map_err(failed)?;
+    writer.close().map_err(failed)?;
+    std::fs::rename(&partial, path)
+        .map_err(|e| CampaignError::Output(format!("{}: {e}", path.display())))
+}
