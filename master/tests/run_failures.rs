@@ -19,7 +19,7 @@ use master::error::{CosimError, EXIT_RUN_FAILED};
 use master::record::CsvSink;
 use master::scenario::{Algorithm, Scenario};
 use master::system::ResolvedSystem;
-use support::{cosim, fmu_dir, heli_ssp, p, workspace_root};
+use support::{SENSOR_SSD, cosim, fmu_dir, heli_ssp, p, workspace_root};
 
 /// faulty_source.fmu, built once per test binary.
 fn faulty_fmu() -> &'static PathBuf {
@@ -100,43 +100,6 @@ fn summary(dir: &Path) -> serde_json::Value {
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).expect("summary.json is JSON")
 }
-
-/// The failing-sensor system: sensor.y feeds heli.delta_lat; heli's roll is a system output.
-const SENSOR_SSD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-  xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-  xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="failing_sensor">
-  <ssd:System name="root">
-    <ssd:Connectors>
-      <ssd:Connector name="roll" kind="output"><ssc:Real/></ssd:Connector>
-    </ssd:Connectors>
-    <ssd:Elements>
-      <ssd:Component name="sensor" source="faulty_source.fmu">
-        <ssd:Connectors>
-          <ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="failed" kind="output"><ssc:Boolean/></ssd:Connector>
-        </ssd:Connectors>
-        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
-          <ssv:ParameterSet version="1.0" name="sensor"><ssv:Parameters>
-            <ssv:Parameter name="value"><ssv:Real value="0.01"/></ssv:Parameter>
-          </ssv:Parameters></ssv:ParameterSet>
-        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
-      </ssd:Component>
-      <ssd:Component name="heli" source="heli.fmu">
-        <ssd:Connectors>
-          <ssd:Connector name="delta_lat" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="phi" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-      </ssd:Component>
-    </ssd:Elements>
-    <ssd:Connections>
-      <ssd:Connection startElement="sensor" startConnector="y" endElement="heli" endConnector="delta_lat"/>
-      <ssd:Connection startElement="heli" startConnector="phi" endConnector="roll"/>
-    </ssd:Connections>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="2"/>
-</ssd:SystemStructureDescription>
-"#;
 
 /// The sensor fails at 0.5 s of a 2 s run in steps of 0.02 s.
 const SENSOR_SCENARIO: &str = r#"

@@ -243,7 +243,11 @@ impl Campaign {
             }
         }
         for a in &self.axes {
-            if FIXED_COLUMNS.contains(&a.name.as_str()) || seen.contains_key(a.name.as_str()) {
+            // An unnamed axis is named by its first parameter, whose column it shares.
+            let own_parameter = a.parameters.first() == Some(&a.name);
+            if FIXED_COLUMNS.contains(&a.name.as_str())
+                || (seen.contains_key(a.name.as_str()) && !own_parameter)
+            {
                 return Err(format!(
                     "axis name \"{}\" is taken by a column of the results; choose another",
                     a.name

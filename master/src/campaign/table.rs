@@ -157,10 +157,15 @@ fn columns(rows: &[&Row]) -> Result<Vec<(String, Column)>, CampaignError> {
         all.dedup();
         all
     };
-    for axis in names(&|r| r.axes.keys().cloned().collect()) {
+    let parameters = names(&|r| r.parameters.keys().cloned().collect());
+    // An unnamed axis is named by its parameter: that parameter's column says its setting.
+    for axis in names(&|r| r.axes.keys().cloned().collect())
+        .into_iter()
+        .filter(|a| !parameters.contains(a))
+    {
         out.push((axis.clone(), text(&|r| r.axes.get(&axis).cloned())));
     }
-    for p in names(&|r| r.parameters.keys().cloned().collect()) {
+    for p in parameters {
         let cells = rows
             .iter()
             .map(|r| r.parameters.get(&p).map(Cell::from_toml))

@@ -119,3 +119,115 @@ pub fn summary(dir: &Path) -> serde_json::Value {
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).expect("summary.json is JSON")
 }
+
+/// The failing-sensor system: sensor.y feeds heli.delta_lat; heli's roll is a system output.
+pub const SENSOR_SSD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+  xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+  xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="failing_sensor">
+  <ssd:System name="root">
+    <ssd:Connectors>
+      <ssd:Connector name="roll" kind="output"><ssc:Real/></ssd:Connector>
+    </ssd:Connectors>
+    <ssd:Elements>
+      <ssd:Component name="sensor" source="faulty_source.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="failed" kind="output"><ssc:Boolean/></ssd:Connector>
+        </ssd:Connectors>
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="sensor"><ssv:Parameters>
+            <ssv:Parameter name="value"><ssv:Real value="0.01"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="heli" source="heli.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="delta_lat" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="phi" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="sensor" startConnector="y" endElement="heli" endConnector="delta_lat"/>
+      <ssd:Connection startElement="heli" startConnector="phi" endConnector="roll"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="2"/>
+</ssd:SystemStructureDescription>
+"#;
+
+/// The rows of a Parquet table as JSON objects (column name → value; null where null).
+pub fn parquet_rows(path: &Path) -> Vec<serde_json::Map<String, serde_json::Value>> {
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    use parquet::record::Field;
+    let file = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let reader = SerializedFileReader::new(file).expect("a Parquet file");
+    reader
+        .get_row_iter(None)
+        .expect("rows")
+        .map(|row| {
+            row.expect("a row")
+                .get_column_iter()
+                .map(|(name, field)| {
+                    let value = match field {
+                        Field::Null => serde_json::Value::Null,
+                        Field::Bool(b) => serde_json::Value::Bool(*b),
+                        Field::Long(i) => serde_json::json!(i),
+                        Field::Double(x) => serde_json::json!(x),
+                        Field::Str(s) => serde_json::Value::String(s.clone()),
+                        other => panic!("{name}: unexpected {other:?}"),
+                    };
+                    (name.clone(), value)
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The failing-sensor system packed as an archive with its FMUs: faulty_source compiled to
+/// abort its process when the sensor fails, and heli.fmu.
+pub fn crashing_sensor_ssp(dir: &Path) -> PathBuf {
+    let fmu = c_fmus::faulty_source::build_with(
+        dir,
+        "faulty_source.fmu",
+        &[c_fmus::faulty_source::CRASH],
+    );
+    let ssp = dir.join("crashing_sensor.ssp");
+    write_zip(
+        &ssp,
+        &[
+            ("SystemStructure.ssd".into(), SENSOR_SSD.as_bytes().to_vec()),
+            (
+                "faulty_source.fmu".into(),
+                std::fs::read(fmu).expect("the FMU"),
+            ),
+            (
+                "heli.fmu".into(),
+                std::fs::read(heli_fmu()).expect("heli.fmu"),
+            ),
+        ],
+    );
+    ssp
+}
+
+/// A campaign of the crashing sensor: `t_fail` values (a run of 2 s crashes at those
+/// below 2 s), in light turbulence, `replicates` seeds each.
+pub fn crash_campaign(dir: &Path, ssp: &Path, t_fail: &str, replicates: usize) -> PathBuf {
+    let scenario = dir.join("sensor.toml");
+    std::fs::write(
+        &scenario,
+        "[experiment]\nstop = 2.0\nstep = 0.02\n[parameters]\n\"heli.turbulence_W20\" = 7.6\n[[metric]]\nname = \"roll_rms_rad\"\nkind = \"rms\"\nsignal = \"roll\"\n",
+    )
+    .expect("scenario");
+    let file = dir.join("crash.toml");
+    std::fs::write(
+        &file,
+        format!(
+            "system = \"{}\"\nscenarios = [\"sensor.toml\"]\nseed = 5\nreplicates = {replicates}\nseed_parameters = [\"heli.seed\"]\n[[axis]]\nname = \"t_fail\"\nparameters = [\"sensor.t_fail\"]\nvalues = {t_fail}\n",
+            ssp.display()
+        ),
+    )
+    .expect("campaign");
+    file
+}

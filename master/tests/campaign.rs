@@ -1,0 +1,218 @@
+//! Campaigns run locally: `campaigns/smoke.toml` (a dozen closed-loop runs) on two workers,
+//! resumed, and each run checked against a plain `cosim run` of its rendered scenario; an FMU
+//! that aborts its process in the middle of a batch; campaign files that are wrong.
+
+mod support;
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use support::{cosim, crash_campaign, crashing_sensor_ssp, p, workspace_root};
+
+/// The rows of a campaign folder's journal, by id.
+fn journal(dir: &Path) -> BTreeMap<String, serde_json::Value> {
+    let text = std::fs::read_to_string(dir.join("runs.jsonl")).expect("runs.jsonl");
+    text.lines()
+        .map(|l| {
+            let row: serde_json::Value = serde_json::from_str(l).expect("a JSON row");
+            (row["id"].as_str().expect("id").to_owned(), row)
+        })
+        .collect()
+}
+
+#[test]
+fn the_smoke_campaign_runs_on_two_workers_resumes_and_equals_plain_runs() {
+    let campaign = workspace_root().join("campaigns/smoke.toml");
+    let out = tempfile::tempdir().expect("tmp");
+    let dir = out.path().join("smoke");
+    let run = cosim(&[
+        "campaign",
+        "run",
+        p(&campaign),
+        "--out",
+        p(&dir),
+        "--jobs",
+        "2",
+    ]);
+    let said = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "{said}{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let rows = support::parquet_rows(&dir.join("runs.parquet"));
+    assert_eq!(rows.len(), 12, "one row per run");
+    assert!(rows.iter().all(|r| r["status"] == "ok"), "{rows:?}");
+    let workers: std::collections::BTreeSet<&str> = rows
+        .iter()
+        .map(|r| r["worker"].as_str().expect("worker"))
+        .collect();
+    assert!(workers.len() > 1, "both workers ran: {workers:?}");
+    // The seeds make the replicates different flights (turbulence and noise are on).
+    let rms: Vec<f64> = rows
+        .iter()
+        .map(|r| {
+            r["roll_error_rms_deg_before_fault"]
+                .as_f64()
+                .expect("a number")
+        })
+        .collect();
+    assert_ne!(
+        rms[0], rms[1],
+        "replicates 0 and 1 of the first point differ"
+    );
+
+    // Resuming makes nothing again.
+    let lines = std::fs::read_to_string(dir.join("runs.jsonl")).expect("journal");
+    let again = cosim(&[
+        "campaign",
+        "run",
+        p(&campaign),
+        "--out",
+        p(&dir),
+        "--jobs",
+        "2",
+    ]);
+    assert!(again.status.success());
+    let said = String::from_utf8_lossy(&again.stdout);
+    assert!(said.contains("12 finished before, 0 to make"), "{said}");
+    assert_eq!(
+        std::fs::read_to_string(dir.join("runs.jsonl")).expect("journal"),
+        lines,
+        "nothing appended"
+    );
+
+    // A run made alone with `cosim run` measures exactly what the campaign recorded.
+    let rows = journal(&dir);
+    for id in [rows.keys().next(), rows.keys().last()]
+        .into_iter()
+        .flatten()
+    {
+        let shown = cosim(&["campaign", "scenario", p(&campaign), "--run", id]);
+        assert!(shown.status.success());
+        let scenario = out.path().join(format!("{id}.toml"));
+        std::fs::write(&scenario, &shown.stdout).expect("write the scenario");
+        let single = out.path().join(id);
+        let system = workspace_root().join("target/ssp/closed_loop.ssp");
+        let plain = cosim(&[
+            "run",
+            p(&system),
+            "--scenario",
+            p(&scenario),
+            "--out",
+            p(&single),
+            "--quiet",
+        ]);
+        assert!(
+            plain.status.success(),
+            "{}",
+            String::from_utf8_lossy(&plain.stderr)
+        );
+        let summary = support::summary(&single);
+        assert_eq!(summary["metrics"], rows[id]["metrics"], "run {id}");
+    }
+}
+
+#[test]
+fn an_fmu_that_aborts_its_process_fails_its_run_and_nothing_else() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let ssp = crashing_sensor_ssp(tmp.path());
+    // One worker, one batch of four: the crash at t_fail = 0.5 s comes second.
+    let file = crash_campaign(tmp.path(), &ssp, "[100.0, 0.5, 50.0, 200.0]", 1);
+    let dir = tmp.path().join("out");
+    let run = cosim(&[
+        "campaign",
+        "run",
+        p(&file),
+        "--out",
+        p(&dir),
+        "--jobs",
+        "1",
+        "--batch",
+        "4",
+    ]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(
+        run.status.code(),
+        Some(4),
+        "a campaign with a failed run exits 4: {stderr}"
+    );
+    let rows = support::parquet_rows(&dir.join("runs.parquet"));
+    assert_eq!(rows.len(), 4, "{rows:?}");
+    for r in &rows {
+        let t_fail = r["sensor.t_fail"].as_f64().expect("t_fail");
+        if t_fail < 2.0 {
+            assert_eq!(r["status"], "failed");
+            let why = r["error"].as_str().expect("an error");
+            assert!(why.contains("worker process died"), "{why}");
+            assert!(
+                r["roll_rms_rad"].is_null(),
+                "a crashed run measures nothing"
+            );
+        } else {
+            assert_eq!(r["status"], "ok", "{r:?}");
+            assert!(r["roll_rms_rad"].as_f64().expect("a number") > 0.0);
+        }
+    }
+    // Failed runs are rerun only on request, and fail again.
+    let again = cosim(&["campaign", "run", p(&file), "--out", p(&dir), "--jobs", "1"]);
+    assert!(String::from_utf8_lossy(&again.stdout).contains("4 finished before, 0 to make"));
+    let retried = cosim(&[
+        "campaign",
+        "run",
+        p(&file),
+        "--out",
+        p(&dir),
+        "--jobs",
+        "1",
+        "--retry-failed",
+    ]);
+    assert!(String::from_utf8_lossy(&retried.stdout).contains("3 finished before, 1 to make"));
+    assert_eq!(retried.status.code(), Some(4));
+}
+
+#[test]
+fn wrong_campaigns_are_refused_before_any_run_with_what_is_wrong() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let scenario = workspace_root().join("scenarios/hover_fault.toml");
+    let system = workspace_root().join("target/ssp/closed_loop.ssp");
+    let base = format!(
+        "system = \"{}\"\nscenarios = [\"{}\"]\nseed = 1\n",
+        system.display(),
+        scenario.display()
+    );
+    let cases = [
+        (format!("{base}replicate = 2\n"), "replicate"),
+        (
+            format!("{base}[[axis]]\nparameters = [\"scenario.fault.2.time\"]\nvalues = [1.0]\n"),
+            "fault.2.time",
+        ),
+        (
+            format!("{base}[[axis]]\nparameters = [\"heli.trim_speed\"]\nvalues = [0.0, 0.0]\n"),
+            "same run",
+        ),
+        (
+            format!(
+                "{base}[sample]\ncount = 2\nparameters = {{ \"heli.Ixx\" = {{ distribution = \"normal\", mean = 0.2, sd = 0.0 }} }}\n"
+            ),
+            "sd",
+        ),
+        (
+            base.replace("closed_loop.ssp", "missing.ssp"),
+            "missing.ssp",
+        ),
+    ];
+    for (text, expected) in cases {
+        let file = tmp.path().join("c.toml");
+        std::fs::write(&file, &text).expect("write");
+        let dir = tmp.path().join("never");
+        let out = cosim(&["campaign", "run", p(&file), "--out", p(&dir)]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(3), "{expected}: {stderr}");
+        assert!(stderr.contains(expected), "{expected}: {stderr}");
+        assert!(
+            !dir.join("runs.jsonl").exists(),
+            "{expected}: nothing was run"
+        );
+    }
+}
