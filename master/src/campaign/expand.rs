@@ -14,9 +14,10 @@ use super::identity::{run_id, run_seed, system_digest};
 use super::sample::unit_points;
 use crate::scenario::Scenario;
 
-/// Everything a worker needs to make one run, and where it sits in the campaign.
+/// What defines a run and where it sits in the campaign: in the runs a driver sends and in
+/// the rows that come back (flattened into both).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct RunSpec {
+pub struct Place {
     /// The run id (see [`run_id`]).
     pub id: String,
     /// Position in the campaign's expansion (from 0).
@@ -35,6 +36,14 @@ pub struct RunSpec {
     pub axes: BTreeMap<String, String>,
     /// Every varied parameter (seed parameters included) → its value in this run.
     pub parameters: BTreeMap<String, toml::Value>,
+}
+
+/// Everything a worker needs to make one run, and where it sits in the campaign.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunSpec {
+    /// The run's id and place.
+    #[serde(flatten)]
+    pub place: Place,
     /// The system.
     pub system: PathBuf,
     /// Folders searched for FMUs.
@@ -170,7 +179,12 @@ pub fn expand(campaign: &Campaign) -> Result<Vec<RunSpec>, CampaignError> {
                 s.parameters
                     .iter()
                     .zip(u)
-                    .map(|((name, d), u)| (name.clone(), toml::Value::Float(d.quantile(u))))
+                    .flat_map(|(p, u)| {
+                        let x = toml::Value::Float(p.distribution.quantile(u));
+                        std::iter::once(&p.name)
+                            .chain(&p.also)
+                            .map(move |n| (n.clone(), x.clone()))
+                    })
                     .collect()
             })
             .collect(),
@@ -209,12 +223,17 @@ pub fn expand(campaign: &Campaign) -> Result<Vec<RunSpec>, CampaignError> {
                     }
                     parameters.extend(drawn.iter().cloned());
                     let sample = campaign.samples.as_ref().map(|_| sample);
+                    // Axes whose settings fly the same seeds are left out of the place.
+                    let seeded: Vec<String> = campaign
+                        .axes
+                        .iter()
+                        .zip(settings)
+                        .filter(|(a, _)| !a.same_seed)
+                        .map(|(a, &k)| format!("{}={}", a.name, a.settings[k].0))
+                        .collect();
                     let place = format!(
                         "{name}|{}|{}|{replicate}",
-                        axes.iter()
-                            .map(|(a, l)| format!("{a}={l}"))
-                            .collect::<Vec<_>>()
-                            .join(","),
+                        seeded.join(","),
                         sample.map_or("-".into(), |s| s.to_string()),
                     );
                     let seed = (!campaign.seed_parameters.is_empty())
@@ -239,18 +258,17 @@ pub fn expand(campaign: &Campaign) -> Result<Vec<RunSpec>, CampaignError> {
                         )));
                     }
                     runs.push(RunSpec {
-                        id,
-                        index,
-                        scenario: name.clone(),
-                        point,
-                        sample,
-                        replicate,
-                        seed,
-                        axes,
-                        parameters: parameters
-                            .iter()
-                            .map(|(k, v)| (k.clone(), v.clone()))
-                            .collect(),
+                        place: Place {
+                            id,
+                            index,
+                            scenario: name.clone(),
+                            point,
+                            sample,
+                            replicate,
+                            seed,
+                            axes,
+                            parameters,
+                        },
                         system: campaign.system.clone(),
                         fmus: campaign.fmus.clone(),
                         scenario_text,

@@ -20,6 +20,18 @@ struct AxisSpec {
     parameters: Vec<String>,
     values: Vec<toml::Value>,
     labels: Option<Vec<String>>,
+    #[serde(default)]
+    same_seed: bool,
+}
+
+/// One sampled parameter as written: its distribution, and other parameters that take the
+/// same drawn value (a fault's time and the start of the metrics' window after it).
+#[derive(Debug, Clone, Deserialize)]
+struct SampleParameterSpec {
+    #[serde(flatten)]
+    distribution: Distribution,
+    #[serde(default)]
+    also: Vec<String>,
 }
 
 /// `[sample]` as written.
@@ -29,7 +41,7 @@ struct SampleSpec {
     count: usize,
     #[serde(default)]
     method: Method,
-    parameters: BTreeMap<String, Distribution>,
+    parameters: BTreeMap<String, SampleParameterSpec>,
 }
 
 /// The file as written.
@@ -67,6 +79,20 @@ pub struct Axis {
     pub parameters: Vec<String>,
     /// Per setting: its label and one value per parameter.
     pub settings: Vec<(String, Vec<toml::Value>)>,
+    /// Whether the settings fly the same seeds (a paired comparison: two controllers in the
+    /// same turbulence and noise); otherwise each setting has seeds of its own.
+    pub same_seed: bool,
+}
+
+/// A sampled parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampledParameter {
+    /// The parameter.
+    pub name: String,
+    /// Its distribution.
+    pub distribution: Distribution,
+    /// Parameters that take the same drawn value.
+    pub also: Vec<String>,
 }
 
 /// Random samples of some parameters, each sample combined with every grid point.
@@ -76,8 +102,8 @@ pub struct Samples {
     pub count: usize,
     /// How the unit cube is filled.
     pub method: Method,
-    /// Parameter → distribution, in name order.
-    pub parameters: Vec<(String, Distribution)>,
+    /// The sampled parameters, in name order.
+    pub parameters: Vec<SampledParameter>,
 }
 
 /// A checked campaign: paths resolved against the file's folder.
@@ -175,7 +201,8 @@ impl Campaign {
                     return Err(invalid("[sample] names no parameters".into()));
                 }
                 for (name, d) in &s.parameters {
-                    d.check()
+                    d.distribution
+                        .check()
                         .map_err(|m| invalid(format!("[sample] {name}: {m}")))?;
                 }
                 Some(Samples {
@@ -184,7 +211,11 @@ impl Campaign {
                     parameters: s
                         .parameters
                         .iter()
-                        .map(|(k, d)| (k.clone(), d.clone()))
+                        .map(|(k, p)| SampledParameter {
+                            name: k.clone(),
+                            distribution: p.distribution.clone(),
+                            also: p.also.clone(),
+                        })
                         .collect(),
                 })
             }
@@ -222,11 +253,13 @@ impl Campaign {
                     .iter()
                     .flat_map(|a| a.parameters.iter().map(move |p| (p.as_str(), "an axis"))),
             )
-            .chain(
-                self.samples
-                    .iter()
-                    .flat_map(|s| s.parameters.iter().map(|(p, _)| (p.as_str(), "[sample]"))),
-            )
+            .chain(self.samples.iter().flat_map(|s| {
+                s.parameters.iter().flat_map(|p| {
+                    std::iter::once(&p.name)
+                        .chain(&p.also)
+                        .map(|n| (n.as_str(), "[sample]"))
+                })
+            }))
             .chain(
                 self.seed_parameters
                     .iter()
@@ -322,6 +355,7 @@ fn axis(a: &AxisSpec, i: usize) -> Result<Axis, String> {
         name: a.name.clone().unwrap_or_else(|| a.parameters[0].clone()),
         parameters: a.parameters.clone(),
         settings,
+        same_seed: a.same_seed,
     })
 }
 
@@ -401,6 +435,14 @@ parameters = { "heli.turbulence_W20" = { distribution = "uniform", low = 0.0, hi
             (
                 GOOD.replace("seed_parameters = [\"heli.seed\"]", ""),
                 "same run",
+            ),
+            (
+                GOOD.replace("high = 15.0", "high = 15.0, hihg = 1.0"),
+                "hihg",
+            ),
+            (
+                GOOD.replace("high = 15.0 }", "high = 15.0, also = [\"heli.seed\"] }"),
+                "varied twice",
             ),
         ];
         for (text, expected) in cases {

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::CampaignError;
-use super::expand::RunSpec;
+use super::expand::{Place, RunSpec};
 
 /// The journal's file name.
 pub const JOURNAL: &str = "runs.jsonl";
@@ -28,24 +28,9 @@ pub enum Status {
 /// One finished run: what defined it and what came out.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Row {
-    /// Run id.
-    pub id: String,
-    /// Position in the campaign's expansion.
-    pub index: usize,
-    /// Scenario name.
-    pub scenario: String,
-    /// Grid point.
-    pub point: usize,
-    /// Sample number.
-    pub sample: Option<usize>,
-    /// Replicate.
-    pub replicate: usize,
-    /// The run's seed.
-    pub seed: Option<u64>,
-    /// Axis name → setting label.
-    pub axes: BTreeMap<String, String>,
-    /// Varied parameter → value.
-    pub parameters: BTreeMap<String, toml::Value>,
+    /// The run's id and place in the campaign.
+    #[serde(flatten)]
+    pub place: Place,
     /// How it ended.
     pub status: Status,
     /// Why it failed (the run's ending or the worker's death), if it did.
@@ -62,15 +47,7 @@ impl Row {
     /// A row for `spec` with the outcome given.
     pub fn new(spec: &RunSpec, status: Status, error: Option<String>, worker: &str) -> Self {
         Self {
-            id: spec.id.clone(),
-            index: spec.index,
-            scenario: spec.scenario.clone(),
-            point: spec.point,
-            sample: spec.sample,
-            replicate: spec.replicate,
-            seed: spec.seed,
-            axes: spec.axes.clone(),
-            parameters: spec.parameters.clone(),
+            place: spec.place.clone(),
             status,
             error,
             metrics: BTreeMap::new(),
@@ -129,7 +106,7 @@ impl Journal {
     /// Every run's latest row, in expansion order.
     pub fn rows(&self) -> Vec<&Row> {
         let mut rows: Vec<&Row> = self.rows.values().collect();
-        rows.sort_by_key(|r| (r.index, r.id.clone()));
+        rows.sort_by_key(|r| (r.place.index, r.place.id.clone()));
         rows
     }
 
@@ -141,7 +118,7 @@ impl Journal {
             .write_all(format!("{line}\n").as_bytes())
             .and_then(|()| self.file.flush())
             .map_err(|e| io(&self.path, e))?;
-        self.rows.insert(row.id.clone(), row);
+        self.rows.insert(row.place.id.clone(), row);
         Ok(())
     }
 }
@@ -159,7 +136,7 @@ pub fn read_rows(path: &Path) -> Result<(BTreeMap<String, Row>, usize), Campaign
     for line in text.lines().filter(|l| !l.trim().is_empty()) {
         match serde_json::from_str::<Row>(line) {
             Ok(row) => {
-                rows.insert(row.id.clone(), row);
+                rows.insert(row.place.id.clone(), row);
             }
             Err(_) => skipped += 1,
         }

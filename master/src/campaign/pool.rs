@@ -215,7 +215,7 @@ fn run_batch(
                 Ok(WorkerLine::Start(id)) => current = Some(id),
                 Ok(WorkerLine::Row(row)) => {
                     current = None;
-                    finished.insert(row.id.clone());
+                    finished.insert(row.place.id.clone());
                     let _ = tx.send(Ok(*row));
                 }
                 Err(_) => {} // not a protocol line: a message an FMU printed on stdout
@@ -228,7 +228,10 @@ fn run_batch(
         .map_err(|e| worker_error(format!("waiting for worker {pid}: {e}")))?;
     lock(&shared.pids).remove(&pid);
     let stderr_tail = errors.join().unwrap_or_default();
-    let unfinished: Vec<&RunSpec> = batch.iter().filter(|s| !finished.contains(&s.id)).collect();
+    let unfinished: Vec<&RunSpec> = batch
+        .iter()
+        .filter(|s| !finished.contains(&s.place.id))
+        .collect();
     if status.success() || unfinished.is_empty() || shared.stopping.load(Ordering::SeqCst) {
         return Ok(Vec::new());
     }
@@ -244,7 +247,11 @@ fn run_batch(
     // fresh process; one that died before finishing anything without starting a run (it
     // could not read its batch) fails the whole batch rather than looping on it.
     let culprits: Vec<&RunSpec> = match &current {
-        Some(id) => unfinished.iter().copied().filter(|s| &s.id == id).collect(),
+        Some(id) => unfinished
+            .iter()
+            .copied()
+            .filter(|s| &s.place.id == id)
+            .collect(),
         None if finished.is_empty() => unfinished.clone(),
         None => Vec::new(),
     };
@@ -258,7 +265,7 @@ fn run_batch(
     }
     Ok(unfinished
         .into_iter()
-        .filter(|s| !culprits.iter().any(|c| c.id == s.id))
+        .filter(|s| !culprits.iter().any(|c| c.place.id == s.place.id))
         .cloned()
         .collect())
 }

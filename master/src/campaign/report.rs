@@ -70,11 +70,11 @@ fn rerun(origin: Option<&serde_json::Value>, id: &str) -> String {
 
 /// A run's place: scenario and axis settings.
 fn place(r: &Row) -> String {
-    let mut s = r.scenario.clone();
-    for (a, l) in &r.axes {
+    let mut s = r.place.scenario.clone();
+    for (a, l) in &r.place.axes {
         let _ = write!(s, ", {a} = {l}");
     }
-    if let Some(k) = r.sample {
+    if let Some(k) = r.place.sample {
         let _ = write!(s, ", sample {k}");
     }
     escape(&s)
@@ -142,10 +142,10 @@ pub fn write(dir: &Path, rows: &[&Row]) -> Result<PathBuf, CampaignError> {
             let _ = write!(
                 h,
                 "<tr><td class=l><code>{}</code></td><td class=l>{}</td><td class=l>{}<br><code>{}</code></td></tr>",
-                r.id,
+                r.place.id,
                 place(r),
                 escape(r.error.as_deref().unwrap_or("")),
-                rerun(origin.as_ref(), &r.id)
+                rerun(origin.as_ref(), &r.place.id)
             );
         }
         h.push_str("</table>");
@@ -165,7 +165,7 @@ pub fn write(dir: &Path, rows: &[&Row]) -> Result<PathBuf, CampaignError> {
     metric_names.dedup();
     let mut axes: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
     for r in rows {
-        for (a, l) in &r.axes {
+        for (a, l) in &r.place.axes {
             let labels = axes.entry(a.as_str()).or_default();
             if !labels.contains(&l.as_str()) {
                 labels.push(l.as_str());
@@ -220,7 +220,7 @@ fn flag_section(
         for l in labels {
             let sel: Vec<bool> = flags
                 .iter()
-                .filter(|(r, _)| r.axes.get(*axis).map(String::as_str) == Some(*l))
+                .filter(|(r, _)| r.place.axes.get(*axis).map(String::as_str) == Some(*l))
                 .map(|(_, b)| *b)
                 .collect();
             let k = sel.iter().filter(|b| **b).count();
@@ -244,9 +244,9 @@ fn flag_section(
             let _ = write!(
                 h,
                 "<li><code>{}</code> {}<br><code>{}</code></li>",
-                r.id,
+                r.place.id,
                 place(r),
-                rerun(origin, &r.id)
+                rerun(origin, &r.place.id)
             );
         }
         h.push_str("</ul>");
@@ -300,7 +300,7 @@ fn number_section(
             .map(|l| {
                 let g = values
                     .iter()
-                    .filter(|(r, _)| r.axes.get(*axis).map(String::as_str) == Some(*l))
+                    .filter(|(r, _)| r.place.axes.get(*axis).map(String::as_str) == Some(*l))
                     .map(|(_, x)| *x)
                     .collect();
                 ((*l).to_owned(), g)
@@ -315,6 +315,11 @@ fn number_section(
             escape(axis)
         );
     }
+    for axis in paired(origin) {
+        if let Some(labels) = axes.get(axis.as_str()) {
+            paired_section(h, values, &axis, labels);
+        }
+    }
     let mut largest: Vec<&(&Row, f64)> = values.iter().filter(|(_, x)| x.is_finite()).collect();
     largest.sort_by(|a, b| b.1.total_cmp(&a.1));
     h.push_str("<p>largest values:</p><ul>");
@@ -323,13 +328,116 @@ fn number_section(
             h,
             "<li>{} <code>{}</code> {}<br><code>{}</code></li>",
             number(*x),
-            r.id,
+            r.place.id,
             place(r),
-            rerun(origin, &r.id)
+            rerun(origin, &r.place.id)
         );
     }
     h.push_str("</ul>");
     Ok(())
+}
+
+/// The axes whose settings fly the same seeds (from the folder's campaign.json).
+fn paired(origin: Option<&serde_json::Value>) -> Vec<String> {
+    origin
+        .and_then(|o| o.get("paired_axes"))
+        .and_then(|a| a.as_array())
+        .map(|a| {
+            a.iter()
+                .filter_map(|x| x.as_str().map(str::to_owned))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// A paired comparison along `axis`: each other setting against the first, over the runs
+/// that differ only in that setting (same scenario, other settings, sample and seed): the
+/// share of pairs where the first is lower, with its 95% interval, and the median ratio;
+/// over all pairs and per setting of each other axis.
+fn paired_section(h: &mut String, values: &[(&Row, f64)], axis: &str, labels: &[&str]) {
+    // Pair key → (the other axes' settings, setting → value).
+    type Pairs<'a> = BTreeMap<String, (&'a BTreeMap<String, String>, BTreeMap<&'a str, f64>)>;
+    let mut by_key: Pairs = BTreeMap::new();
+    for (r, x) in values {
+        let Some(l) = r.place.axes.get(axis) else {
+            continue;
+        };
+        let others: Vec<String> = r
+            .place
+            .axes
+            .iter()
+            .filter(|(a, _)| a.as_str() != axis)
+            .map(|(a, l)| format!("{a}={l}"))
+            .collect();
+        let key = format!(
+            "{}|{}|{:?}|{}",
+            r.place.scenario,
+            others.join(","),
+            r.place.sample,
+            r.place.replicate
+        );
+        let entry = by_key
+            .entry(key)
+            .or_insert_with(|| (&r.place.axes, BTreeMap::new()));
+        entry.1.insert(l.as_str(), *x);
+    }
+    let Some((first, others)) = labels.split_first() else {
+        return;
+    };
+    let mut groups: Vec<(String, Option<(&str, &str)>)> = vec![("all pairs".into(), None)];
+    let mut other_axes: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
+    for (settings, _) in by_key.values() {
+        for (a, l) in settings.iter().filter(|(a, _)| a.as_str() != axis) {
+            let ls = other_axes.entry(a.as_str()).or_default();
+            if !ls.contains(&l.as_str()) {
+                ls.push(l.as_str());
+            }
+        }
+    }
+    for (a, ls) in &other_axes {
+        for l in ls {
+            groups.push((format!("{a} = {l}"), Some((a, l))));
+        }
+    }
+    for other in others {
+        let _ = write!(
+            h,
+            "<p>paired by {axis}: runs that differ only in it (same seed, sample and other settings), {first} against {other}:</p><table><tr><th>pairs</th><th>runs</th><th>{first} lower</th><th>95% interval</th><th>ties</th><th>median {first}/{other}</th></tr>",
+            axis = escape(axis),
+            first = escape(first),
+            other = escape(other),
+        );
+        for (title, only) in &groups {
+            let pairs: Vec<(f64, f64)> = by_key
+                .values()
+                .filter(|(settings, _)| {
+                    only.is_none_or(|(a, l)| settings.get(a).map(String::as_str) == Some(l))
+                })
+                .filter_map(|(_, m)| Some((*m.get(first)?, *m.get(other)?)))
+                .filter(|(a, b)| a.is_finite() && b.is_finite())
+                .collect();
+            let lower = pairs.iter().filter(|(a, b)| a < b).count();
+            let ties = pairs.iter().filter(|(a, b)| a == b).count();
+            let (p, lo, hi) = wilson(lower, pairs.len() - ties);
+            let mut ratios: Vec<f64> = pairs
+                .iter()
+                .filter(|(_, b)| *b != 0.0)
+                .map(|(a, b)| a / b)
+                .collect();
+            ratios.sort_by(f64::total_cmp);
+            let _ = write!(
+                h,
+                "<tr><td class=l>{}</td><td>{}</td><td>{:.1}%</td><td>{:.1}-{:.1}%</td><td>{ties}</td><td>{}</td></tr>",
+                escape(title),
+                pairs.len(),
+                100.0 * p,
+                100.0 * lo,
+                100.0 * hi,
+                number(quantile(&ratios, 0.5))
+            );
+        }
+        h.push_str("</table>");
+    }
 }
 
 #[cfg(test)]

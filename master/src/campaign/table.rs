@@ -71,54 +71,37 @@ impl Cell {
     }
 }
 
+/// Each cell through `pick` (None where it is null or of another type).
+fn typed<T>(cells: &[Option<Cell>], pick: impl Fn(&Cell) -> Option<T>) -> Vec<Option<T>> {
+    cells.iter().map(|c| c.as_ref().and_then(&pick)).collect()
+}
+
 /// The narrowest column type that holds every cell.
 fn column(cells: Vec<Option<Cell>>) -> Column {
-    let present = || cells.iter().flatten();
-    if present().all(|c| matches!(c, Cell::Flag(_))) && present().next().is_some() {
-        return Column::Flag(
-            cells
-                .iter()
-                .map(|c| {
-                    c.as_ref().and_then(|c| {
-                        if let Cell::Flag(b) = c {
-                            Some(*b)
-                        } else {
-                            None
-                        }
-                    })
-                })
-                .collect(),
-        );
+    let present: Vec<&Cell> = cells.iter().flatten().collect();
+    let all = |f: fn(&Cell) -> bool| !present.is_empty() && present.iter().all(|c| f(c));
+    if all(|c| matches!(c, Cell::Flag(_))) {
+        Column::Flag(typed(&cells, |c| match c {
+            Cell::Flag(b) => Some(*b),
+            _ => None,
+        }))
+    } else if all(|c| matches!(c, Cell::Integer(_))) {
+        Column::Integer(typed(&cells, |c| match c {
+            Cell::Integer(i) => Some(*i),
+            _ => None,
+        }))
+    } else if present
+        .iter()
+        .all(|c| matches!(c, Cell::Integer(_) | Cell::Real(_)))
+    {
+        Column::Real(typed(&cells, |c| match c {
+            Cell::Integer(i) => Some(*i as f64),
+            Cell::Real(x) => Some(*x),
+            _ => None,
+        }))
+    } else {
+        Column::Text(typed(&cells, |c| Some(c.text())))
     }
-    if present().all(|c| matches!(c, Cell::Integer(_))) && present().next().is_some() {
-        return Column::Integer(
-            cells
-                .iter()
-                .map(|c| {
-                    c.as_ref().and_then(|c| {
-                        if let Cell::Integer(i) = c {
-                            Some(*i)
-                        } else {
-                            None
-                        }
-                    })
-                })
-                .collect(),
-        );
-    }
-    if present().all(|c| matches!(c, Cell::Integer(_) | Cell::Real(_))) {
-        return Column::Real(
-            cells
-                .iter()
-                .map(|c| match c {
-                    Some(Cell::Integer(i)) => Some(*i as f64),
-                    Some(Cell::Real(x)) => Some(*x),
-                    _ => None,
-                })
-                .collect(),
-        );
-    }
-    Column::Text(cells.iter().map(|c| c.as_ref().map(Cell::text)).collect())
 }
 
 /// The table's columns, in order.
@@ -128,13 +111,22 @@ fn columns(rows: &[&Row]) -> Result<Vec<(String, Column)>, CampaignError> {
     let int =
         |f: &dyn Fn(&Row) -> Option<i64>| Column::Integer(rows.iter().map(|r| f(r)).collect());
     let mut out = vec![
-        ("id".to_owned(), text(&|r| Some(r.id.clone()))),
-        ("index".to_owned(), int(&|r| Some(r.index as i64))),
-        ("scenario".to_owned(), text(&|r| Some(r.scenario.clone()))),
-        ("point".to_owned(), int(&|r| Some(r.point as i64))),
-        ("sample".to_owned(), int(&|r| r.sample.map(|s| s as i64))),
-        ("replicate".to_owned(), int(&|r| Some(r.replicate as i64))),
-        ("seed".to_owned(), int(&|r| r.seed.map(|s| s as i64))),
+        ("id".to_owned(), text(&|r| Some(r.place.id.clone()))),
+        ("index".to_owned(), int(&|r| Some(r.place.index as i64))),
+        (
+            "scenario".to_owned(),
+            text(&|r| Some(r.place.scenario.clone())),
+        ),
+        ("point".to_owned(), int(&|r| Some(r.place.point as i64))),
+        (
+            "sample".to_owned(),
+            int(&|r| r.place.sample.map(|s| s as i64)),
+        ),
+        (
+            "replicate".to_owned(),
+            int(&|r| Some(r.place.replicate as i64)),
+        ),
+        ("seed".to_owned(), int(&|r| r.place.seed.map(|s| s as i64))),
         (
             "status".to_owned(),
             text(&|r| {
@@ -157,18 +149,18 @@ fn columns(rows: &[&Row]) -> Result<Vec<(String, Column)>, CampaignError> {
         all.dedup();
         all
     };
-    let parameters = names(&|r| r.parameters.keys().cloned().collect());
+    let parameters = names(&|r| r.place.parameters.keys().cloned().collect());
     // An unnamed axis is named by its parameter: that parameter's column says its setting.
-    for axis in names(&|r| r.axes.keys().cloned().collect())
+    for axis in names(&|r| r.place.axes.keys().cloned().collect())
         .into_iter()
         .filter(|a| !parameters.contains(a))
     {
-        out.push((axis.clone(), text(&|r| r.axes.get(&axis).cloned())));
+        out.push((axis.clone(), text(&|r| r.place.axes.get(&axis).cloned())));
     }
     for p in parameters {
         let cells = rows
             .iter()
-            .map(|r| r.parameters.get(&p).map(Cell::from_toml))
+            .map(|r| r.place.parameters.get(&p).map(Cell::from_toml))
             .collect();
         out.push((p, column(cells)));
     }

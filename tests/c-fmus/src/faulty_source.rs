@@ -18,6 +18,10 @@ pub const GUID: &str = "{9d4c2b7e-3f1a-4e85-b6d0-5a8c1e2f7b93}";
 /// The `-D` flag that leaves `fmi2DoStep` out of the binary (an FMU importers must refuse).
 pub const WITHOUT_DO_STEP: &str = "-DFAULTY_SOURCE_WITHOUT_DO_STEP";
 
+/// The `-D` flag that makes the FMU abort its process when the sensor fails, instead of
+/// turning `y` to NaN (an FMU crash, which a campaign must survive).
+pub const CRASH: &str = "-DFAULTY_SOURCE_CRASH";
+
 /// The model description text; panics if it is missing.
 pub fn model_description() -> String {
     let path = source_dir().join("faulty_source.modelDescription.xml");

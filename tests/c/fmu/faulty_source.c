@@ -18,7 +18,8 @@
  * state machine return fmi2Error, and so do unknown value references and NULL arrays.
  *
  * Compiled with -DFAULTY_SOURCE_WITHOUT_DO_STEP the binary does not export fmi2DoStep (an
- * FMU an importer must refuse at load time).
+ * FMU an importer must refuse at load time). Compiled with -DFAULTY_SOURCE_CRASH it calls
+ * abort() in the step at which the sensor fails: an FMU that crashes its importer's process.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -414,6 +415,10 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
     }
     failed_before = has_failed(inst);
     inst->time = end;
+#ifdef FAULTY_SOURCE_CRASH
+    /* A sensor driver that brings its process down: what a campaign must survive. */
+    if (has_failed(inst)) abort();
+#endif
     if (!failed_before && has_failed(inst))
         log_event(inst, "the sensor failed at t = %g: y is NaN from now on", end);
     return fmi2OK;

@@ -117,18 +117,18 @@ pub fn campaign(command: CampaignCommand, signals: &Signals) -> Result<ExitCode,
         CampaignCommand::Scenario { file, run } => {
             let campaign = Campaign::load(&file)?;
             let runs = expand(&campaign)?;
-            let spec = runs
-                .iter()
-                .find(|r| r.id == run)
-                .ok_or_else(|| CampaignError::Invalid {
-                    path: file.clone(),
-                    message: format!("no run has the id {run}"),
-                })?;
+            let spec =
+                runs.iter()
+                    .find(|r| r.place.id == run)
+                    .ok_or_else(|| CampaignError::Invalid {
+                        path: file.clone(),
+                        message: format!("no run has the id {run}"),
+                    })?;
             say!(
                 "# Run {} of {} ({}): {} runs of the campaign expanded; its table files resolve against {}",
-                spec.id,
+                spec.place.id,
                 file.display(),
-                spec.scenario,
+                spec.place.scenario,
                 runs.len(),
                 spec.scenario_dir.display()
             );
@@ -179,7 +179,7 @@ pub fn campaign(command: CampaignCommand, signals: &Signals) -> Result<ExitCode,
         CampaignCommand::Worker { name } => {
             let runs = read_runs()?;
             for spec in &runs {
-                protocol(&WorkerLine::Start(spec.id.clone()))?;
+                protocol(&WorkerLine::Start(spec.place.id.clone()))?;
                 match execute(spec, &name, &|| signals.received()) {
                     Ok(row) => protocol(&WorkerLine::Row(Box::new(row)))?,
                     Err(_) => return Ok(ExitCode::from(EXIT_INTERRUPTED)),
@@ -192,7 +192,7 @@ pub fn campaign(command: CampaignCommand, signals: &Signals) -> Result<ExitCode,
 
 /// Whether `run` is still to be made: not in the journal, or failed there and retried.
 fn unfinished(journal: &Journal, run: &RunSpec, retry_failed: bool) -> bool {
-    match journal.get(&run.id) {
+    match journal.get(&run.place.id) {
         None => true,
         Some(row) => retry_failed && row.status == Status::Failed,
     }
@@ -205,6 +205,7 @@ fn write_origin(dir: &Path, campaign: &Campaign) -> Result<(), CampaignError> {
         "campaign": absolute(&campaign.path),
         "system": absolute(&campaign.system),
         "fmus": campaign.fmus.iter().map(|p| absolute(p)).collect::<Vec<_>>(),
+        "paired_axes": campaign.axes.iter().filter(|a| a.same_seed).map(|a| a.name.clone()).collect::<Vec<_>>(),
     });
     let path = dir.join(report::ORIGIN);
     std::fs::write(&path, format!("{origin:#}\n"))
@@ -302,7 +303,7 @@ fn run(
                 if !quiet {
                     warn!(
                         "\rcosim: run {} failed: {}",
-                        row.id,
+                        row.place.id,
                         row.error.as_deref().unwrap_or("")
                     );
                 }
@@ -325,10 +326,10 @@ fn run(
     }
     let rows = journal.rows();
     let in_campaign: std::collections::BTreeSet<&str> =
-        runs.iter().map(|r| r.id.as_str()).collect();
+        runs.iter().map(|r| r.place.id.as_str()).collect();
     let rows: Vec<_> = rows
         .into_iter()
-        .filter(|r| in_campaign.contains(r.id.as_str()))
+        .filter(|r| in_campaign.contains(r.place.id.as_str()))
         .collect();
     let path = out.join(table::TABLE);
     table::write(&path, &rows)?;
