@@ -42,6 +42,10 @@ struct Accumulator {
     /// Time of the first sample of the last run of samples within the band (none while
     /// outside it).
     settled_at: Option<f64>,
+    /// First times e/step reached 10% and 90% (rise time).
+    rose: (Option<f64>, Option<f64>),
+    /// Largest e/step (overshoot).
+    peak_level: f64,
 }
 
 impl Accumulator {
@@ -59,6 +63,8 @@ impl Accumulator {
             within: 0,
             first_time: None,
             settled_at: None,
+            rose: (None, None),
+            peak_level: f64::NEG_INFINITY,
         }
     }
 
@@ -112,6 +118,18 @@ impl Accumulator {
                     self.settled_at = Some(time);
                 }
             }
+            MetricKind::RiseTime { step } => {
+                let level = e / step;
+                if level >= 0.1 {
+                    self.rose.0.get_or_insert(time);
+                }
+                if level >= 0.9 {
+                    self.rose.1.get_or_insert(time);
+                }
+            }
+            MetricKind::Overshoot { step } => {
+                self.peak_level = sticky(self.peak_level, e / step, f64::max);
+            }
             _ => {}
         }
     }
@@ -138,6 +156,16 @@ impl Accumulator {
             MetricKind::Safe { limit } => {
                 let reached_end = reached >= self.metric.to.unwrap_or(f64::INFINITY);
                 MetricValue::Flag(self.peak <= limit && reached_end)
+            }
+            MetricKind::RiseTime { .. } => match self.rose {
+                (Some(a), Some(b)) => MetricValue::Number(b - a),
+                _ => MetricValue::None,
+            },
+            MetricKind::Overshoot { .. } if self.peak_level.is_nan() => {
+                MetricValue::Number(f64::NAN)
+            }
+            MetricKind::Overshoot { .. } => {
+                MetricValue::Number((100.0 * (self.peak_level - 1.0)).max(0.0))
             }
         }
     }
@@ -227,6 +255,31 @@ mod tests {
             sink.row(t, &[x(t), 2.0]).expect("row");
         }
         sink.values(10.0)["m"]
+    }
+
+    #[test]
+    fn rise_time_and_overshoot_read_the_level_of_the_commanded_step() {
+        let rise = |step| metric(MetricKind::RiseTime { step }, false, None, None);
+        let over = |step| metric(MetricKind::Overshoot { step }, false, None, None);
+        // x = t: 10% of a step of 10 at t = 1, 90% at t = 9.
+        assert_eq!(fly(rise(10.0), |t| t), MetricValue::Number(8.0));
+        assert_eq!(fly(rise(-10.0), |t| -t), MetricValue::Number(8.0));
+        assert_eq!(
+            fly(rise(20.0), |t| t),
+            MetricValue::None,
+            "never reaches 90%"
+        );
+        let twenty = fly(over(10.0), |t| 1.2 * t);
+        assert!(
+            matches!(twenty, MetricValue::Number(x) if (x - 20.0).abs() < 1e-9),
+            "{twenty:?}"
+        );
+        assert_eq!(fly(over(10.0), |t| t), MetricValue::Number(0.0));
+        let nan = fly(over(10.0), |t| if t > 5.0 { f64::NAN } else { t });
+        assert!(
+            matches!(nan, MetricValue::Number(x) if x.is_nan()),
+            "{nan:?}"
+        );
     }
 
     #[test]

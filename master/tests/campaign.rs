@@ -120,17 +120,29 @@ fn an_fmu_that_aborts_its_process_fails_its_run_and_nothing_else() {
     // One worker, one batch of four: the crash at t_fail = 0.5 s comes second.
     let file = crash_campaign(tmp.path(), &ssp, "[100.0, 0.5, 50.0, 200.0]", 1);
     let dir = tmp.path().join("out");
-    let run = cosim(&[
-        "campaign",
-        "run",
-        p(&file),
-        "--out",
-        p(&dir),
-        "--jobs",
-        "1",
-        "--batch",
-        "4",
-    ]);
+    // A temporary folder of the campaign's own, to see that the crash leaves nothing in it.
+    let scratch = tmp.path().join("tmp");
+    std::fs::create_dir_all(&scratch).expect("scratch");
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args([
+            "campaign",
+            "run",
+            p(&file),
+            "--out",
+            p(&dir),
+            "--jobs",
+            "1",
+            "--batch",
+            "4",
+        ])
+        .env("TMPDIR", &scratch)
+        .output()
+        .expect("run cosim");
+    let left: Vec<_> = std::fs::read_dir(&scratch).expect("scratch").collect();
+    assert!(
+        left.is_empty(),
+        "the crashed worker's unpacked files are removed: {left:?}"
+    );
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert_eq!(
         run.status.code(),

@@ -3,6 +3,9 @@
 //! run it was in and nothing else: that run becomes a failed row, and the rest of its batch
 //! goes back into the queue for a fresh process.
 //!
+//! Each worker process gets a temporary folder of its own (`TMPDIR`), removed when it ends,
+//! so that what a crashed worker unpacked does not stay behind.
+//!
 //! The protocol with a worker: the batch as a JSON array of [`RunSpec`] on its stdin; on
 //! its stdout one [`WorkerLine`] per line, `start` before each run and `row` after it.
 
@@ -177,8 +180,15 @@ fn run_batch(
 ) -> Result<Vec<RunSpec>, CampaignError> {
     let worker_error = |m: String| CampaignError::Worker(format!("{}: {m}", exe.display()));
     let input = serde_json::to_vec(batch).map_err(|e| worker_error(e.to_string()))?;
+    // The worker's temporary folders (its unpacked SSP and FMUs) go into one of the pool's,
+    // removed when the worker has ended: a worker killed by its FMU cannot clean up itself.
+    let scratch = tempfile::Builder::new()
+        .prefix("cosim-worker-")
+        .tempdir()
+        .map_err(|e| worker_error(format!("cannot make a temporary folder: {e}")))?;
     let mut child = Command::new(exe)
         .args(["campaign", "worker", "--name", name])
+        .env("TMPDIR", scratch.path())
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -227,6 +237,7 @@ fn run_batch(
         .wait()
         .map_err(|e| worker_error(format!("waiting for worker {pid}: {e}")))?;
     lock(&shared.pids).remove(&pid);
+    drop(scratch);
     let stderr_tail = errors.join().unwrap_or_default();
     let unfinished: Vec<&RunSpec> = batch
         .iter()

@@ -42,6 +42,19 @@ pub enum MetricKind {
         /// The limit, in the units of e.
         limit: f64,
     },
+    /// 10% to 90% rise time (s) of the response e to a commanded change `step` (units of e,
+    /// either sign): from the first sample with e/step ≥ 0.1 to the first with e/step ≥ 0.9
+    /// in the window; none if it never reaches 90%.
+    RiseTime {
+        /// The commanded change, in the units of e.
+        step: f64,
+    },
+    /// Overshoot (% of `step`) beyond the commanded level: 100·(max e/step − 1), 0 if it
+    /// never goes beyond.
+    Overshoot {
+        /// The commanded change, in the units of e.
+        step: f64,
+    },
 }
 
 impl MetricKind {
@@ -57,6 +70,8 @@ impl MetricKind {
             Self::SettlingTime { .. } => "settling_time",
             Self::Within { .. } => "within",
             Self::Safe { .. } => "safe",
+            Self::RiseTime { .. } => "rise_time",
+            Self::Overshoot { .. } => "overshoot",
         }
     }
 }
@@ -95,6 +110,7 @@ pub(super) struct MetricSpec {
     tolerance: Option<f64>,
     relative: Option<bool>,
     limit: Option<f64>,
+    step: Option<f64>,
 }
 
 /// A positive finite number given for `field`, or why not.
@@ -112,6 +128,18 @@ fn positive(m: &MetricSpec, field: &str, v: Option<f64>) -> Result<f64, String> 
     }
 }
 
+/// A finite, non-zero `step`, or why not.
+fn nonzero(m: &MetricSpec, v: Option<f64>) -> Result<f64, String> {
+    match v {
+        Some(v) if v.is_finite() && v != 0.0 => Ok(v),
+        Some(v) => Err(format!(
+            "metric {}: step = {v} must be finite and not 0",
+            m.name
+        )),
+        None => Err(format!("metric {}: kind \"{}\" needs step", m.name, m.kind)),
+    }
+}
+
 impl MetricSpec {
     /// The checked metric, or what is wrong with it.
     pub(super) fn check(&self) -> Result<Metric, String> {
@@ -123,6 +151,7 @@ impl MetricSpec {
             "settling_time" => &["band"],
             "within" => &["tolerance", "relative"],
             "safe" => &["limit"],
+            "rise_time" | "overshoot" => &["step"],
             _ => &[],
         };
         for (field, set) in [
@@ -130,6 +159,7 @@ impl MetricSpec {
             ("tolerance", self.tolerance.is_some()),
             ("relative", self.relative.is_some()),
             ("limit", self.limit.is_some()),
+            ("step", self.step.is_some()),
         ] {
             if set && !allowed.contains(&field) {
                 return Err(format!(
@@ -163,9 +193,15 @@ impl MetricSpec {
             "safe" => MetricKind::Safe {
                 limit: positive(self, "limit", self.limit)?,
             },
+            "rise_time" => MetricKind::RiseTime {
+                step: nonzero(self, self.step)?,
+            },
+            "overshoot" => MetricKind::Overshoot {
+                step: nonzero(self, self.step)?,
+            },
             other => {
                 return Err(format!(
-                    "metric {name}: unknown kind \"{other}\" (rms, peak, mean, max, min, final, settling_time, within, safe)"
+                    "metric {name}: unknown kind \"{other}\" (rms, peak, mean, max, min, final, settling_time, within, safe, rise_time, overshoot)"
                 ));
             }
         };
