@@ -20,20 +20,25 @@ fn journal(dir: &Path) -> BTreeMap<String, serde_json::Value> {
         .collect()
 }
 
+/// `cosim campaign run CAMPAIGN --out DIR --jobs 2`.
+fn run_smoke(campaign: &Path, dir: &Path) -> std::process::Output {
+    cosim(&[
+        "campaign",
+        "run",
+        p(campaign),
+        "--out",
+        p(dir),
+        "--jobs",
+        "2",
+    ])
+}
+
 #[test]
 fn the_smoke_campaign_runs_on_two_workers_resumes_and_equals_plain_runs() {
     let campaign = workspace_root().join("campaigns/smoke.toml");
     let out = tempfile::tempdir().expect("tmp");
     let dir = out.path().join("smoke");
-    let run = cosim(&[
-        "campaign",
-        "run",
-        p(&campaign),
-        "--out",
-        p(&dir),
-        "--jobs",
-        "2",
-    ]);
+    let run = run_smoke(&campaign, &dir);
     let said = String::from_utf8_lossy(&run.stdout);
     assert!(
         run.status.success(),
@@ -64,15 +69,7 @@ fn the_smoke_campaign_runs_on_two_workers_resumes_and_equals_plain_runs() {
 
     // Resuming makes nothing again.
     let lines = std::fs::read_to_string(dir.join("runs.jsonl")).expect("journal");
-    let again = cosim(&[
-        "campaign",
-        "run",
-        p(&campaign),
-        "--out",
-        p(&dir),
-        "--jobs",
-        "2",
-    ]);
+    let again = run_smoke(&campaign, &dir);
     assert!(again.status.success());
     let said = String::from_utf8_lossy(&again.stdout);
     assert!(said.contains("12 finished before, 0 to make"), "{said}");

@@ -80,6 +80,16 @@ fn place(r: &Row) -> String {
     escape(&s)
 }
 
+/// A run as a report line: its id and place, then the commands that make it alone.
+fn run_item(r: &Row, origin: Option<&serde_json::Value>) -> String {
+    format!(
+        "<code>{}</code> {}<br><code>{}</code>",
+        r.place.id,
+        place(r),
+        rerun(origin, &r.place.id)
+    )
+}
+
 fn number(x: f64) -> String {
     if x.is_finite() {
         format!("{x:.4}")
@@ -137,15 +147,13 @@ pub fn write(dir: &Path, rows: &[&Row]) -> Result<PathBuf, CampaignError> {
         escape(&workers.join(", "))
     );
     if !failed.is_empty() {
-        h.push_str("<h2>Failed runs</h2><table><tr><th>id</th><th>run</th><th>why</th></tr>");
+        h.push_str("<h2>Failed runs</h2><table><tr><th>run</th><th>why</th></tr>");
         for r in failed.iter().take(50) {
             let _ = write!(
                 h,
-                "<tr><td class=l><code>{}</code></td><td class=l>{}</td><td class=l>{}<br><code>{}</code></td></tr>",
-                r.place.id,
-                place(r),
-                escape(r.error.as_deref().unwrap_or("")),
-                rerun(origin.as_ref(), &r.place.id)
+                "<tr><td class=l>{}</td><td class=l>{}</td></tr>",
+                run_item(r, origin.as_ref()),
+                escape(r.error.as_deref().unwrap_or(""))
             );
         }
         h.push_str("</table>");
@@ -241,13 +249,7 @@ fn flag_section(
     if !no.is_empty() {
         h.push_str("<p>false in:</p><ul>");
         for r in no.iter().take(20) {
-            let _ = write!(
-                h,
-                "<li><code>{}</code> {}<br><code>{}</code></li>",
-                r.place.id,
-                place(r),
-                rerun(origin, &r.place.id)
-            );
+            let _ = write!(h, "<li>{}</li>", run_item(r, origin));
         }
         h.push_str("</ul>");
     }
@@ -324,14 +326,7 @@ fn number_section(
     largest.sort_by(|a, b| b.1.total_cmp(&a.1));
     h.push_str("<p>largest values:</p><ul>");
     for (r, x) in largest.iter().take(5) {
-        let _ = write!(
-            h,
-            "<li>{} <code>{}</code> {}<br><code>{}</code></li>",
-            number(*x),
-            r.place.id,
-            place(r),
-            rerun(origin, &r.place.id)
-        );
+        let _ = write!(h, "<li>{} {}</li>", number(*x), run_item(r, origin));
     }
     h.push_str("</ul>");
     Ok(())
