@@ -99,7 +99,8 @@ pub fn package() -> Result<(), TaskError> {
 
 /// `cargo xtask demo [--out DIR]`: the README's main job, the closed-loop hover demonstration
 /// through `cosim` (plant, online estimator, NN-RFC: attitude doublets, a lateral cyclic
-/// fault at t = 20 s), then the fault scenarios' metrics for every controller variant.
+/// fault at t = 20 s), then the fault scenarios' metrics for every controller variant, then
+/// the smoke campaign and its report.
 pub fn demo(out: Option<PathBuf>) -> Result<(), TaskError> {
     crate::system::ensure_packages(crate::system::DEMO_PACKAGES)?;
     package()?;
@@ -127,6 +128,17 @@ pub fn demo(out: Option<PathBuf>) -> Result<(), TaskError> {
         .arg("--faults-only")
         .arg("--out")
         .arg(out.join("metrics")))?;
+    // The smoke campaign (12 short runs: speeds x controllers x seeds) and its report; a
+    // second demo resumes it and makes nothing again.
+    let campaign = out.join("campaign");
+    run(Command::new(root().join("target/release/cosim"))
+        .args(["campaign", "run"])
+        .arg(root().join("campaigns/smoke.toml"))
+        .arg("--out")
+        .arg(&campaign))?;
+    run(Command::new(root().join("target/release/cosim"))
+        .args(["campaign", "report"])
+        .arg(&campaign))?;
     eprintln!("xtask: results in {}", out.display());
     Ok(())
 }

@@ -110,6 +110,29 @@ impl Journal {
         rows
     }
 
+    /// The rows of the runs the folder's campaign has now (the ids `campaign.json` lists,
+    /// written by `cosim campaign run` and `expand --pending`), in expansion order: rows of
+    /// runs a campaign file no longer has (an edited grid, a rebuilt FMU) are left out.
+    /// Every row if the folder does not say.
+    pub fn current_rows(&self) -> Vec<&Row> {
+        let dir = self.path.parent().unwrap_or(Path::new("."));
+        let ids: Option<std::collections::BTreeSet<String>> =
+            std::fs::read_to_string(dir.join(super::report::ORIGIN))
+                .ok()
+                .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+                .and_then(|o| {
+                    o.get("runs")?.as_array().map(|a| {
+                        a.iter()
+                            .filter_map(|v| v.as_str().map(str::to_owned))
+                            .collect()
+                    })
+                });
+        self.rows()
+            .into_iter()
+            .filter(|r| ids.as_ref().is_none_or(|ids| ids.contains(&r.place.id)))
+            .collect()
+    }
+
     /// Appends a row (one line, flushed) and keeps it as the run's latest.
     pub fn append(&mut self, row: Row) -> Result<(), CampaignError> {
         let line = serde_json::to_string(&row)

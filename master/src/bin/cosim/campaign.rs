@@ -108,8 +108,8 @@ pub fn campaign(command: CampaignCommand, signals: &Signals) -> Result<ExitCode,
             let mut runs = expand(&campaign)?;
             if let Some(dir) = pending {
                 let journal = Journal::open(&dir)?;
+                write_origin(&dir, &campaign, &runs)?;
                 runs.retain(|r| unfinished(&journal, r, retry_failed));
-                write_origin(&dir, &campaign)?;
             }
             print_json(&runs)?;
             Ok(ExitCode::SUCCESS)
@@ -137,17 +137,18 @@ pub fn campaign(command: CampaignCommand, signals: &Signals) -> Result<ExitCode,
         }
         CampaignCommand::Table { dir } => {
             let journal = Journal::open(&dir)?;
-            table::write(&dir.join(table::TABLE), &journal.rows())?;
+            let rows = journal.current_rows();
+            table::write(&dir.join(table::TABLE), &rows)?;
             say!(
                 "wrote {} ({} runs)",
                 dir.join(table::TABLE).display(),
-                journal.rows().len()
+                rows.len()
             );
             Ok(ExitCode::SUCCESS)
         }
         CampaignCommand::Report { dir } => {
             let journal = Journal::open(&dir)?;
-            let page = report::write(&dir, &journal.rows())?;
+            let page = report::write(&dir, &journal.current_rows())?;
             say!("wrote {}", page.display());
             Ok(ExitCode::SUCCESS)
         }
@@ -198,14 +199,20 @@ fn unfinished(journal: &Journal, run: &RunSpec, retry_failed: bool) -> bool {
     }
 }
 
-/// `DIR/campaign.json`: which campaign the folder holds (the report's rerun commands use it).
-fn write_origin(dir: &Path, campaign: &Campaign) -> Result<(), CampaignError> {
-    let absolute = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_owned());
+/// `DIR/campaign.json`: which campaign the folder holds and its runs' ids (the report's
+/// rerun commands and the table's choice of rows use it).
+fn write_origin(dir: &Path, campaign: &Campaign, runs: &[RunSpec]) -> Result<(), CampaignError> {
+    let absolute = |p: &Path| {
+        std::fs::canonicalize(p)
+            .or_else(|_| std::path::absolute(p))
+            .unwrap_or_else(|_| p.to_owned())
+    };
     let origin = serde_json::json!({
         "campaign": absolute(&campaign.path),
         "system": absolute(&campaign.system),
         "fmus": campaign.fmus.iter().map(|p| absolute(p)).collect::<Vec<_>>(),
         "paired_axes": campaign.axes.iter().filter(|a| a.same_seed).map(|a| a.name.clone()).collect::<Vec<_>>(),
+        "runs": runs.iter().map(|r| r.place.id.as_str()).collect::<Vec<_>>(),
     });
     let path = dir.join(report::ORIGIN);
     std::fs::write(&path, format!("{origin:#}\n"))
@@ -259,7 +266,7 @@ fn run(
     let campaign = Campaign::load(file)?;
     let runs = expand(&campaign)?;
     let mut journal = Journal::open(out)?;
-    write_origin(out, &campaign)?;
+    write_origin(out, &campaign, &runs)?;
     if journal.skipped_lines > 0 {
         warn!(
             "cosim: {} lines of {} did not parse (cut short when a campaign was killed); their runs are made again",
@@ -324,13 +331,7 @@ fn run(
     if show {
         warn!("");
     }
-    let rows = journal.rows();
-    let in_campaign: std::collections::BTreeSet<&str> =
-        runs.iter().map(|r| r.place.id.as_str()).collect();
-    let rows: Vec<_> = rows
-        .into_iter()
-        .filter(|r| in_campaign.contains(r.place.id.as_str()))
-        .collect();
+    let rows = journal.current_rows();
     let path = out.join(table::TABLE);
     table::write(&path, &rows)?;
     let failed = rows.iter().filter(|r| r.status == Status::Failed).count();
