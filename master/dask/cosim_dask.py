@@ -57,6 +57,24 @@ def run_batch(runs: list[dict], cosim_name: str, shipped: dict[str, str], jobs: 
     return rows
 
 
+PLACE = ("id", "index", "scenario", "point", "sample", "replicate", "seed", "axes", "parameters")
+
+
+def failed_rows(batch: list[dict], why: str) -> list[dict]:
+    """Rows for a batch whose task itself failed (its worker died, cosim would not start)."""
+    return [
+        {
+            **{k: run[k] for k in PLACE},
+            "status": "failed",
+            "error": f"the Dask task failed: {why}",
+            "metrics": {},
+            "wall_time_s": 0.0,
+            "worker": "dask",
+        }
+        for run in batch
+    ]
+
+
 def expand(cosim: Path, campaign: Path, out: Path, retry_failed: bool) -> list[dict]:
     """The runs still to make (cosim writes out/campaign.json on the way)."""
     cmd = [str(cosim), "campaign", "expand", str(campaign), "--pending", str(out)]
@@ -119,16 +137,25 @@ def main() -> int:
     in_flight = args.in_flight or 2 * workers
     journal = (args.out / JOURNAL).open("a", encoding="utf-8")
 
+    batch_of = {}
+
     def submit(batch: list[dict]):
-        return client.submit(
+        future = client.submit(
             run_batch, batch, cosim.name, shipped, args.jobs_per_task, pure=False, retries=0
         )
+        batch_of[future.key] = batch
+        return future
 
     pending = as_completed([submit(b) for b in todo[:in_flight]])
     next_batch = in_flight
     try:
         for future in pending:
-            for row in future.result():
+            try:
+                rows = future.result()
+            except Exception as error:  # a task that failed is its runs' failure, not ours
+                rows = failed_rows(batch_of[future.key], f"{type(error).__name__}: {error}")
+            del batch_of[future.key]
+            for row in rows:
                 journal.write(json.dumps(row) + "\n")
                 made += 1
                 failed += row["status"] == "failed"
