@@ -210,6 +210,12 @@ fn wrong_campaigns_are_refused_before_any_run_with_what_is_wrong() {
             base.replace("closed_loop.ssp", "missing.ssp"),
             "missing.ssp",
         ),
+        (
+            format!(
+                "{base}[sample]\ncount = 2\nparameters = {{ \"scenario.fault.1.time\" = {{ distribution = \"uniform\", low = 0.9, high = 1.1, relative = true }} }}\n"
+            ),
+            "no nominal value",
+        ),
     ];
     for (text, expected) in cases {
         let file = tmp.path().join("c.toml");
@@ -224,4 +230,40 @@ fn wrong_campaigns_are_refused_before_any_run_with_what_is_wrong() {
             "{expected}: nothing was run"
         );
     }
+}
+
+#[test]
+fn relative_samples_multiply_the_nominal_value_of_the_system_or_scenario() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let scenario = workspace_root().join("scenarios/hover_fault.toml");
+    let system = workspace_root().join("target/ssp/closed_loop.ssp");
+    // hover_fault.toml does not set heli.Ixx: nominal is the FMU's start, 0.18 kg m2.
+    let file = tmp.path().join("c.toml");
+    std::fs::write(
+        &file,
+        format!(
+            "system = \"{}\"\nscenarios = [\"{}\"]\nseed = 3\n[sample]\ncount = 8\n[sample.parameters]\n\"heli.Ixx\" = {{ distribution = \"uniform\", low = 0.9, high = 1.1, relative = true }}\n",
+            system.display(),
+            scenario.display()
+        ),
+    )
+    .expect("write");
+    let out = cosim(&["campaign", "expand", p(&file)]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let runs: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(runs.len(), 8);
+    let mut strata: Vec<usize> = runs
+        .iter()
+        .map(|r| {
+            let ixx = r["parameters"]["heli.Ixx"].as_f64().expect("a number");
+            assert!((0.162..=0.198).contains(&ixx), "{ixx}");
+            ((ixx / 0.18 - 0.9) / 0.2 * 8.0) as usize
+        })
+        .collect();
+    strata.sort_unstable();
+    assert_eq!(strata, (0..8).collect::<Vec<_>>(), "one sample per stratum");
 }

@@ -3,7 +3,7 @@
 //! parameters written into its `[parameters]` or into the scenario field they name), its
 //! seed and its id.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::CampaignError;
 use super::file::{Campaign, SCENARIO_PREFIX};
 use super::identity::{run_id, run_seed, system_digest};
+use super::nominal::{nominal, system_nominals};
 use super::sample::unit_points;
 use crate::scenario::Scenario;
 
@@ -171,7 +172,8 @@ fn scenario_name(path: &Path) -> String {
 /// runs that would be the same run.
 pub fn expand(campaign: &Campaign) -> Result<Vec<RunSpec>, CampaignError> {
     let system = system_digest(&campaign.system, &campaign.fmus)?;
-    let samples: Vec<Vec<(String, toml::Value)>> = match &campaign.samples {
+    // Per sample: (parameter, drawn value, whether it multiplies the nominal value).
+    let samples: Vec<Vec<(String, f64, bool)>> = match &campaign.samples {
         None => vec![Vec::new()],
         Some(s) => unit_points(s.method, s.count, s.parameters.len(), campaign.seed)
             .into_iter()
@@ -180,15 +182,23 @@ pub fn expand(campaign: &Campaign) -> Result<Vec<RunSpec>, CampaignError> {
                     .iter()
                     .zip(u)
                     .flat_map(|(p, u)| {
-                        let x = toml::Value::Float(p.distribution.quantile(u));
+                        let x = p.distribution.quantile(u);
                         std::iter::once(&p.name)
                             .chain(&p.also)
-                            .map(move |n| (n.clone(), x.clone()))
+                            .map(move |n| (n.clone(), x, p.relative))
                     })
                     .collect()
             })
             .collect(),
     };
+    let relative: BTreeSet<String> = samples
+        .first()
+        .into_iter()
+        .flatten()
+        .filter(|(_, _, r)| *r)
+        .map(|(n, _, _)| n.clone())
+        .collect();
+    let nominals = system_nominals(&campaign.system, &campaign.fmus, &relative)?;
     let points = grid_points(campaign);
     let mut runs = Vec::new();
     let mut ids: BTreeMap<String, usize> = BTreeMap::new();
@@ -221,7 +231,20 @@ pub fn expand(campaign: &Campaign) -> Result<Vec<RunSpec>, CampaignError> {
                             parameters.insert(p.clone(), v.clone());
                         }
                     }
-                    parameters.extend(drawn.iter().cloned());
+                    for (p, x, relative) in drawn {
+                        let value = if *relative {
+                            let n = nominal(&base, &nominals, p).ok_or_else(|| {
+                                CampaignError::Invalid {
+                                    path: scenario_path.clone(),
+                                    message: format!("{p}: no nominal value to draw relative to"),
+                                }
+                            })?;
+                            x * n
+                        } else {
+                            *x
+                        };
+                        parameters.insert(p.clone(), toml::Value::Float(value));
+                    }
                     let sample = campaign.samples.as_ref().map(|_| sample);
                     // Axes whose settings fly the same seeds are left out of the place.
                     let seeded: Vec<String> = campaign

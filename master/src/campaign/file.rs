@@ -32,6 +32,8 @@ struct SampleParameterSpec {
     distribution: Distribution,
     #[serde(default)]
     also: Vec<String>,
+    #[serde(default)]
+    relative: bool,
 }
 
 /// `[sample]` as written.
@@ -93,6 +95,9 @@ pub struct SampledParameter {
     pub distribution: Distribution,
     /// Parameters that take the same drawn value.
     pub also: Vec<String>,
+    /// Whether the drawn value multiplies each parameter's nominal value (see
+    /// [`super::nominal`]) instead of being the value.
+    pub relative: bool,
 }
 
 /// Random samples of some parameters, each sample combined with every grid point.
@@ -200,10 +205,18 @@ impl Campaign {
                 if s.parameters.is_empty() {
                     return Err(invalid("[sample] names no parameters".into()));
                 }
-                for (name, d) in &s.parameters {
-                    d.distribution
+                for (name, p) in &s.parameters {
+                    p.distribution
                         .check()
                         .map_err(|m| invalid(format!("[sample] {name}: {m}")))?;
+                    let mut targets = std::iter::once(name).chain(&p.also);
+                    if p.relative
+                        && let Some(t) = targets.find(|t| t.starts_with(SCENARIO_PREFIX))
+                    {
+                        return Err(invalid(format!(
+                            "[sample] {name}: relative = true, but {t} is a scenario field, which has no nominal value"
+                        )));
+                    }
                 }
                 Some(Samples {
                     count: s.count,
@@ -215,6 +228,7 @@ impl Campaign {
                             name: k.clone(),
                             distribution: p.distribution.clone(),
                             also: p.also.clone(),
+                            relative: p.relative,
                         })
                         .collect(),
                 })

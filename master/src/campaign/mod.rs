@@ -10,6 +10,7 @@ pub mod expand;
 pub mod file;
 pub mod identity;
 pub mod journal;
+pub mod nominal;
 pub mod pool;
 pub mod report;
 pub mod sample;
