@@ -77,3 +77,27 @@ fn hover_fault_flies_the_closed_loop_and_reconfigures() {
         reference[last]
     );
 }
+
+#[test]
+fn the_monte_carlo_flight_flies_alone_and_follows_the_model_through_its_fault() {
+    let dir = workspace_root().join("scenarios");
+    let run = run_master(
+        &ssp("closed_loop.ssp"),
+        &scenario("monte_carlo_fault.toml"),
+        &dir,
+    );
+    assert_eq!(run.outcome.ending, Ending::Completed);
+    let t = &run.table;
+    let (phi, model) = (t.col("heli.truth.phi"), t.col("nnrfc.phi_rm"));
+    // After the lateral cyclic loses half its effectiveness at 20 s, through the roll
+    // doublet at 32 s, roll stays within 2 degrees of the reference model (measured 0.82,
+    // the scenario's roll_error_peak_deg_after metric).
+    let peak = t
+        .times
+        .iter()
+        .zip(phi.iter().zip(&model))
+        .filter(|(time, _)| **time >= 20.0)
+        .map(|(_, (a, b))| (a - b).abs().to_degrees())
+        .fold(0.0, f64::max);
+    assert!(peak < 2.0, "roll error peak after the fault {peak} deg");
+}
