@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::CampaignError;
 use super::expand::{Place, RunSpec};
+use super::origin::Origin;
 
 /// The journal's file name.
 pub const JOURNAL: &str = "runs.jsonl";
@@ -117,16 +118,7 @@ impl Journal {
     pub fn current_rows(&self) -> Vec<&Row> {
         let dir = self.path.parent().unwrap_or(Path::new("."));
         let ids: Option<std::collections::BTreeSet<String>> =
-            std::fs::read_to_string(dir.join(super::report::ORIGIN))
-                .ok()
-                .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-                .and_then(|o| {
-                    o.get("runs")?.as_array().map(|a| {
-                        a.iter()
-                            .filter_map(|v| v.as_str().map(str::to_owned))
-                            .collect()
-                    })
-                });
+            Origin::read(dir).map(|o| o.runs.into_iter().collect());
         self.rows()
             .into_iter()
             .filter(|r| ids.as_ref().is_none_or(|ids| ids.contains(&r.place.id)))

@@ -11,6 +11,7 @@ pub mod file;
 pub mod identity;
 pub mod journal;
 pub mod nominal;
+pub mod origin;
 pub mod pool;
 pub mod report;
 pub mod sample;

@@ -10,9 +10,8 @@ use std::path::{Path, PathBuf};
 use super::CampaignError;
 use super::charts::{boxes, histogram, quantile};
 use super::journal::{Row, Status};
+use super::origin::Origin;
 
-/// The file that says which campaign a folder holds (written by `run` and `expand --pending`).
-pub const ORIGIN: &str = "campaign.json";
 /// The report's file name.
 pub const PAGE: &str = "report.html";
 /// The folder of its images.
@@ -46,25 +45,19 @@ fn slug(s: &str) -> String {
 }
 
 /// The commands that make run `id` again alone, if the folder says which campaign it holds.
-fn rerun(origin: Option<&serde_json::Value>, id: &str) -> String {
+fn rerun(origin: Option<&Origin>, id: &str) -> String {
     let Some(o) = origin else {
         return String::new();
     };
-    let text = |k: &str| o.get(k).and_then(|v| v.as_str()).unwrap_or("?").to_owned();
     let fmus: String = o
-        .get("fmus")
-        .and_then(|v| v.as_array())
-        .map(|a| {
-            a.iter()
-                .filter_map(|f| f.as_str())
-                .map(|f| format!(" --fmus {f}"))
-                .collect()
-        })
-        .unwrap_or_default();
+        .fmus
+        .iter()
+        .map(|f| format!(" --fmus {}", escape(&f.display().to_string())))
+        .collect();
     format!(
         "cosim campaign scenario {} --run {id} &gt; {id}.toml &amp;&amp; cosim run {}{fmus} --scenario {id}.toml --out out/{id}",
-        escape(&text("campaign")),
-        escape(&text("system"))
+        escape(&o.campaign.display().to_string()),
+        escape(&o.system.display().to_string())
     )
 }
 
@@ -81,7 +74,7 @@ fn place(r: &Row) -> String {
 }
 
 /// A run as a report line: its id and place, then the commands that make it alone.
-fn run_item(r: &Row, origin: Option<&serde_json::Value>) -> String {
+fn run_item(r: &Row, origin: Option<&Origin>) -> String {
     format!(
         "<code>{}</code> {}<br><code>{}</code>",
         r.place.id,
@@ -103,9 +96,7 @@ pub fn write(dir: &Path, rows: &[&Row]) -> Result<PathBuf, CampaignError> {
     let out = |e: std::io::Error, p: &Path| CampaignError::Output(format!("{}: {e}", p.display()));
     let images = dir.join(IMAGES);
     std::fs::create_dir_all(&images).map_err(|e| out(e, &images))?;
-    let origin: Option<serde_json::Value> = std::fs::read_to_string(dir.join(ORIGIN))
-        .ok()
-        .and_then(|t| serde_json::from_str(&t).ok());
+    let origin = Origin::read(dir);
     let ok: Vec<&Row> = rows
         .iter()
         .copied()
@@ -123,13 +114,11 @@ pub fn write(dir: &Path, rows: &[&Row]) -> Result<PathBuf, CampaignError> {
     let mut h = String::new();
     let title = origin
         .as_ref()
-        .and_then(|o| o.get("campaign"))
-        .and_then(|c| c.as_str())
-        .unwrap_or("campaign");
+        .map_or("campaign".into(), |o| o.campaign.display().to_string());
     let _ = write!(
         h,
         "<!doctype html><html><head><meta charset=\"utf-8\"><title>{t}</title><style>body{{font-family:sans-serif;max-width:1100px;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;text-align:right}}td.l{{text-align:left}}code{{font-size:85%}}</style></head><body><h1>{t}</h1>",
-        t = escape(title)
+        t = escape(&title)
     );
     let (p, lo, hi) = wilson(failed.len(), rows.len());
     let _ = write!(
@@ -207,7 +196,7 @@ fn flag_section(
     h: &mut String,
     flags: &[(&Row, bool)],
     axes: &BTreeMap<&str, Vec<&str>>,
-    origin: Option<&serde_json::Value>,
+    origin: Option<&Origin>,
 ) {
     let yes = flags.iter().filter(|(_, b)| *b).count();
     let (p, lo, hi) = wilson(yes, flags.len());
@@ -262,7 +251,7 @@ fn number_section(
     values: &[(&Row, f64)],
     axes: &BTreeMap<&str, Vec<&str>>,
     images: &Path,
-    origin: Option<&serde_json::Value>,
+    origin: Option<&Origin>,
 ) -> Result<(), CampaignError> {
     let mut v: Vec<f64> = values
         .iter()
@@ -317,9 +306,9 @@ fn number_section(
             escape(axis)
         );
     }
-    for axis in paired(origin) {
+    for axis in origin.iter().flat_map(|o| &o.paired_axes) {
         if let Some(labels) = axes.get(axis.as_str()) {
-            paired_section(h, values, &axis, labels);
+            paired_section(h, values, axis, labels);
         }
     }
     let mut largest: Vec<&(&Row, f64)> = values.iter().filter(|(_, x)| x.is_finite()).collect();
@@ -330,19 +319,6 @@ fn number_section(
     }
     h.push_str("</ul>");
     Ok(())
-}
-
-/// The axes whose settings fly the same seeds (from the folder's campaign.json).
-fn paired(origin: Option<&serde_json::Value>) -> Vec<String> {
-    origin
-        .and_then(|o| o.get("paired_axes"))
-        .and_then(|a| a.as_array())
-        .map(|a| {
-            a.iter()
-                .filter_map(|x| x.as_str().map(str::to_owned))
-                .collect()
-        })
-        .unwrap_or_default()
 }
 
 /// A paired comparison along `axis`: each other setting against the first, over the runs

@@ -8,6 +8,7 @@ use std::time::Instant;
 
 use clap::Subcommand;
 use master::campaign::execute::execute;
+use master::campaign::origin::Origin;
 use master::campaign::pool::{self, PoolOptions, WorkerLine};
 use master::campaign::{Campaign, CampaignError, Journal, RunSpec, Status, expand, report, table};
 use master::error::{EXIT_INTERRUPTED, EXIT_RUN_FAILED};
@@ -108,7 +109,7 @@ pub fn campaign(command: CampaignCommand, signals: &Signals) -> Result<ExitCode,
             let mut runs = expand(&campaign)?;
             if let Some(dir) = pending {
                 let journal = Journal::open(&dir)?;
-                write_origin(&dir, &campaign, &runs)?;
+                Origin::of(&campaign, &runs).write(&dir)?;
                 runs.retain(|r| unfinished(&journal, r, retry_failed));
             }
             print_json(&runs)?;
@@ -199,26 +200,6 @@ fn unfinished(journal: &Journal, run: &RunSpec, retry_failed: bool) -> bool {
     }
 }
 
-/// `DIR/campaign.json`: which campaign the folder holds and its runs' ids (the report's
-/// rerun commands and the table's choice of rows use it).
-fn write_origin(dir: &Path, campaign: &Campaign, runs: &[RunSpec]) -> Result<(), CampaignError> {
-    let absolute = |p: &Path| {
-        std::fs::canonicalize(p)
-            .or_else(|_| std::path::absolute(p))
-            .unwrap_or_else(|_| p.to_owned())
-    };
-    let origin = serde_json::json!({
-        "campaign": absolute(&campaign.path),
-        "system": absolute(&campaign.system),
-        "fmus": campaign.fmus.iter().map(|p| absolute(p)).collect::<Vec<_>>(),
-        "paired_axes": campaign.axes.iter().filter(|a| a.same_seed).map(|a| a.name.clone()).collect::<Vec<_>>(),
-        "runs": runs.iter().map(|r| r.place.id.as_str()).collect::<Vec<_>>(),
-    });
-    let path = dir.join(report::ORIGIN);
-    std::fs::write(&path, format!("{origin:#}\n"))
-        .map_err(|e| CampaignError::Output(format!("{}: {e}", path.display())))
-}
-
 /// This executable, which the pool starts as its workers.
 fn executable() -> Result<PathBuf, CampaignError> {
     std::env::current_exe()
@@ -266,7 +247,7 @@ fn run(
     let campaign = Campaign::load(file)?;
     let runs = expand(&campaign)?;
     let mut journal = Journal::open(out)?;
-    write_origin(out, &campaign, &runs)?;
+    Origin::of(&campaign, &runs).write(out)?;
     if journal.skipped_lines > 0 {
         warn!(
             "cosim: {} lines of {} did not parse (cut short when a campaign was killed); their runs are made again",
