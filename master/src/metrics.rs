@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use crate::engine::RowSink;
+use crate::engine::{Ending, RowSink, RunOutcome};
 use crate::error::CosimError;
 use crate::scenario::{Metric, MetricKind};
 
@@ -184,6 +184,17 @@ impl<'a> MetricSink<'a> {
             inner,
             accumulators: metrics.iter().cloned().map(Accumulator::new).collect(),
         }
+    }
+
+    /// Each metric's value by name, for a run that ended with `outcome`: a completed run
+    /// reached every window's end; one that stopped, its final time.
+    pub fn values_after(&self, outcome: &RunOutcome) -> BTreeMap<String, MetricValue> {
+        let reached = if outcome.ending == Ending::Completed {
+            f64::INFINITY
+        } else {
+            outcome.final_time
+        };
+        self.values(reached)
     }
 
     /// Each metric's value by name, for a run that got as far as `reached` (s; infinite if it

@@ -54,13 +54,8 @@ fn fly(spec: &RunSpec, interrupt: Interrupt<'_>) -> Result<Flown, CosimError> {
     let mut sink = NoRecording;
     let mut measured = MetricSink::new(&mut sink, &sim.scenario().metrics);
     let outcome = sim.run_interruptible(&mut measured, &mut |_, _| {}, interrupt)?;
-    let reached = if outcome.ending == Ending::Completed {
-        f64::INFINITY
-    } else {
-        outcome.final_time
-    };
     let metrics = measured
-        .values(reached)
+        .values_after(&outcome)
         .into_iter()
         .filter(|(name, _)| spec.metrics.as_ref().is_none_or(|m| m.contains(name)))
         .map(|(name, v)| {

@@ -113,18 +113,22 @@ pub fn render(
 /// Writes `value` into the scenario document at `path` (`fault.1.time`: arrays count from 1,
 /// as the scenario's own messages do; missing tables are made).
 fn patch(doc: &mut toml::Table, path: &str, value: toml::Value) -> Result<(), String> {
+    let mut root = toml::Value::Table(std::mem::take(doc));
+    let result = set(&mut root, path, value);
+    if let toml::Value::Table(t) = root {
+        *doc = t;
+    }
+    result
+}
+
+/// [`patch`] on the document as a value.
+fn set(root: &mut toml::Value, path: &str, value: toml::Value) -> Result<(), String> {
     let segments: Vec<&str> = path.split('.').collect();
     let Some((last, walk)) = segments.split_last() else {
         return Err(format!("{SCENARIO_PREFIX}{path}: an empty path"));
     };
-    let mut here = doc
-        .entry(walk.first().copied().unwrap_or(last).to_owned())
-        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-    if walk.is_empty() {
-        *here = value;
-        return Ok(());
-    }
-    for s in &walk[1..] {
+    let mut here = root;
+    for s in walk {
         here = step(here, s, path)?;
     }
     match here {
@@ -191,12 +195,11 @@ pub fn expand(campaign: &Campaign) -> Result<Vec<RunSpec>, CampaignError> {
             })
             .collect(),
     };
-    let relative: BTreeSet<String> = samples
-        .first()
-        .into_iter()
-        .flatten()
-        .filter(|(_, _, r)| *r)
-        .map(|(n, _, _)| n.clone())
+    let relative: BTreeSet<String> = campaign
+        .samples
+        .iter()
+        .flat_map(|s| s.parameters.iter().filter(|p| p.relative))
+        .flat_map(|p| std::iter::once(&p.name).chain(&p.also).cloned())
         .collect();
     let nominals = system_nominals(&campaign.system, &campaign.fmus, &relative)?;
     let points = grid_points(campaign);

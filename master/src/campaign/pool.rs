@@ -75,14 +75,10 @@ pub fn run(
     on_row: &mut dyn FnMut(Row) -> Result<(), CampaignError>,
     interrupt: &dyn Fn() -> bool,
 ) -> Result<bool, CampaignError> {
-    let batch = options.batch.max(1);
-    let mut queue = VecDeque::new();
-    let mut rest = specs;
-    while !rest.is_empty() {
-        let tail = rest.split_off(batch.min(rest.len()));
-        queue.push_back(rest);
-        rest = tail;
-    }
+    let queue: VecDeque<Vec<RunSpec>> = specs
+        .chunks(options.batch.max(1))
+        .map(<[RunSpec]>::to_vec)
+        .collect();
     let shared = Arc::new(Shared {
         queue: Mutex::new(queue),
         pids: Mutex::new(BTreeSet::new()),

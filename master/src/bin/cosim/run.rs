@@ -58,12 +58,7 @@ pub fn run(
             );
             bar.done();
             let mut outcome = result.unwrap_or_else(|e| not_run(&sim, &e));
-            let reached = if outcome.ending == Ending::Completed {
-                f64::INFINITY
-            } else {
-                outcome.final_time
-            };
-            metrics = measured.values(reached);
+            metrics = measured.values_after(&outcome);
             let rows = match sink.finish() {
                 Ok(rows) => rows,
                 Err(e) => {
