@@ -266,3 +266,51 @@ pub fn write(path: &Path, rows: &[&Row]) -> Result<(), CampaignError> {
     std::fs::rename(&partial, path)
         .map_err(|e| CampaignError::Output(format!("{}: {e}", path.display())))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::campaign::expand::Place;
+    use crate::campaign::file::FIXED_COLUMNS;
+
+    #[test]
+    fn the_fixed_columns_are_the_ones_campaign_files_may_not_take_and_cells_keep_their_type() {
+        let mut row = Row {
+            place: Place {
+                id: "a".into(),
+                index: 0,
+                scenario: "s".into(),
+                point: 0,
+                sample: None,
+                replicate: 0,
+                seed: Some(7),
+                axes: BTreeMap::from([("speed".to_owned(), "0.0".to_owned())]),
+                parameters: BTreeMap::from([("heli.seed".to_owned(), toml::Value::Integer(7))]),
+            },
+            status: Status::Ok,
+            error: None,
+            metrics: BTreeMap::from([
+                ("rms".to_owned(), serde_json::json!(0.5)),
+                ("safe".to_owned(), serde_json::json!(true)),
+            ]),
+            wall_time_s: 1.0,
+            worker: "local-1".into(),
+        };
+        let mut failed = row.clone();
+        failed.place.id = "b".into();
+        failed.status = Status::Failed;
+        failed.metrics = BTreeMap::from([("rms".to_owned(), serde_json::Value::Null)]);
+        row.place.index = 1;
+        let cols = columns(&[&failed, &row]).expect("columns");
+        let names: Vec<&str> = cols.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(&names[..FIXED_COLUMNS.len()], FIXED_COLUMNS);
+        assert_eq!(
+            &names[FIXED_COLUMNS.len()..],
+            ["speed", "heli.seed", "rms", "safe"]
+        );
+        let typed = |n: &str| &cols.iter().find(|(c, _)| c == n).expect(n).1;
+        assert!(matches!(typed("heli.seed"), Column::Integer(v) if v == &[Some(7), Some(7)]));
+        assert!(matches!(typed("rms"), Column::Real(v) if v == &[None, Some(0.5)]));
+        assert!(matches!(typed("safe"), Column::Flag(v) if v == &[None, Some(true)]));
+    }
+}
