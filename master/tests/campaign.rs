@@ -1,6 +1,7 @@
 //! Campaigns run locally: `campaigns/smoke.toml` (a dozen closed-loop runs) on two workers,
 //! resumed, and each run checked against a plain `cosim run` of its rendered scenario; an FMU
-//! that aborts its process in the middle of a batch; campaign files that are wrong.
+//! that aborts its process in the middle of a batch; campaign files that are wrong; the
+//! summary's tables against the Parquet rows.
 
 mod support;
 
@@ -66,6 +67,70 @@ fn the_smoke_campaign_runs_on_two_workers_resumes_and_equals_plain_runs() {
         rms[0], rms[1],
         "replicates 0 and 1 of the first point differ"
     );
+
+    // The summary's means are the Parquet table's, per group; the comparison their ratio.
+    let summary = cosim(&[
+        "campaign",
+        "summary",
+        p(&dir),
+        "--by",
+        "controller",
+        "--metric",
+        "roll_error_rms_*",
+        "--compare",
+        "controller=nnrfc/plain_di",
+    ]);
+    assert!(
+        summary.status.success(),
+        "{}",
+        String::from_utf8_lossy(&summary.stderr)
+    );
+    let metric = "roll_error_rms_deg_before_fault";
+    let mean = |label: &str| {
+        let x: Vec<f64> = rows
+            .iter()
+            .filter(|r| r["controller"] == label)
+            .map(|r| r[metric].as_f64().expect("a number"))
+            .collect();
+        x.iter().sum::<f64>() / x.len() as f64
+    };
+    let csv = std::fs::read_to_string(dir.join("summary.csv")).expect("summary.csv");
+    let line = csv
+        .lines()
+        .find(|l| l.starts_with(&format!("nnrfc,6,0,{metric},6,")))
+        .unwrap_or_else(|| panic!("the NN-RFC's line of {metric}: {csv}"));
+    let tabulated: f64 = line
+        .split(',')
+        .nth(5)
+        .expect("mean")
+        .parse()
+        .expect("a number");
+    assert!(
+        (tabulated - mean("nnrfc")).abs() <= 1e-12 * mean("nnrfc"),
+        "{line}"
+    );
+    assert!(
+        csv.lines().all(|l| !l.contains("within_30")),
+        "only the metrics asked for: {csv}"
+    );
+    let compared = std::fs::read_to_string(dir.join("comparison.csv")).expect("comparison.csv");
+    let line = compared
+        .lines()
+        .find(|l| l.starts_with(&format!("{metric},")))
+        .unwrap_or_else(|| panic!("{compared}"));
+    let ratio: f64 = line
+        .rsplit(',')
+        .next()
+        .expect("ratio")
+        .parse()
+        .expect("a number");
+    assert!(
+        (ratio - mean("nnrfc") / mean("plain_di")).abs() < 1e-12,
+        "{line}"
+    );
+    let wrong = cosim(&["campaign", "summary", p(&dir), "--by", "no_such_column"]);
+    assert_eq!(wrong.status.code(), Some(3), "an unknown column is refused");
+    assert!(String::from_utf8_lossy(&wrong.stderr).contains("no column \"no_such_column\""));
 
     // Resuming makes nothing again.
     let lines = std::fs::read_to_string(dir.join("runs.jsonl")).expect("journal");

@@ -2,7 +2,8 @@
 //! expanded into runs ([`expand`]) with ids and seeds that depend only on what defines each
 //! run ([`identity`]); the runs are made by worker processes ([`execute`] in each, [`pool`]
 //! to run them locally) and journaled as they finish ([`journal`]), which is what resuming
-//! reads; [`table`] writes the results as Parquet and [`report`] as a page of plots.
+//! reads; [`table`] writes the results as Parquet, [`report`] as a page of plots and [`summary`]
+//! as a study's tables read back from the Parquet.
 
 mod charts;
 pub mod execute;
@@ -15,6 +16,7 @@ pub mod origin;
 pub mod pool;
 pub mod report;
 pub mod sample;
+pub mod summary;
 pub mod table;
 
 use std::path::PathBuf;

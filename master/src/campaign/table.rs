@@ -10,6 +10,7 @@ use std::sync::Arc;
 
 use parquet::basic::{LogicalType, Repetition, Type as Physical};
 use parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Type};
+use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
 use parquet::file::writer::SerializedFileWriter;
 use parquet::schema::types::Type;
@@ -104,13 +105,34 @@ fn column(cells: Vec<Option<Cell>>) -> Column {
     }
 }
 
-/// The table's columns, in order.
-fn columns(rows: &[&Row]) -> Result<Vec<(String, Column)>, CampaignError> {
+/// What a column of the table holds beyond the fixed ones; named in the file's key-value
+/// metadata ([`ROLES`]) so readers (`cosim campaign summary`, pyarrow) need not guess.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// One of [`super::file::FIXED_COLUMNS`].
+    Fixed,
+    /// An axis's setting: its label, or the value of the parameter that names the axis.
+    Axis,
+    /// A parameter's value.
+    Parameter,
+    /// A metric's value.
+    Metric,
+}
+
+/// The metadata keys that list the axis, parameter and metric columns (JSON arrays).
+pub const ROLES: [(&str, Role); 3] = [
+    ("cosim.axes", Role::Axis),
+    ("cosim.parameters", Role::Parameter),
+    ("cosim.metrics", Role::Metric),
+];
+
+/// The table's columns, in order, with what each holds.
+fn columns(rows: &[&Row]) -> Result<Vec<(String, Role, Column)>, CampaignError> {
     let text =
         |f: &dyn Fn(&Row) -> Option<String>| Column::Text(rows.iter().map(|r| f(r)).collect());
     let int =
         |f: &dyn Fn(&Row) -> Option<i64>| Column::Integer(rows.iter().map(|r| f(r)).collect());
-    let mut out = vec![
+    let out = vec![
         ("id".to_owned(), text(&|r| Some(r.place.id.clone()))),
         ("index".to_owned(), int(&|r| Some(r.place.index as i64))),
         (
@@ -143,6 +165,8 @@ fn columns(rows: &[&Row]) -> Result<Vec<(String, Column)>, CampaignError> {
         ),
         ("worker".to_owned(), text(&|r| Some(r.worker.clone()))),
     ];
+    let mut out: Vec<(String, Role, Column)> =
+        out.into_iter().map(|(n, c)| (n, Role::Fixed, c)).collect();
     let names = |f: &dyn Fn(&Row) -> Vec<String>| {
         let mut all: Vec<String> = rows.iter().flat_map(|r| f(r)).collect();
         all.sort();
@@ -155,24 +179,30 @@ fn columns(rows: &[&Row]) -> Result<Vec<(String, Column)>, CampaignError> {
         .into_iter()
         .filter(|a| !parameters.contains(a))
     {
-        out.push((axis.clone(), text(&|r| r.place.axes.get(&axis).cloned())));
+        let labels = text(&|r| r.place.axes.get(&axis).cloned());
+        out.push((axis, Role::Axis, labels));
     }
     for p in parameters {
         let cells = rows
             .iter()
             .map(|r| r.place.parameters.get(&p).map(Cell::from_toml))
             .collect();
-        out.push((p, column(cells)));
+        let role = if rows.iter().any(|r| r.place.axes.contains_key(&p)) {
+            Role::Axis
+        } else {
+            Role::Parameter
+        };
+        out.push((p, role, column(cells)));
     }
     for m in names(&|r| r.metrics.keys().cloned().collect()) {
         let cells = rows
             .iter()
             .map(|r| r.metrics.get(&m).and_then(Cell::from_json))
             .collect();
-        out.push((m, column(cells)));
+        out.push((m, Role::Metric, column(cells)));
     }
     let mut seen: BTreeMap<&str, ()> = BTreeMap::new();
-    for (name, _) in &out {
+    for (name, _, _) in &out {
         if seen.insert(name, ()).is_some() {
             return Err(CampaignError::Output(format!(
                 "two columns of the results are named \"{name}\" (an axis, parameter or metric); rename one"
@@ -199,7 +229,7 @@ pub fn write(path: &Path, rows: &[&Row]) -> Result<(), CampaignError> {
     let cols = columns(rows)?;
     let fields = cols
         .iter()
-        .map(|(name, c)| {
+        .map(|(name, _, c)| {
             let (physical, logical) = match c {
                 Column::Text(_) => (Physical::BYTE_ARRAY, Some(LogicalType::String)),
                 Column::Integer(_) => (Physical::INT64, None),
@@ -221,11 +251,27 @@ pub fn write(path: &Path, rows: &[&Row]) -> Result<(), CampaignError> {
     let partial = path.with_extension("parquet.partial");
     let file = std::fs::File::create(&partial)
         .map_err(|e| CampaignError::Output(format!("{}: {e}", partial.display())))?;
-    let properties = Arc::new(WriterProperties::builder().build());
+    let roles = ROLES
+        .iter()
+        .map(|(key, role)| {
+            let names: Vec<&str> = cols
+                .iter()
+                .filter(|(_, r, _)| r == role)
+                .map(|(n, _, _)| n.as_str())
+                .collect();
+            let list = serde_json::to_string(&names).map_err(failed)?;
+            Ok(KeyValue::new((*key).to_owned(), list))
+        })
+        .collect::<Result<Vec<_>, CampaignError>>()?;
+    let properties = Arc::new(
+        WriterProperties::builder()
+            .set_key_value_metadata(Some(roles))
+            .build(),
+    );
     let mut writer =
         SerializedFileWriter::new(file, Arc::new(schema), properties).map_err(failed)?;
     let mut group = writer.next_row_group().map_err(failed)?;
-    for (_, c) in &cols {
+    for (_, _, c) in &cols {
         let Some(mut w) = group.next_column().map_err(failed)? else {
             return Err(failed("the writer has fewer columns than the schema"));
         };
@@ -302,13 +348,18 @@ mod tests {
         failed.metrics = BTreeMap::from([("rms".to_owned(), serde_json::Value::Null)]);
         row.place.index = 1;
         let cols = columns(&[&failed, &row]).expect("columns");
-        let names: Vec<&str> = cols.iter().map(|(n, _)| n.as_str()).collect();
+        let names: Vec<&str> = cols.iter().map(|(n, _, _)| n.as_str()).collect();
         assert_eq!(&names[..FIXED_COLUMNS.len()], FIXED_COLUMNS);
         assert_eq!(
             &names[FIXED_COLUMNS.len()..],
             ["speed", "heli.seed", "rms", "safe"]
         );
-        let typed = |n: &str| &cols.iter().find(|(c, _)| c == n).expect(n).1;
+        let typed = |n: &str| &cols.iter().find(|(c, _, _)| c == n).expect(n).2;
+        let role = |n: &str| cols.iter().find(|(c, _, _)| c == n).expect(n).1;
+        assert_eq!(
+            ["id", "speed", "heli.seed", "rms"].map(role),
+            [Role::Fixed, Role::Axis, Role::Parameter, Role::Metric]
+        );
         assert!(matches!(typed("heli.seed"), Column::Integer(v) if v == &[Some(7), Some(7)]));
         assert!(matches!(typed("rms"), Column::Real(v) if v == &[None, Some(0.5)]));
         assert!(matches!(typed("safe"), Column::Flag(v) if v == &[None, Some(true)]));

@@ -10,6 +10,7 @@ use clap::Subcommand;
 use master::campaign::execute::execute;
 use master::campaign::origin::Origin;
 use master::campaign::pool::{self, PoolOptions, WorkerLine};
+use master::campaign::summary::{self, Comparison, SummaryOptions};
 use master::campaign::{Campaign, CampaignError, Journal, RunSpec, Status, expand, report, table};
 use master::error::{EXIT_INTERRUPTED, EXIT_RUN_FAILED};
 
@@ -69,6 +70,23 @@ pub enum CampaignCommand {
     Report {
         /// The output folder.
         dir: PathBuf,
+    },
+    /// Write DIR/summary.csv and summary.md from DIR/runs.parquet: per group of runs (by
+    /// default the scenario and every axis) each metric's count, mean, median and extremes,
+    /// or a yes/no metric's share with its 95% interval; with --compare, the ratio of two
+    /// settings' means (comparison.csv).
+    Summary {
+        /// The output folder.
+        dir: PathBuf,
+        /// A column to group by (repeat, in order): an axis, a parameter, scenario, seed...
+        #[arg(long = "by")]
+        by: Vec<String>,
+        /// A metric to tabulate, `*` as wildcard (repeat; default every metric).
+        #[arg(long = "metric")]
+        metrics: Vec<String>,
+        /// AXIS=FIRST/SECOND: each metric's mean at FIRST over its mean at SECOND.
+        #[arg(long)]
+        compare: Option<Comparison>,
     },
     /// Read runs (JSON, as `expand` prints them) on stdin, make them in a pool of worker
     /// processes, print one JSON row per finished run on stdout (for drivers: Dask tasks).
@@ -150,6 +168,21 @@ pub fn campaign(command: CampaignCommand, signals: &Signals) -> Result<ExitCode,
         CampaignCommand::Report { dir } => {
             let journal = Journal::open(&dir)?;
             let page = report::write(&dir, &journal.current_rows())?;
+            say!("wrote {}", page.display());
+            Ok(ExitCode::SUCCESS)
+        }
+        CampaignCommand::Summary {
+            dir,
+            by,
+            metrics,
+            compare,
+        } => {
+            let options = SummaryOptions {
+                by,
+                metrics,
+                compare,
+            };
+            let page = summary::write(&dir, &options)?;
             say!("wrote {}", page.display());
             Ok(ExitCode::SUCCESS)
         }
