@@ -101,3 +101,110 @@ fn the_monte_carlo_flight_flies_alone_and_follows_the_model_through_its_fault() 
         .fold(0.0, f64::max);
     assert!(peak < 2.0, "roll error peak after the fault {peak} deg");
 }
+
+/// The commanded signals of a scenario at `t`: each target's value from a start of 0 (1 for
+/// the plant's fault multipliers), every signal on it applied in file order.
+fn commanded(scenario: &master::scenario::Scenario, target: &str, t: f64) -> f64 {
+    let base = if target.starts_with("heli.") {
+        1.0
+    } else {
+        0.0
+    };
+    scenario
+        .signals
+        .iter()
+        .filter(|s| s.target == target)
+        .fold(base, |v, s| s.apply(t, v))
+}
+
+/// The parameters of a scenario that define the flight (the seed aside), as text.
+fn flight_parameters(scenario: &master::scenario::Scenario) -> Vec<(String, String)> {
+    let mut p: Vec<(String, String)> = scenario
+        .parameters
+        .iter()
+        .filter(|(name, _)| name != "heli.seed")
+        .map(|(name, v)| {
+            let text = match v {
+                master::scenario::Value::Number(x) => format!("{x:?}"),
+                master::scenario::Value::Boolean(b) => b.to_string(),
+                master::scenario::Value::Text(s) => s.clone(),
+            };
+            (name.clone(), text)
+        })
+        .collect();
+    p.sort();
+    p
+}
+
+#[test]
+fn the_closed_loop_study_campaigns_fly_the_cases_of_closed_loop_eval() {
+    use evaluation::closed_loop_cases::{VARIANTS, attitude_case, fault_cases, scenario};
+    use master::campaign::{Campaign, expand};
+    use master::scenario::Scenario;
+    // Labels of the campaigns' axes, in the order of the evaluation's cases and variants.
+    let events = [
+        "lateral_50pct",
+        "longitudinal_60pct",
+        "hub_stiffness_80pct",
+        "hover_to_10ms",
+    ];
+    let controllers = ["di_a_priori", "di_estimates", "nn_a_priori", "nnrfc"];
+    let targets = [
+        "phi_ref",
+        "theta_ref",
+        "excitation_lat",
+        "excitation_lon",
+        "heli.eff_lat",
+        "heli.eff_lon",
+        "heli.fault_hub_stiffness",
+    ];
+    let dir = workspace_root().join("scenarios");
+    let mut compared = 0;
+    for file in ["closed_loop_faults.toml", "closed_loop_attitude.toml"] {
+        let campaign = Campaign::load(&workspace_root().join("campaigns").join(file))
+            .unwrap_or_else(|e| panic!("{file}: {e}"));
+        for run in expand(&campaign).expect("expands") {
+            let axes = &run.place.axes;
+            let label = |a: &str| axes.get(a).map(String::as_str).unwrap_or_default();
+            let position = |labels: &[&str], l: &str| {
+                labels
+                    .iter()
+                    .position(|x| *x == l)
+                    .unwrap_or_else(|| panic!("{file}: label {l}"))
+            };
+            let noisy = label("air") == "light_turbulence";
+            let mut case = match axes.get("event") {
+                Some(e) => fault_cases()[position(&events, e)].clone(),
+                None => {
+                    let degrees = if label("size") == "10_deg" { 10.0 } else { 5.0 };
+                    let speed: f64 = label("speed").parse().expect("a speed");
+                    attitude_case(speed, degrees, noisy)
+                }
+            };
+            case.noisy = noisy;
+            let variant = &VARIANTS[position(&controllers, label("controller"))];
+            let ours = Scenario::parse(&run.scenario_text, &run.scenario_dir)
+                .unwrap_or_else(|e| panic!("{file} {}: {e}", run.place.id));
+            let theirs = Scenario::parse(&scenario(&case, variant), &dir).expect("parses");
+            let what = format!("{file} run {} ({axes:?})", run.place.id);
+            assert_eq!(ours.experiment, theirs.experiment, "{what}");
+            assert_eq!(
+                flight_parameters(&ours),
+                flight_parameters(&theirs),
+                "{what}"
+            );
+            for k in 0..=2000 {
+                let t = f64::from(k) * 0.02;
+                for target in targets {
+                    let (a, b) = (commanded(&ours, target, t), commanded(&theirs, target, t));
+                    assert!(
+                        (a - b).abs() < 1e-12,
+                        "{what}: {target} at {t} s: {a} vs {b}"
+                    );
+                }
+            }
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 96 + 48, "every run of both campaigns");
+}
