@@ -128,8 +128,8 @@ pub fn demo(out: Option<PathBuf>) -> Result<(), TaskError> {
         .arg("--faults-only")
         .arg("--out")
         .arg(out.join("metrics")))?;
-    // The smoke campaign (12 short runs: speeds x controllers x seeds) and its report; a
-    // second demo resumes it and makes nothing again.
+    // The smoke campaign (12 short runs: speeds x controllers x seeds), its report and its
+    // summary tables; a second demo resumes it and makes nothing again.
     let campaign = out.join("campaign");
     run(Command::new(root().join("target/release/cosim"))
         .args(["campaign", "run"])
@@ -139,6 +139,10 @@ pub fn demo(out: Option<PathBuf>) -> Result<(), TaskError> {
     run(Command::new(root().join("target/release/cosim"))
         .args(["campaign", "report"])
         .arg(&campaign))?;
+    run(Command::new(root().join("target/release/cosim"))
+        .args(["campaign", "summary"])
+        .arg(&campaign)
+        .args(["--compare", "controller=nnrfc/plain_di"]))?;
     eprintln!("xtask: results in {}", out.display());
     Ok(())
 }

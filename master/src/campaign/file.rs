@@ -11,6 +11,7 @@ use serde::Deserialize;
 
 use super::CampaignError;
 use super::sample::{Distribution, Method};
+use super::sobol;
 
 /// `[[axis]]` as written.
 #[derive(Debug, Clone, Deserialize)]
@@ -204,6 +205,13 @@ impl Campaign {
                 }
                 if s.parameters.is_empty() {
                     return Err(invalid("[sample] names no parameters".into()));
+                }
+                if s.method == Method::Sobol && s.parameters.len() > sobol::MAX_DIMS {
+                    return Err(invalid(format!(
+                        "[sample] method \"sobol\" has direction numbers for at most {} parameters, not {}; use \"latin-hypercube\"",
+                        sobol::MAX_DIMS,
+                        s.parameters.len()
+                    )));
                 }
                 for (name, p) in &s.parameters {
                     p.distribution
@@ -457,6 +465,22 @@ parameters = { "heli.turbulence_W20" = { distribution = "uniform", low = 0.0, hi
             (
                 GOOD.replace("high = 15.0 }", "high = 15.0, also = [\"heli.seed\"] }"),
                 "varied twice",
+            ),
+            (
+                GOOD.replace(
+                    "count = 3\n",
+                    &format!(
+                        "count = 3\nmethod = \"sobol\"\n[sample.parameters]\n{}",
+                        (0..22)
+                            .map(|i| format!("\"heli.p{i}\" = {{ distribution = \"uniform\", low = 0.0, high = 1.0 }}\n"))
+                            .collect::<String>()
+                    ),
+                )
+                .replace(
+                    "parameters = { \"heli.turbulence_W20\" = { distribution = \"uniform\", low = 0.0, high = 15.0 } }\n",
+                    "",
+                ),
+                "at most 21 parameters",
             ),
         ];
         for (text, expected) in cases {

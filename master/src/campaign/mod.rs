@@ -16,6 +16,7 @@ pub mod origin;
 pub mod pool;
 pub mod report;
 pub mod sample;
+pub mod sobol;
 pub mod summary;
 pub mod table;
 

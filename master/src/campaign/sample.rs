@@ -1,5 +1,5 @@
-//! Random samples of a campaign: distributions with bounds, and the two ways of filling the
-//! unit cube (independent draws, Latin hypercube). Deterministic: ChaCha8 seeded with the
+//! Random samples of a campaign: distributions with bounds, and the three ways of filling
+//! the unit cube (independent draws, Latin hypercube, shifted Sobol' points). Deterministic: ChaCha8 seeded with the
 //! campaign seed, so the same file gives the same samples on every machine.
 
 use rand::{Rng, SeedableRng};
@@ -16,6 +16,9 @@ pub enum Method {
     /// `count` strata of equal probability, one sample in each, strata paired at random.
     #[default]
     LatinHypercube,
+    /// Sobol' points with a random digital shift ([`super::sobol`]): low discrepancy in
+    /// every dimension and pair; counts of 2^m keep each parameter's strata exactly filled.
+    Sobol,
 }
 
 /// A parameter's distribution; `low`/`high` truncate it (samples are drawn within them).
@@ -237,6 +240,10 @@ pub fn unit_points(method: Method, count: usize, dims: usize, seed: u64) -> Vec<
             }
             points
         }
+        Method::Sobol => {
+            let shifts: Vec<u32> = (0..dims).map(|_| rng.next_u32()).collect();
+            super::sobol::points(count, dims, &shifts)
+        }
     }
 }
 
@@ -277,5 +284,18 @@ mod tests {
             high: None,
         };
         assert!((ln.quantile(0.5) - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sobol_samples_fill_every_stratum_and_move_with_the_seed() {
+        let points = unit_points(Method::Sobol, 64, 7, 3);
+        for d in 0..7 {
+            let mut strata: Vec<usize> = points.iter().map(|p| (p[d] * 64.0) as usize).collect();
+            strata.sort_unstable();
+            assert_eq!(strata, (0..64).collect::<Vec<_>>(), "dimension {d}");
+        }
+        assert!(points.iter().flatten().all(|u| *u > 0.0 && *u < 1.0));
+        assert_eq!(points, unit_points(Method::Sobol, 64, 7, 3));
+        assert_ne!(points, unit_points(Method::Sobol, 64, 7, 4));
     }
 }
