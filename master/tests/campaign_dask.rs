@@ -157,6 +157,41 @@ fn a_campaign_on_a_loopback_dask_cluster_is_the_campaign_run_locally() {
         assert!(shipped, "the archive was shipped to {w}");
     }
 
+    // pyarrow (pinned for users) reads the same table, and the metadata says which columns
+    // are axes, parameters and metrics.
+    let read = Command::new(venv("python"))
+        .args([
+            "-c",
+            "import json, sys\nimport pyarrow.parquet as pq\nt = pq.read_table(sys.argv[1])\nm = t.schema.metadata\nprint(json.dumps({'rows': t.num_rows, 'metrics': json.loads(m[b'cosim.metrics']), 'parameters': json.loads(m[b'cosim.parameters']), 'ids': t.column('id').to_pylist()}))",
+            p(&out.join("runs.parquet")),
+        ])
+        .output()
+        .expect("python");
+    assert!(
+        read.status.success(),
+        "{}",
+        String::from_utf8_lossy(&read.stderr)
+    );
+    let seen: serde_json::Value = serde_json::from_slice(&read.stdout).expect("JSON");
+    assert_eq!(seen["rows"], 12);
+    assert!(
+        seen["metrics"]
+            .as_array()
+            .is_some_and(|m| m.iter().any(|x| x == "roll_rms_rad")),
+        "{seen}"
+    );
+    assert!(
+        seen["parameters"]
+            .as_array()
+            .is_some_and(|m| m.iter().any(|x| x == "sensor.t_fail")),
+        "{seen}"
+    );
+    let ids: Vec<&serde_json::Value> = rows.iter().map(|r| &r["id"]).collect();
+    assert_eq!(
+        seen["ids"].as_array().map(|a| a.iter().collect::<Vec<_>>()),
+        Some(ids)
+    );
+
     let journal = std::fs::read_to_string(out.join("runs.jsonl")).expect("journal");
     let again = driver(&file, &out, &address);
     assert!(String::from_utf8_lossy(&again.stdout).contains("0 runs to make"));
