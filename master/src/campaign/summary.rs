@@ -324,6 +324,17 @@ pub fn write(dir: &Path, options: &SummaryOptions) -> Result<PathBuf, CampaignEr
         .iter()
         .filter(|m| options.metrics.is_empty() || options.metrics.iter().any(|p| matches(p, m)))
         .collect();
+    if table.metrics.is_empty() {
+        let all: Vec<&TableRow> = table.rows.iter().collect();
+        return Err(CampaignError::Invalid {
+            path: dir.join(TABLE),
+            message: format!(
+                "no run measured anything ({} of {} runs failed; their errors are in the table and the report)",
+                failed_runs(&all),
+                all.len()
+            ),
+        });
+    }
     if metrics.is_empty() {
         return Err(CampaignError::Invalid {
             path: dir.join(TABLE),
