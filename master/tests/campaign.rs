@@ -21,6 +21,18 @@ fn journal(dir: &Path) -> BTreeMap<String, serde_json::Value> {
         .collect()
 }
 
+/// Field `k` (from 0) of the line of `csv` that starts with `prefix`, as a number.
+fn csv_field(csv: &str, prefix: &str, k: usize) -> f64 {
+    let line = csv
+        .lines()
+        .find(|l| l.starts_with(prefix))
+        .unwrap_or_else(|| panic!("no line starts with {prefix}: {csv}"));
+    line.split(',')
+        .nth(k)
+        .and_then(|f| f.parse().ok())
+        .unwrap_or_else(|| panic!("field {k} of {line}"))
+}
+
 /// `cosim campaign run CAMPAIGN --out DIR --jobs 2`.
 fn run_smoke(campaign: &Path, dir: &Path) -> std::process::Output {
     cosim(&[
@@ -95,39 +107,37 @@ fn the_smoke_campaign_runs_on_two_workers_resumes_and_equals_plain_runs() {
         x.iter().sum::<f64>() / x.len() as f64
     };
     let csv = std::fs::read_to_string(dir.join("summary.csv")).expect("summary.csv");
-    let line = csv
-        .lines()
-        .find(|l| l.starts_with(&format!("nnrfc,6,0,{metric},6,")))
-        .unwrap_or_else(|| panic!("the NN-RFC's line of {metric}: {csv}"));
-    let tabulated: f64 = line
-        .split(',')
-        .nth(5)
-        .expect("mean")
-        .parse()
-        .expect("a number");
+    let tabulated = csv_field(&csv, &format!("nnrfc,6,0,{metric},6,"), 5);
     assert!(
         (tabulated - mean("nnrfc")).abs() <= 1e-12 * mean("nnrfc"),
-        "{line}"
+        "{csv}"
     );
     assert!(
         csv.lines().all(|l| !l.contains("within_30")),
         "only the metrics asked for: {csv}"
     );
     let compared = std::fs::read_to_string(dir.join("comparison.csv")).expect("comparison.csv");
-    let line = compared
-        .lines()
-        .find(|l| l.starts_with(&format!("{metric},")))
-        .unwrap_or_else(|| panic!("{compared}"));
-    let ratio: f64 = line
-        .rsplit(',')
-        .next()
-        .expect("ratio")
-        .parse()
-        .expect("a number");
+    let ratio = csv_field(&compared, &format!("{metric},"), 3);
     assert!(
         (ratio - mean("nnrfc") / mean("plain_di")).abs() < 1e-12,
-        "{line}"
+        "{compared}"
     );
+    // A comparison that cannot be made is refused before anything is written.
+    std::fs::remove_file(dir.join("summary.csv")).expect("remove summary.csv");
+    let bogus = cosim(&[
+        "campaign",
+        "summary",
+        p(&dir),
+        "--compare",
+        "controller=nnrfc/bogus",
+    ]);
+    assert_eq!(
+        bogus.status.code(),
+        Some(3),
+        "an unknown setting is refused"
+    );
+    assert!(String::from_utf8_lossy(&bogus.stderr).contains("no run has controller = \"bogus\""));
+    assert!(!dir.join("summary.csv").exists(), "nothing written");
     let wrong = cosim(&["campaign", "summary", p(&dir), "--by", "no_such_column"]);
     assert_eq!(wrong.status.code(), Some(3), "an unknown column is refused");
     assert!(String::from_utf8_lossy(&wrong.stderr).contains("no column \"no_such_column\""));

@@ -13,8 +13,9 @@ use parquet::file::reader::{FileReader, SerializedFileReader};
 use parquet::record::Field;
 
 use super::CampaignError;
+use super::charts::quantile;
 use super::report::wilson;
-use super::table::{ROLES, Role, TABLE};
+use super::table::{Cell, ROLES, Role, TABLE};
 
 /// The summary's files in the campaign folder.
 pub const FILES: [&str; 3] = ["summary.csv", "summary.md", "comparison.csv"];
@@ -62,39 +63,8 @@ impl std::str::FromStr for Comparison {
     }
 }
 
-/// A cell of the table.
-#[derive(Debug, Clone, PartialEq)]
-enum Value {
-    Null,
-    Flag(bool),
-    Integer(i64),
-    Real(f64),
-    Text(String),
-}
-
-impl Value {
-    /// The cell as a group label.
-    fn label(&self) -> String {
-        match self {
-            Self::Null => String::new(),
-            Self::Flag(b) => b.to_string(),
-            Self::Integer(i) => i.to_string(),
-            Self::Real(x) => x.to_string(),
-            Self::Text(s) => s.clone(),
-        }
-    }
-
-    fn number(&self) -> Option<f64> {
-        match self {
-            Self::Integer(i) => Some(*i as f64),
-            Self::Real(x) => Some(*x),
-            _ => None,
-        }
-    }
-}
-
-/// A row of the table: column → cell.
-type TableRow = BTreeMap<String, Value>;
+/// A row of the table: column → cell (a null cell is no entry).
+type TableRow = BTreeMap<String, Cell>;
 
 /// A group: its labels (one per grouping column) and its rows.
 type Group<'a> = (Vec<String>, Vec<&'a TableRow>);
@@ -142,15 +112,15 @@ fn read(path: &Path) -> Result<Table, CampaignError> {
         let row = row.map_err(|e| failed(&e))?;
         let cells = row
             .get_column_iter()
-            .map(|(name, field)| {
-                let value = match field {
-                    Field::Bool(b) => Value::Flag(*b),
-                    Field::Long(i) => Value::Integer(*i),
-                    Field::Double(x) => Value::Real(*x),
-                    Field::Str(s) => Value::Text(s.clone()),
-                    _ => Value::Null,
+            .filter_map(|(name, field)| {
+                let cell = match field {
+                    Field::Bool(b) => Cell::Flag(*b),
+                    Field::Long(i) => Cell::Integer(*i),
+                    Field::Double(x) => Cell::Real(*x),
+                    Field::Str(s) => Cell::Text(s.clone()),
+                    _ => return None,
                 };
-                (name.clone(), value)
+                Some((name.clone(), cell))
             })
             .collect();
         rows.push(cells);
@@ -204,11 +174,11 @@ enum Statistic {
     Empty,
 }
 
-fn statistic(values: &[&Value]) -> Statistic {
+fn statistic(values: &[&Cell]) -> Statistic {
     let flags: Vec<bool> = values
         .iter()
         .filter_map(|v| match v {
-            Value::Flag(b) => Some(*b),
+            Cell::Flag(b) => Some(*b),
             _ => None,
         })
         .collect();
@@ -230,15 +200,10 @@ fn statistic(values: &[&Value]) -> Statistic {
     }
     x.sort_by(f64::total_cmp);
     let n = x.len();
-    let median = if n % 2 == 1 {
-        x[n / 2]
-    } else {
-        0.5 * (x[n / 2 - 1] + x[n / 2])
-    };
     Statistic::Numbers {
         n,
         mean: x.iter().sum::<f64>() / n as f64,
-        median,
+        median: quantile(&x, 0.5),
         min: x[0],
         max: x[n - 1],
     }
@@ -250,7 +215,7 @@ fn groups<'a>(rows: &'a [TableRow], by: &[String]) -> Vec<Group<'a>> {
     for row in rows {
         let key: Vec<String> = by
             .iter()
-            .map(|c| row.get(c).map_or_else(String::new, Value::label))
+            .map(|c| row.get(c).map_or_else(String::new, Cell::text))
             .collect();
         match out.iter_mut().find(|(k, _)| *k == key) {
             Some((_, members)) => members.push(row),
@@ -267,6 +232,12 @@ fn field(s: &str) -> String {
     } else {
         s.to_owned()
     }
+}
+
+/// A markdown table's header row and its rule.
+fn markdown_head(md: &mut String, header: &[&str]) {
+    let _ = writeln!(md, "| {} |", header.join(" | "));
+    let _ = writeln!(md, "|{}", "---|".repeat(header.len()));
 }
 
 /// A number for the page: four significant figures.
@@ -296,7 +267,7 @@ fn cell(s: &Statistic) -> String {
 
 fn failed_runs(rows: &[&TableRow]) -> usize {
     rows.iter()
-        .filter(|r| r.get("status") == Some(&Value::Text("failed".into())))
+        .filter(|r| r.get("status") == Some(&Cell::Text("failed".into())))
         .count()
 }
 
@@ -345,6 +316,9 @@ pub fn write(dir: &Path, options: &SummaryOptions) -> Result<PathBuf, CampaignEr
             ),
         });
     }
+    if let Some(c) = &options.compare {
+        check_comparison(dir, &table, c)?;
+    }
     let out = |e: std::io::Error, p: &Path| CampaignError::Output(format!("{}: {e}", p.display()));
     let grouped = groups(&table.rows, &by);
     let mut csv: String = by.iter().map(|c| field(c) + ",").collect();
@@ -359,15 +333,14 @@ pub fn write(dir: &Path, options: &SummaryOptions) -> Result<PathBuf, CampaignEr
         .chain(["runs", "failed"])
         .chain(metrics.iter().map(|m| m.as_str()))
         .collect();
-    let _ = writeln!(md, "| {} |", header.join(" | "));
-    let _ = writeln!(md, "|{}", "---|".repeat(header.len()));
+    markdown_head(&mut md, &header);
     for (key, rows) in &grouped {
         let failed = failed_runs(rows);
         let prefix: String = key.iter().map(|k| field(k) + ",").collect();
         let mut line: Vec<String> = key.clone();
         line.extend([rows.len().to_string(), failed.to_string()]);
         for m in &metrics {
-            let values: Vec<&Value> = rows.iter().filter_map(|r| r.get(*m)).collect();
+            let values: Vec<&Cell> = rows.iter().filter_map(|r| r.get(*m)).collect();
             let s = statistic(&values);
             let numbers = match &s {
                 Statistic::Numbers {
@@ -402,15 +375,9 @@ pub fn write(dir: &Path, options: &SummaryOptions) -> Result<PathBuf, CampaignEr
     Ok(page)
 }
 
-/// `comparison.csv`, and the page's section: per group of the grouping without the axis,
-/// each metric's mean over the runs at `first` divided by its mean over those at `second`.
-fn comparison(
-    dir: &Path,
-    table: &Table,
-    by: &[String],
-    metrics: &[&String],
-    c: &Comparison,
-) -> Result<String, CampaignError> {
+/// Why `c` cannot be made of `table` (its axis or a setting missing), before anything is
+/// written.
+fn check_comparison(dir: &Path, table: &Table, c: &Comparison) -> Result<(), CampaignError> {
     let invalid = |message: String| CampaignError::Invalid {
         path: dir.join(TABLE),
         message,
@@ -425,11 +392,23 @@ fn comparison(
         if !table
             .rows
             .iter()
-            .any(|r| r.get(&c.axis).map(Value::label).as_ref() == Some(setting))
+            .any(|r| r.get(&c.axis).map(Cell::text).as_ref() == Some(setting))
         {
             return Err(invalid(format!("no run has {} = \"{setting}\"", c.axis)));
         }
     }
+    Ok(())
+}
+
+/// `comparison.csv`, and the page's section: per group of the grouping without the axis,
+/// each metric's mean over the runs at `first` divided by its mean over those at `second`.
+fn comparison(
+    dir: &Path,
+    table: &Table,
+    by: &[String],
+    metrics: &[&String],
+    c: &Comparison,
+) -> Result<String, CampaignError> {
     let rest: Vec<String> = by.iter().filter(|b| **b != c.axis).cloned().collect();
     let mut csv: String = rest.iter().map(|b| field(b) + ",").collect();
     csv.push_str("metric,mean_first,mean_second,ratio\n");
@@ -444,16 +423,15 @@ fn comparison(
         .map(String::as_str)
         .chain(metrics.iter().map(|m| m.as_str()))
         .collect();
-    let _ = writeln!(md, "| {} |", header.join(" | "));
-    let _ = writeln!(md, "|{}", "---|".repeat(header.len()));
+    markdown_head(&mut md, &header);
     for (key, rows) in groups(&table.rows, &rest) {
         let mut line = key.clone();
         let prefix: String = key.iter().map(|k| field(k) + ",").collect();
         for m in metrics {
             let mean = |setting: &str| {
-                let values: Vec<&Value> = rows
+                let values: Vec<&Cell> = rows
                     .iter()
-                    .filter(|r| r.get(&c.axis).map(Value::label).as_deref() == Some(setting))
+                    .filter(|r| r.get(&c.axis).map(Cell::text).as_deref() == Some(setting))
                     .filter_map(|r| r.get(*m))
                     .collect();
                 match statistic(&values) {
@@ -494,8 +472,8 @@ mod tests {
 
     #[test]
     fn statistics_are_the_textbook_ones() {
-        let v = [3.0, 1.0, 2.0, 10.0].map(Value::Real);
-        let refs: Vec<&Value> = v.iter().collect();
+        let v = [3.0, 1.0, 2.0, 10.0].map(Cell::Real);
+        let refs: Vec<&Cell> = v.iter().collect();
         assert_eq!(
             statistic(&refs),
             Statistic::Numbers {
@@ -506,13 +484,14 @@ mod tests {
                 max: 10.0
             }
         );
-        let f = [Value::Flag(true), Value::Flag(false), Value::Null];
-        let refs: Vec<&Value> = f.iter().collect();
+        let f = [Cell::Flag(true), Cell::Flag(false)];
+        let refs: Vec<&Cell> = f.iter().collect();
         assert!(matches!(
             statistic(&refs),
             Statistic::Flags { n: 2, yes: 1, .. }
         ));
-        assert_eq!(statistic(&[&Value::Null]), Statistic::Empty);
+        assert_eq!(statistic(&[]), Statistic::Empty);
+        assert_eq!(statistic(&[&Cell::Text("x".into())]), Statistic::Empty);
     }
 
     #[test]

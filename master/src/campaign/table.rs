@@ -29,9 +29,9 @@ enum Column {
     Flag(Vec<Option<bool>>),
 }
 
-/// A cell before its column's type is known.
-#[derive(Clone)]
-enum Cell {
+/// A cell before its column's type is known (and as the summary reads it back).
+#[derive(Debug, Clone, PartialEq)]
+pub(super) enum Cell {
     Text(String),
     Integer(i64),
     Real(f64),
@@ -62,7 +62,17 @@ impl Cell {
         }
     }
 
-    fn text(&self) -> String {
+    /// The cell as a number, if it is one.
+    pub(super) fn number(&self) -> Option<f64> {
+        match self {
+            Self::Integer(i) => Some(*i as f64),
+            Self::Real(x) => Some(*x),
+            _ => None,
+        }
+    }
+
+    /// The cell as text (a label, a CSV field).
+    pub(super) fn text(&self) -> String {
         match self {
             Self::Text(s) => s.clone(),
             Self::Integer(i) => i.to_string(),
