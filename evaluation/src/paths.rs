@@ -16,14 +16,17 @@ pub fn workspace_root() -> PathBuf {
 /// A file the packaging step writes (`target/fmu/<name>.fmu`, `target/ssp/<name>.ssp`), or
 /// the error naming the command that writes it.
 pub fn packaged(relative: &str) -> Result<PathBuf, EvalError> {
+    built(relative, "run `cargo xtask package`")
+}
+
+/// A file of the workspace that a build step writes, or the error naming `remedy`, the
+/// command that writes it.
+pub fn built(relative: &str, remedy: &'static str) -> Result<PathBuf, EvalError> {
     let path = workspace_root().join(relative);
     if path.exists() {
         Ok(path)
     } else {
-        Err(EvalError::Missing {
-            path,
-            remedy: "run `cargo xtask package`",
-        })
+        Err(EvalError::Missing { path, remedy })
     }
 }
 

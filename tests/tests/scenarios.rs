@@ -117,22 +117,17 @@ fn commanded(scenario: &master::scenario::Scenario, target: &str, t: f64) -> f64
         .fold(base, |v, s| s.apply(t, v))
 }
 
-/// The parameters of a scenario that define the flight (the seed aside), as text.
-fn flight_parameters(scenario: &master::scenario::Scenario) -> Vec<(String, String)> {
-    let mut p: Vec<(String, String)> = scenario
+/// The parameters of a scenario that define the flight (the seed aside), by name.
+fn flight_parameters(
+    scenario: &master::scenario::Scenario,
+) -> Vec<(String, master::scenario::Value)> {
+    let mut p: Vec<_> = scenario
         .parameters
         .iter()
         .filter(|(name, _)| name != "heli.seed")
-        .map(|(name, v)| {
-            let text = match v {
-                master::scenario::Value::Number(x) => format!("{x:?}"),
-                master::scenario::Value::Boolean(b) => b.to_string(),
-                master::scenario::Value::Text(s) => s.clone(),
-            };
-            (name.clone(), text)
-        })
+        .cloned()
         .collect();
-    p.sort();
+    p.sort_by(|a, b| a.0.cmp(&b.0));
     p
 }
 

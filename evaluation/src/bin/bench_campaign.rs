@@ -11,28 +11,16 @@
 //!
 //! Needs `cargo xtask package` and `cargo build --release -p master` (the cosim binary).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
 use evaluation::EvalError;
 use evaluation::bench::{median, write_report};
-use evaluation::paths::{packaged, workspace_root};
+use evaluation::paths::{built, packaged, workspace_root};
 use master::campaign::{Campaign, expand};
 
 const BLOCKS: usize = 5;
-
-fn cosim_binary() -> Result<PathBuf, EvalError> {
-    let path = workspace_root().join("target/release/cosim");
-    if path.exists() {
-        Ok(path)
-    } else {
-        Err(EvalError::Missing {
-            path,
-            remedy: "run `cargo build --release -p master`",
-        })
-    }
-}
 
 /// Runs `cosim args` and returns its wall time (s); a failure is an error.
 fn timed(cosim: &Path, args: &[&str]) -> Result<f64, EvalError> {
@@ -69,7 +57,10 @@ fn main() -> std::process::ExitCode {
 }
 
 fn bench() -> Result<(), EvalError> {
-    let cosim = cosim_binary()?;
+    let cosim = built(
+        "target/release/cosim",
+        "run `cargo build --release -p master`",
+    )?;
     let system = packaged("target/ssp/closed_loop.ssp")?;
     let file = workspace_root().join("campaigns/smoke.toml");
     let campaign = Campaign::load(&file).map_err(|e| EvalError::file(&file, e))?;
