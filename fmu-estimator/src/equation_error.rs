@@ -21,6 +21,7 @@
 //! standard errors, not wrong confident ones: the Cholesky factorization reports a pivot
 //! that vanishes against its column, and that coefficient's error is infinite.
 
+use crate::ols::dot;
 use crate::signals::N_INPUTS;
 
 /// Most regressors: every input and an intercept.
@@ -54,18 +55,36 @@ pub struct Fit {
 }
 
 /// Buffers for fits on up to `max_rows` samples (sized once: a fit allocates nothing).
+///
+/// Use: [`EquationError::factor`] the window's regressors once per step, then
+/// [`EquationError::fit`] each channel on them (the channels share one regressor matrix,
+/// so its Gram matrix and Cholesky factor are computed once).
 #[derive(Debug, Clone)]
 pub struct EquationError {
     max_rows: usize,
+    /// Rows and regressors of the factored window (p = 0: nothing factored).
+    rows: usize,
+    p: usize,
     /// Regressors, column-major, scaled.
     columns: Vec<f64>,
     /// Which input each column is (`None`: the intercept).
     which: [Option<usize>; MAX_REGRESSORS],
     scale: [f64; MAX_REGRESSORS],
     gram: [[f64; MAX_REGRESSORS]; MAX_REGRESSORS],
+    /// Lower Cholesky factor of `gram` on the usable columns.
+    chol: [[f64; MAX_REGRESSORS]; MAX_REGRESSORS],
+    /// Columns not collinear with those before them.
+    usable: [bool; MAX_REGRESSORS],
+    /// The fitted values, then the residuals.
     residuals: Vec<f64>,
     weights: Vec<f64>,
     autocorrelation: Vec<f64>,
+    /// Per regressor, once computed for the factored window: z = G⁻¹ e_a and the lag
+    /// products Σ_k c_k c_{k+l} of its weights c = X z (every lag, `rows` values at
+    /// a * max_rows). They depend on the regressors only, so the channels share them.
+    z: [[f64; MAX_REGRESSORS]; MAX_REGRESSORS],
+    lag_products: Vec<f64>,
+    computed: [bool; MAX_REGRESSORS],
 }
 
 impl EquationError {
@@ -73,38 +92,36 @@ impl EquationError {
     pub fn new(max_rows: usize) -> Self {
         Self {
             max_rows,
+            rows: 0,
+            p: 0,
             columns: vec![0.0; max_rows * MAX_REGRESSORS],
             which: [None; MAX_REGRESSORS],
             scale: [1.0; MAX_REGRESSORS],
             gram: [[0.0; MAX_REGRESSORS]; MAX_REGRESSORS],
+            chol: [[0.0; MAX_REGRESSORS]; MAX_REGRESSORS],
+            usable: [true; MAX_REGRESSORS],
             residuals: vec![0.0; max_rows],
             weights: vec![0.0; max_rows],
             autocorrelation: vec![0.0; max_rows],
+            z: [[0.0; MAX_REGRESSORS]; MAX_REGRESSORS],
+            lag_products: vec![0.0; max_rows * MAX_REGRESSORS],
+            computed: [false; MAX_REGRESSORS],
         }
     }
 
-    /// Fits `y` (`rows` values) on the inputs `active` of the row-major samples `x`
-    /// (`N_INPUTS` per row), with an intercept when `intercept`; `None` when there are no
-    /// more rows than regressors. Every active input gets its slope; the standard error,
-    /// quantile, contribution and inflation (the costly part: a sum over every lag) only the
-    /// inputs marked in `judged`, the others keep their "not identifiable" values.
+    /// Takes the regressors of the next fits: the inputs `active` of the row-major samples
+    /// `x` (`N_INPUTS` per row, `rows` rows), with an intercept when `intercept`; false
+    /// (and every following fit `None`) when there are no more rows than regressors.
     #[allow(clippy::needless_range_loop)] // matrix indices, as the algebra reads
-    pub fn fit(
-        &mut self,
-        x: &[f64],
-        rows: usize,
-        active: &[usize],
-        y: &[f64],
-        intercept: bool,
-        judged: &[bool; N_INPUTS],
-    ) -> Option<Fit> {
+    pub fn factor(&mut self, x: &[f64], rows: usize, active: &[usize], intercept: bool) -> bool {
         let rows = rows.min(self.max_rows);
         let p = active.len().min(N_INPUTS) + usize::from(intercept);
         if rows <= p + 2 || p == 0 {
-            return None;
+            self.p = 0;
+            return false;
         }
-        // Columns: the intercept (1), then each active input centred... not centred: the
-        // intercept absorbs the mean; scaled to unit RMS for the factorization.
+        // Columns: the intercept (1), then each active input as measured (the intercept
+        // absorbs the means), scaled to unit RMS for the factorization.
         let mut k = 0;
         if intercept {
             self.which[k] = None;
@@ -114,12 +131,10 @@ impl EquationError {
         }
         for &i in active.iter().take(N_INPUTS) {
             let col = &mut self.columns[k * rows..(k + 1) * rows];
-            let mut ss = 0.0;
             for (r, c) in col.iter_mut().enumerate() {
                 *c = x[r * N_INPUTS + i];
-                ss += *c * *c;
             }
-            let rms = (ss / rows as f64).sqrt();
+            let rms = (dot(col, col) / rows as f64).sqrt();
             let s = if rms > 0.0 && rms.is_finite() {
                 1.0 / rms
             } else {
@@ -130,68 +145,108 @@ impl EquationError {
             self.scale[k] = s;
             k += 1;
         }
-        let cols = |j: usize| j * rows..(j + 1) * rows;
         for a in 0..p {
             for b in 0..=a {
-                let (ca, cb) = (&self.columns[cols(a)], &self.columns[cols(b)]);
-                let v: f64 = ca.iter().zip(cb).map(|(u, w)| u * w).sum();
+                let v = dot(self.column(a, rows), self.column(b, rows));
                 self.gram[a][b] = v;
                 self.gram[b][a] = v;
             }
         }
-        let mut chol = [[0.0; MAX_REGRESSORS]; MAX_REGRESSORS];
-        let mut usable = [true; MAX_REGRESSORS];
         for a in 0..p {
+            self.usable[a] = true;
             for b in 0..=a {
                 let mut s = self.gram[a][b];
                 for m in 0..b {
-                    s -= chol[a][m] * chol[b][m];
+                    s -= self.chol[a][m] * self.chol[b][m];
                 }
                 if a == b {
                     if s <= COLLINEAR * self.gram[a][a].max(f64::MIN_POSITIVE) || !s.is_finite() {
                         // Collinear with the columns before: drop it from the fit.
-                        usable[a] = false;
-                        chol[a][a] = 0.0;
+                        self.usable[a] = false;
+                        self.chol[a][a] = 0.0;
                     } else {
-                        chol[a][a] = s.sqrt();
+                        self.chol[a][a] = s.sqrt();
                     }
-                } else if usable[b] && chol[b][b] > 0.0 {
-                    chol[a][b] = s / chol[b][b];
+                } else if self.usable[b] && self.chol[b][b] > 0.0 {
+                    self.chol[a][b] = s / self.chol[b][b];
                 } else {
-                    chol[a][b] = 0.0;
+                    self.chol[a][b] = 0.0;
                 }
             }
         }
+        self.rows = rows;
+        self.p = p;
+        self.computed = [false; MAX_REGRESSORS];
+        true
+    }
+
+    /// Computes regressor `a`'s z = G⁻¹ e_a and the lag products of its weights, once per
+    /// [`EquationError::factor`].
+    fn weight_lags(&mut self, a: usize) {
+        let (rows, p) = (self.rows, self.p);
+        if !self.computed[a] {
+            // c_a = row a of G⁻¹ Xᵀ: solve G z = e_a, c = X z.
+            let mut e = [0.0; MAX_REGRESSORS];
+            e[a] = 1.0;
+            self.z[a] = solve(&self.chol, &self.usable, p, &e);
+            Self::combine(&self.columns, rows, &self.z[a][..p], &mut self.weights);
+            let w = &self.weights[..rows];
+            let out = &mut self.lag_products[a * self.max_rows..a * self.max_rows + rows];
+            for (l, v) in out.iter_mut().enumerate() {
+                *v = dot(&w[..rows - l], &w[l..]);
+            }
+            self.computed[a] = true;
+        }
+    }
+
+    /// Regressor column `a` of a window of `rows` samples.
+    fn column(&self, a: usize, rows: usize) -> &[f64] {
+        &self.columns[a * rows..(a + 1) * rows]
+    }
+
+    /// Writes Σ_a coefficient_a × column_a into `out` (`rows` values), summed in column
+    /// order.
+    fn combine(columns: &[f64], rows: usize, coefficients: &[f64], out: &mut [f64]) {
+        let out = &mut out[..rows];
+        out.fill(0.0);
+        for (a, t) in coefficients.iter().enumerate() {
+            let col = &columns[a * rows..(a + 1) * rows];
+            for (o, c) in out.iter_mut().zip(col) {
+                *o += t * c;
+            }
+        }
+    }
+
+    /// Fits `y` (one value per factored row) on the regressors of the last
+    /// [`EquationError::factor`]; `None` when nothing is factored. Every regressor gets its
+    /// slope; the standard error, quantile, contribution and inflation (the costly part: a
+    /// sum over every lag) only the inputs marked in `judged`, the others keep their "not
+    /// identifiable" values.
+    pub fn fit(&mut self, y: &[f64], judged: &[bool; N_INPUTS]) -> Option<Fit> {
+        let (rows, p) = (self.rows, self.p);
+        if p == 0 || y.len() < rows {
+            return None;
+        }
+        let y = &y[..rows];
         // θ = G⁻¹ Xᵀ y on the usable columns (dropped ones held at zero).
         let mut xty = [0.0; MAX_REGRESSORS];
         for (a, v) in xty.iter_mut().enumerate().take(p) {
-            *v = self.columns[cols(a)]
-                .iter()
-                .zip(y)
-                .map(|(u, w)| u * w)
-                .sum();
+            *v = dot(self.column(a, rows), y);
         }
-        let theta = solve(&chol, &usable, p, &xty);
-        let mut ss = 0.0;
-        for r in 0..rows {
-            let mut fit = 0.0;
-            for (a, t) in theta.iter().enumerate().take(p) {
-                fit += t * self.columns[a * rows + r];
-            }
-            let v = y[r] - fit;
-            self.residuals[r] = v;
-            ss += v * v;
+        let theta = solve(&self.chol, &self.usable, p, &xty);
+        Self::combine(&self.columns, rows, &theta[..p], &mut self.residuals);
+        for (v, target) in self.residuals[..rows].iter_mut().zip(y) {
+            *v = target - *v;
         }
+        let residuals = &self.residuals[..rows];
+        let ss = dot(residuals, residuals);
         let dof = rows
-            .saturating_sub(usable[..p].iter().filter(|u| **u).count())
+            .saturating_sub(self.usable[..p].iter().filter(|u| **u).count())
             .max(1);
         let lags = rows - 1;
         // R(l) with the degrees-of-freedom correction at lag 0, the biased estimate beyond.
         for l in 0..=lags {
-            let mut s = 0.0;
-            for r in 0..rows - l {
-                s += self.residuals[r] * self.residuals[r + l];
-            }
+            let s = dot(&residuals[..rows - l], &residuals[l..]);
             self.autocorrelation[l] = if l == 0 {
                 s / dof as f64
             } else {
@@ -206,43 +261,32 @@ impl EquationError {
             contribution: [0.0; N_INPUTS],
             inflation: [f64::INFINITY; N_INPUTS],
         };
-        let y_rms = (y[..rows].iter().map(|v| v * v).sum::<f64>() / rows as f64).sqrt();
+        let y_rms = (dot(y, y) / rows as f64).sqrt();
         for a in 0..p {
             let Some(input) = self.which[a] else {
                 continue;
             };
-            if !usable[a] {
+            if !self.usable[a] {
                 out.slope[input] = Some(0.0);
                 continue;
             }
+            out.slope[input] = Some(theta[a] * self.scale[a]);
             if !judged[input] {
-                out.slope[input] = Some(theta[a] * self.scale[a]);
                 continue;
             }
-            // c_a = row a of G⁻¹ Xᵀ: solve G z = e_a, c = X z.
-            let mut e = [0.0; MAX_REGRESSORS];
-            e[a] = 1.0;
-            let z = solve(&chol, &usable, p, &e);
-            for r in 0..rows {
-                let mut c = 0.0;
-                for (b, zb) in z.iter().enumerate().take(p) {
-                    c += zb * self.columns[b * rows + r];
-                }
-                self.weights[r] = c;
-            }
-            let w = &self.weights[..rows];
-            let white: f64 = w.iter().map(|c| c * c).sum::<f64>() * self.autocorrelation[0];
+            self.weight_lags(a);
+            let za = self.z[a][a];
+            let lag_products = &self.lag_products[a * self.max_rows..a * self.max_rows + rows];
+            let white = lag_products[0] * self.autocorrelation[0];
             let mut coloured = white;
             for l in 1..=lags {
-                let s: f64 = (0..rows - l).map(|r| w[r] * w[r + l]).sum();
-                coloured += 2.0 * self.autocorrelation[l] * s;
+                coloured += 2.0 * self.autocorrelation[l] * lag_products[l];
             }
             let var = coloured.max(white);
-            out.slope[input] = Some(theta[a] * self.scale[a]);
             out.standard_error[input] = var.sqrt() * self.scale[a];
             // (G⁻¹)_aa G_aa: the inflation of the scaled regressor's variance (with the
             // intercept in the fit, of the centred one).
-            out.inflation[input] = z[a] * self.gram[a][a];
+            out.inflation[input] = za * self.gram[a][a];
             // The scaled regressor has unit RMS: its slope is its contribution.
             out.contribution[input] = if y_rms > 0.0 {
                 theta[a].abs() / y_rms
@@ -337,6 +381,21 @@ mod tests {
         x
     }
 
+    impl EquationError {
+        /// Factors and fits in one call, every input judged.
+        fn fit_window(
+            &mut self,
+            x: &[f64],
+            rows: usize,
+            active: &[usize],
+            y: &[f64],
+            intercept: bool,
+        ) -> Option<Fit> {
+            self.factor(x, rows, active, intercept);
+            self.fit(y, &[true; N_INPUTS])
+        }
+    }
+
     #[test]
     fn the_t_quantile_is_students() {
         for (dof, t) in [
@@ -360,9 +419,7 @@ mod tests {
             .map(|r| 2.0 + 3.0 * x[r * N_INPUTS] - 0.5 * x[r * N_INPUTS + 4])
             .collect();
         let mut ee = EquationError::new(rows);
-        let fit = ee
-            .fit(&x, rows, &[0, 4], &y, true, &[true; N_INPUTS])
-            .expect("a fit");
+        let fit = ee.fit_window(&x, rows, &[0, 4], &y, true).expect("a fit");
         assert!((fit.slope[0].expect("slope") - 3.0).abs() < 1e-9);
         assert!((fit.slope[4].expect("slope") + 0.5).abs() < 1e-9);
         assert!(fit.standard_error[0] < 1e-6 && fit.residual_rms < 1e-9);
@@ -383,7 +440,7 @@ mod tests {
             .collect();
         let mut ee = EquationError::new(rows);
         let fit = ee
-            .fit(&x, rows, &[0, 1, 2], &y, false, &[true; N_INPUTS])
+            .fit_window(&x, rows, &[0, 1, 2], &y, false)
             .expect("a fit");
         assert!(fit.standard_error[1].is_infinite() || fit.slope[1] == Some(0.0));
         assert!((fit.slope[2].expect("slope") - 1.0).abs() < 1e-9);
@@ -403,9 +460,7 @@ mod tests {
             let x = sample(rows, |r, i| if i == 0 { u[r] } else { 0.0 });
             let e = noise(1000 + t as u64, rows);
             let y_white: Vec<f64> = (0..rows).map(|r| 1.5 * u[r] + 0.3 * e[r]).collect();
-            let fit = ee
-                .fit(&x, rows, &[0], &y_white, true, &[true; N_INPUTS])
-                .expect("fit");
+            let fit = ee.fit_window(&x, rows, &[0], &y_white, true).expect("fit");
             if (fit.slope[0].expect("slope") - 1.5).abs() <= fit.quantile[0] * fit.standard_error[0]
             {
                 white_hits += 1;
@@ -423,9 +478,7 @@ mod tests {
                 .collect();
             let xs = sample(rows, |r, i| if i == 0 { slow[r].0 } else { 0.0 });
             let ys: Vec<f64> = slow.iter().map(|(a, b)| 1.5 * a + 0.3 * b).collect();
-            let fit = ee
-                .fit(&xs, rows, &[0], &ys, true, &[true; N_INPUTS])
-                .expect("fit");
+            let fit = ee.fit_window(&xs, rows, &[0], &ys, true).expect("fit");
             let err = (fit.slope[0].expect("slope") - 1.5).abs();
             if err <= fit.quantile[0] * fit.standard_error[0] {
                 coloured_hits += 1;

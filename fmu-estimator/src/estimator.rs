@@ -408,21 +408,17 @@ impl Estimator {
         }
         let intercept = self.config.method == Method::Delta;
         let w = &mut self.work;
+        let factored =
+            !w.active.is_empty() && w.equation_error.factor(&w.x, w.rows, &w.active, intercept);
         for c in 0..N_CHANNELS {
-            w.fits[c] = if self.config.channels[c] && !w.active.is_empty() {
+            w.fits[c] = if self.config.channels[c] && factored {
                 // Intervals only for the inputs whose derivative this channel publishes.
                 let mut judged = [false; N_INPUTS];
                 for spec in DERIVATIVES.iter().filter(|d| d.channel == c) {
                     judged[spec.input] = true;
                 }
-                w.equation_error.fit(
-                    &w.x,
-                    w.rows,
-                    &w.active,
-                    &w.y[c * w.rows..(c + 1) * w.rows],
-                    intercept,
-                    &judged,
-                )
+                w.equation_error
+                    .fit(&w.y[c * w.rows..(c + 1) * w.rows], &judged)
             } else {
                 None
             };
