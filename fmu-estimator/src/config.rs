@@ -46,6 +46,10 @@ pub struct Variant {
     /// Publish the equation-error least-squares slopes of the window instead of the
     /// networks' derivatives (the flight-test peer; no network is trained).
     pub equation_error_estimates: bool,
+    /// Train at most one phase of one channel per step, on a snapshot of the window
+    /// ([`crate::schedule`]), instead of every due channel at once (appendix C): bounds
+    /// the work of a step for real time.
+    pub phased_training: bool,
 }
 
 impl Variant {
@@ -63,6 +67,7 @@ impl Variant {
         online_spread: false,
         variable_window: false,
         equation_error_estimates: false,
+        phased_training: false,
     };
 }
 
@@ -74,7 +79,7 @@ pub enum Mode {
     Thesis,
     /// Inputs standardized over the window; the commands through the nominal servo models;
     /// signal-sized thresholds; zero-corrected MDM; estimates updated only while their input
-    /// is excited (60% of the largest spread seen).
+    /// is excited (60% of the largest spread seen); trainings phased over steps.
     Scaled,
     /// Scaled, with the inputs themselves as OLS candidates beside the Gaussians (a linear
     /// tail: the network then needs neurons only for what is not linear).
@@ -140,6 +145,7 @@ impl Mode {
             drop_rule: DropRule::Sized,
             relative_min_step: Some(RELATIVE_MIN_STEP),
             excitation_gate: Some(EXCITATION_GATE),
+            phased_training: true,
             ..Variant::THESIS
         };
         let linear = Variant {

@@ -3,14 +3,17 @@
 //! network is kept while its MSE on the new window stays under the validation threshold and
 //! retrained otherwise (or when the set of inputs changed); after a training the channel's
 //! derivatives are read off by the Delta or the Modified Delta Method. Between trainings, and
-//! whenever a derivative's input is dropped, the last estimate is held.
+//! whenever a derivative's input is dropped, the last estimate is held. The thesis mode
+//! retrains every such channel in the step it stops fitting; the others phase trainings over
+//! steps ([`crate::schedule`]) so that a step's work stays bounded.
 
 use crate::actuators::ServoFilters;
 use crate::config::{Config, ConfigError, DropRule};
 use crate::equation_error::{EquationError, Fit};
 use crate::extract::{Method, delta_values, modified_delta_values};
 use crate::prefilter::Prefilter;
-use crate::rbf::{Network, SQRT_LN2, Scaling, Trainer, Training};
+use crate::rbf::{Network, SQRT_LN2, Scaling, Trainer, Training, TrainingReport};
+use crate::schedule::{Job, Phase, Schedule};
 use crate::signals::{DERIVATIVES, N_CHANNELS, N_DERIVATIVES, N_INPUTS};
 use crate::statistics::{Estimate, mean_std, robust_mean};
 use crate::window::{SAMPLE_LEN, Window};
@@ -122,6 +125,8 @@ pub struct Estimator {
     span: usize,
     /// How long each derivative has met the conditions of `.ok` without a break (s).
     qualified_for: [f64; N_DERIVATIVES],
+    /// Which channel trains next and how far its training has got (phased training).
+    schedule: Schedule,
     #[serde(skip, default = "Workspace::empty")]
     work: Workspace,
 }
@@ -147,6 +152,8 @@ struct Workspace {
     fits: [Option<Fit>; N_CHANNELS],
     /// Spread of each input's absolute values over the training span.
     excitation: [f64; N_INPUTS],
+    /// The snapshot (its step) the trainer holds, if it holds one.
+    loaded_snapshot: Option<u64>,
 }
 
 impl Workspace {
@@ -164,6 +171,7 @@ impl Workspace {
             equation_error: EquationError::new(window),
             fits: [None; N_CHANNELS],
             excitation: [0.0; N_INPUTS],
+            loaded_snapshot: None,
         }
     }
 
@@ -212,6 +220,7 @@ impl Estimator {
             peak_spread: [0.0; N_INPUTS],
             span: config.window,
             qualified_for: [0.0; N_DERIVATIVES],
+            schedule: Schedule::new(config.window),
             work: Workspace::new(config.window),
             config,
         })
@@ -261,6 +270,7 @@ impl Estimator {
                 self.span, c.window
             ));
         }
+        self.schedule.check(c.window)?;
         match (&self.prefilter, c.variant.prefilter_hz) {
             (Some(p), Some(_)) => p.check()?,
             (None, None) => {}
@@ -300,7 +310,9 @@ impl Estimator {
         let nets: usize = self.nets.iter().map(|c| c.net.memory_bytes()).sum();
         let work =
             8 * (self.work.x.capacity() + self.work.y.capacity() + self.work.values.capacity());
-        self.window.memory_bytes() + nets + work + self.work.trainer.memory_bytes()
+        let snapshot = &self.schedule.snapshot;
+        let snapshot = 8 * (snapshot.x.capacity() + snapshot.y.capacity());
+        self.window.memory_bytes() + nets + work + snapshot + self.work.trainer.memory_bytes()
     }
 
     /// Takes one sample: `inputs` in [`crate::signals::INPUTS`] order (control deltas as
@@ -356,11 +368,27 @@ impl Estimator {
                 self.span = (self.span + 1).min(self.config.window);
             }
         }
+        let train = !self.work.active.is_empty() && !self.config.variant.equation_error_estimates;
+        let retrained = match (train, self.config.variant.phased_training) {
+            (false, _) => 0,
+            (true, false) => self.train_every_due_channel(),
+            (true, true) => self.train_one_phase(),
+        };
+        self.fit_equation_error();
+        self.judge(h);
+        StepReport {
+            retrained,
+            refused: false,
+        }
+    }
+
+    /// Appendix C: every channel whose network no longer fits retrains now, on the present
+    /// window. Returns the channels trained.
+    fn train_every_due_channel(&mut self) -> usize {
         let mut retrained = 0;
         let mut loaded = false;
-        let train = !self.work.active.is_empty() && !self.config.variant.equation_error_estimates;
         for c in 0..N_CHANNELS {
-            if !train || !self.config.channels[c] || self.keeps_network(c) {
+            if !self.config.channels[c] || self.keeps_network(c) {
                 continue;
             }
             if !loaded {
@@ -375,6 +403,7 @@ impl Estimator {
                 ) {
                     break;
                 }
+                w.loaded_snapshot = None;
                 loaded = true;
             }
             if self.train(c) {
@@ -383,12 +412,118 @@ impl Estimator {
                 self.extract(c);
             }
         }
-        self.fit_equation_error();
-        self.judge(h);
-        StepReport {
-            retrained,
-            refused: false,
+        retrained
+    }
+
+    /// Phased training ([`crate::schedule`]): one phase of one due channel's training this
+    /// step. Returns the channels whose training ended with a network (0 or 1).
+    fn train_one_phase(&mut self) -> usize {
+        self.schedule.step += 1;
+        for c in 0..N_CHANNELS {
+            let due = self.config.channels[c] && !self.keeps_network(c);
+            self.schedule.mark(c, due);
         }
+        let serves = self.schedule.snapshot_serves(&self.work.active);
+        if let Some(job) = self.schedule.job {
+            if serves {
+                return self.run_phase(job);
+            }
+            self.schedule.job = None;
+        }
+        let Some(c) = self.schedule.next_due() else {
+            return 0;
+        };
+        // The snapshot must show what made the channel due.
+        let fresh = self
+            .schedule
+            .snapshot
+            .taken
+            .zip(self.schedule.due_since[c])
+            .is_some_and(|(taken, due)| taken >= due);
+        if serves && fresh {
+            return self.run_phase(Job {
+                channel: c,
+                phase: Phase::Choose,
+            });
+        }
+        // This step's phase: the snapshot and the candidates every training on it shares.
+        let w = &self.work;
+        self.schedule
+            .take_snapshot(w.rows, &w.active, &w.scaling, &w.x, &w.y);
+        if self.load_snapshot() {
+            if self.config.variant.online_spread {
+                let spreads = self.spreads();
+                self.work.trainer.prepare_holdout(&spreads);
+            } else {
+                self.work.trainer.build(SQRT_LN2 / self.config.spread);
+            }
+        }
+        0
+    }
+
+    /// Loads the snapshot into the trainer unless it holds it already; false if the
+    /// trainer cannot take it.
+    fn load_snapshot(&mut self) -> bool {
+        let snapshot = &self.schedule.snapshot;
+        if snapshot.taken.is_some() && self.work.loaded_snapshot == snapshot.taken {
+            return true;
+        }
+        let loaded = self.work.trainer.load(
+            &snapshot.x,
+            N_INPUTS,
+            snapshot.rows,
+            &snapshot.active,
+            &snapshot.scaling,
+            self.config.variant.linear_tail,
+        );
+        self.work.loaded_snapshot = if loaded { snapshot.taken } else { None };
+        loaded
+    }
+
+    /// Runs `job`'s phase on the snapshot; returns 1 when the channel got its network.
+    fn run_phase(&mut self, job: Job) -> usize {
+        let c = job.channel;
+        self.schedule.job = None;
+        if !self.load_snapshot() {
+            return 0;
+        }
+        let training = self.training(c);
+        let spreads = self.spreads();
+        let (w, schedule) = (&mut self.work, &self.schedule);
+        let (d, snapshot) = (schedule.targets(c), &schedule.snapshot);
+        let net = &mut self.nets[c].net;
+        let report = match job.phase {
+            Phase::Choose if self.config.variant.online_spread => {
+                if let Some(choice) = w.trainer.choose_holdout(d, &spreads, &training) {
+                    self.schedule.job = Some(Job {
+                        channel: c,
+                        phase: Phase::Finish(choice),
+                    });
+                    return 0;
+                }
+                None
+            }
+            Phase::Choose => {
+                let b = SQRT_LN2 / self.config.spread;
+                w.trainer
+                    .train(d, &snapshot.active, &snapshot.scaling, b, &training, net)
+            }
+            Phase::Finish(choice) => w.trainer.finish_holdout(
+                d,
+                &snapshot.active,
+                &snapshot.scaling,
+                choice,
+                &training,
+                net,
+            ),
+        };
+        self.schedule.due_since[c] = None;
+        if !self.record(c, report) {
+            return 0;
+        }
+        self.retrains += 1;
+        self.extract(c);
+        1
     }
 
     /// The equation-error fit of every identified channel on the present window, and the
@@ -591,14 +726,14 @@ impl Estimator {
         mse <= self.config.validation_mse.max(relative)
     }
 
-    /// Trains channel `c` on the loaded window; false if the target is unusable.
-    fn train(&mut self, c: usize) -> bool {
+    /// The training settings of channel `c`.
+    fn training(&self, c: usize) -> Training {
         let goal = if crate::signals::CHANNELS[c] == "r_dot" {
             self.config.goal_r_dot
         } else {
             self.config.goal
         };
-        let training = Training {
+        Training {
             spread: self.config.spread,
             goal,
             max_neurons: self.config.max_neurons,
@@ -610,21 +745,36 @@ impl Estimator {
             // flight's M_a1 fell from 90% to 40% within 40%.
             forced_tail: matches!(crate::signals::CHANNELS[c], "a1_dot" | "b1_dot"),
             collinearity: COLLINEARITY,
-        };
+        }
+    }
+
+    /// The spreads an online-spread training chooses among.
+    fn spreads(&self) -> [f64; 4] {
+        let s = self.config.spread;
+        [s / 2.0, s, 2.0 * s, 4.0 * s]
+    }
+
+    /// Trains channel `c` on the loaded window; false if the target is unusable.
+    fn train(&mut self, c: usize) -> bool {
+        let training = self.training(c);
+        let spreads = self.spreads();
         let w = &mut self.work;
         let rows = w.rows;
         let d = &w.y[c * rows..(c + 1) * rows];
-        let ch = &mut self.nets[c];
+        let net = &mut self.nets[c].net;
         let report = if self.config.variant.online_spread {
-            let s = self.config.spread;
-            let spreads = [s / 2.0, s, 2.0 * s, 4.0 * s];
             w.trainer
-                .train_holdout(d, &w.active, &w.scaling, &spreads, &training, &mut ch.net)
+                .train_holdout(d, &w.active, &w.scaling, &spreads, &training, net)
         } else {
             let b = SQRT_LN2 / self.config.spread;
-            w.trainer
-                .train(d, &w.active, &w.scaling, b, &training, &mut ch.net)
+            w.trainer.train(d, &w.active, &w.scaling, b, &training, net)
         };
+        self.record(c, report)
+    }
+
+    /// Records the outcome of channel `c`'s training; whether it has a network.
+    fn record(&mut self, c: usize, report: Option<TrainingReport>) -> bool {
+        let ch = &mut self.nets[c];
         ch.trained = report.is_some();
         ch.fit_mse = report.map_or(f64::INFINITY, |r| r.holdout_mse);
         ch.predicted.fill(false);

@@ -13,6 +13,7 @@ pub mod fmu;
 pub mod ols;
 pub mod prefilter;
 pub mod rbf;
+pub mod schedule;
 pub mod signals;
 pub mod statistics;
 pub mod window;

@@ -179,6 +179,40 @@ pub struct TrainingReport {
     pub holdout_mse: f64,
 }
 
+/// What the hold-out half of a training chose.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct HoldoutChoice {
+    /// The spread.
+    pub spread: f64,
+    /// Regressors (bias and linear tail included).
+    pub count: usize,
+    /// Mean square error at the held-out samples.
+    pub holdout_mse: f64,
+}
+
+/// The even (fitting) and odd (held-out) sample indices of `rows` samples.
+fn halves(rows: usize) -> (&'static [usize], &'static [usize]) {
+    static EVEN: [usize; crate::config::MAX_WINDOW] = {
+        let mut a = [0; crate::config::MAX_WINDOW];
+        let mut k = 0;
+        while k < a.len() {
+            a[k] = 2 * k;
+            k += 1;
+        }
+        a
+    };
+    static ODD: [usize; crate::config::MAX_WINDOW] = {
+        let mut a = [0; crate::config::MAX_WINDOW];
+        let mut k = 0;
+        while k < a.len() {
+            a[k] = 2 * k + 1;
+            k += 1;
+        }
+        a
+    };
+    (&EVEN[..rows.div_ceil(2)], &ODD[..rows / 2])
+}
+
 /// Most spreads tried by one hold-out training.
 pub const MAX_SPREADS: usize = 4;
 
@@ -390,11 +424,42 @@ impl Trainer {
         training: &Training,
         net: &mut Network,
     ) -> Option<TrainingReport> {
-        let rows = self.rows;
-        let even: [usize; crate::config::MAX_WINDOW] = std::array::from_fn(|k| 2 * k);
-        let odd: [usize; crate::config::MAX_WINDOW] = std::array::from_fn(|k| 2 * k + 1);
-        let (ne, no) = (rows.div_ceil(2), rows / 2);
-        let (fit_rows, check_rows) = (&even[..ne], &odd[..no]);
+        let choice = self.choose_holdout(d, spreads, training)?;
+        self.finish_holdout(d, inputs, scaling, choice, training, net)
+    }
+
+    /// Builds the hold-out candidate matrices of every spread in `spreads` (the part of a
+    /// hold-out training that does not depend on the target; kept until the next load).
+    pub fn prepare_holdout(&mut self, spreads: &[f64]) {
+        let (fit_rows, check_rows) = halves(self.rows);
+        for (si, &spread) in spreads.iter().take(MAX_SPREADS).enumerate() {
+            self.fill_half(si, SQRT_LN2 / spread, fit_rows, check_rows);
+        }
+    }
+
+    /// The hold-out candidate matrices of spread slot `si` for width `b`, unless built.
+    fn fill_half(&mut self, si: usize, b: f64, fit_rows: &[usize], check_rows: &[usize]) {
+        if self.halves[si].0 != b {
+            let (mut fit, mut check) = (
+                std::mem::take(&mut self.halves[si].1),
+                std::mem::take(&mut self.halves[si].2),
+            );
+            self.fill(&mut fit, fit_rows, fit_rows, b);
+            self.fill(&mut check, check_rows, fit_rows, b);
+            self.halves[si] = (b, fit, check);
+        }
+    }
+
+    /// The first part of [`Trainer::train_holdout`]: the spread and neuron count with the
+    /// least error at the odd samples. `None` if the target is unusable.
+    pub fn choose_holdout(
+        &mut self,
+        d: &[f64],
+        spreads: &[f64],
+        training: &Training,
+    ) -> Option<HoldoutChoice> {
+        let (fit_rows, check_rows) = halves(self.rows);
+        let (ne, no) = (fit_rows.len(), check_rows.len());
         for (k, &r) in fit_rows.iter().enumerate() {
             self.half_d[k] = d[r];
         }
@@ -402,18 +467,9 @@ impl Trainer {
             self.check_d[k] = d[r];
         }
         let columns = 1 + self.tail + ne;
-        let mut best: Option<(f64, usize, f64)> = None;
+        let mut best: Option<HoldoutChoice> = None;
         for (si, &spread) in spreads.iter().take(MAX_SPREADS).enumerate() {
-            let b = SQRT_LN2 / spread;
-            if self.halves[si].0 != b {
-                let (mut fit, mut check) = (
-                    std::mem::take(&mut self.halves[si].1),
-                    std::mem::take(&mut self.halves[si].2),
-                );
-                self.fill(&mut fit, fit_rows, fit_rows, b);
-                self.fill(&mut check, check_rows, fit_rows, b);
-                self.halves[si] = (b, fit, check);
-            }
+            self.fill_half(si, SQRT_LN2 / spread, fit_rows, check_rows);
             let holdout = HoldOut {
                 candidates: &self.halves[si].2,
                 rows: no,
@@ -436,23 +492,40 @@ impl Trainer {
             ) else {
                 continue;
             };
-            let e = self.ols.last_holdout_mse();
+            let holdout_mse = self.ols.last_holdout_mse();
             let count = self.ols.chosen().len();
-            if best.is_none_or(|(_, _, be)| e < be) {
-                best = Some((spread, count, e));
+            if best.is_none_or(|b| holdout_mse < b.holdout_mse) {
+                best = Some(HoldoutChoice {
+                    spread,
+                    count,
+                    holdout_mse,
+                });
             }
         }
-        let (spread, count, holdout_mse) = best?;
-        let b = SQRT_LN2 / spread;
+        best
+    }
+
+    /// The second part of [`Trainer::train_holdout`]: the network of `choice`'s spread and
+    /// size selected on all samples, written into `net`. `None` if the target is unusable.
+    pub fn finish_holdout(
+        &mut self,
+        d: &[f64],
+        inputs: &[usize],
+        scaling: &Scaling,
+        choice: HoldoutChoice,
+        training: &Training,
+        net: &mut Network,
+    ) -> Option<TrainingReport> {
+        let b = SQRT_LN2 / choice.spread;
         let full = self.build(b);
         let stop = Stop {
             goal: 0.0,
-            max_regressors: count,
+            max_regressors: choice.count,
             collinearity: training.collinearity,
         };
         let sel = self.ols.select(
             &self.candidates,
-            rows,
+            self.rows,
             full,
             self.forced(training),
             d,
@@ -463,8 +536,8 @@ impl Trainer {
         Some(TrainingReport {
             mse: sel.mse,
             reached_goal: true,
-            spread,
-            holdout_mse,
+            spread: choice.spread,
+            holdout_mse: choice.holdout_mse,
         })
     }
 

@@ -285,3 +285,64 @@ fn a_disabled_channel_is_never_trained() {
         assert_eq!(est.outputs()[k].estimated, d.channel != az, "{}", d.name);
     }
 }
+
+/// The real-time modes: when the window fills every channel is due at once; they train one
+/// phase per step (a snapshot, then two phases per channel in the adaptive mode), never two
+/// channels in a step, and all have networks within 1 + 2 × 8 steps. A state saved at any
+/// step of that sequence, a training half done, continues bit for bit.
+#[test]
+fn phased_training_trains_one_channel_at_a_time_and_restores_mid_training() {
+    let cfg = config(without_servos(Mode::Adaptive), Method::ModifiedDelta, 60);
+    let mut est = Estimator::new(cfg.clone()).expect("valid settings");
+    let mut saved = Vec::new();
+    let mut trained_at = Vec::new();
+    for k in 0..60 + 17 {
+        let (x, y) = sample(k);
+        saved.push(bincode::serialize(&est).expect("serialize"));
+        let report = est.step(&x, &y, H);
+        assert!(
+            report.retrained <= 1,
+            "step {k}: {} channels",
+            report.retrained
+        );
+        if report.retrained == 1 {
+            trained_at.push(k);
+        }
+    }
+    assert_eq!(trained_at.len(), N_CHANNELS, "trained at {trained_at:?}");
+    let unestimated: Vec<_> = DERIVATIVES
+        .iter()
+        .zip(est.outputs())
+        .filter(|(_, o)| !o.estimated)
+        .map(|(d, _)| d.name)
+        .collect();
+    assert!(unestimated.is_empty(), "never estimated: {unestimated:?}");
+    let end = bincode::serialize(&est.outputs()).expect("outputs");
+    for (k, state) in saved.iter().enumerate().skip(58) {
+        let mut restored: Estimator = bincode::deserialize(state).expect("deserialize");
+        restored.check_restored().expect("a consistent state");
+        for j in k..60 + 17 {
+            let (x, y) = sample(j);
+            restored.step(&x, &y, H);
+        }
+        assert_eq!(
+            bincode::serialize(&restored.outputs()).expect("outputs"),
+            end,
+            "restored before step {k}"
+        );
+    }
+}
+
+/// Appendix C as written: the thesis mode trains every due channel in the same step.
+#[test]
+fn the_thesis_mode_trains_every_due_channel_at_once() {
+    let cfg = config(Mode::Thesis.variant(), Method::ModifiedDelta, 60);
+    let mut est = Estimator::new(cfg).expect("valid settings");
+    let most = (0..80)
+        .map(|k| {
+            let (x, y) = sample(k);
+            est.step(&x, &y, H).retrained
+        })
+        .max();
+    assert_eq!(most, Some(N_CHANNELS));
+}
