@@ -12,6 +12,7 @@ pub mod loop_metrics;
 pub mod loop_sweep;
 pub mod parallel;
 pub mod paths;
+pub mod reproduction;
 pub mod robustness;
 pub mod sim_margins;
 pub mod trust;

@@ -6,6 +6,7 @@
 //!   rust-fmi's `fmi-sim` in `target/tools/bin`.
 //! - `demo`: the main job (package, then the closed-loop hover fault demonstration and the
 //!   fault scenarios' metrics).
+//! - `reproduce`: the study's estimation tables with the thesis mode (out/reproduction).
 //! - `test`: everything CI runs (system packages, format, lints, the main job's dependency
 //!   closure, Rust tests, Python tests).
 
@@ -43,6 +44,13 @@ enum Task {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Fly the study's estimation grid with the estimator's thesis mode and write its tables
+    /// beside the study's (out/reproduction).
+    Reproduce {
+        /// Hover, stack 150 only.
+        #[arg(long)]
+        quick: bool,
+    },
     /// Format check, clippy, the main job's dependency closure, Rust and Python tests (what
     /// CI runs).
     Test {
@@ -58,6 +66,7 @@ fn main() -> ExitCode {
         Task::Package => tasks::package(),
         Task::Setup => tasks::setup(),
         Task::Demo { out } => tasks::demo(out),
+        Task::Reproduce { quick } => tasks::reproduce(quick),
         Task::Test { quick } => tasks::test(quick),
     };
     match result {

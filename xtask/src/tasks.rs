@@ -97,6 +97,24 @@ pub fn package() -> Result<(), TaskError> {
     Ok(())
 }
 
+/// The study's estimation grid with the thesis mode, its tables in out/reproduction.
+pub fn reproduce(quick: bool) -> Result<(), TaskError> {
+    let mut cmd = cargo();
+    cmd.args([
+        "run",
+        "--release",
+        "--package",
+        "evaluation",
+        "--bin",
+        "thesis-reproduce",
+        "--",
+    ]);
+    if quick {
+        cmd.arg("--quick");
+    }
+    run(&mut cmd)
+}
+
 /// `cargo xtask demo [--out DIR]`: the README's main job, the closed-loop hover demonstration
 /// through `cosim` (plant, online estimator, NN-RFC: attitude doublets, a lateral cyclic
 /// fault at t = 20 s), then the fault scenarios' metrics for every controller variant, then

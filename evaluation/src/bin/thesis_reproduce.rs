@@ -1,0 +1,76 @@
+//! `cargo xtask reproduce` (or `cargo run --release -p evaluation --bin thesis-reproduce
+//! [-- --quick] [--out DIR]`): the study's estimation grid flown with the estimator's thesis
+//! mode and counted as the study counts ([`evaluation::reproduction`]). Writes
+//! `DIR/thesis_tables.csv` and `DIR/thesis_tables.md` (default `out/reproduction`).
+//! `--quick` flies hover only, ideal and turbulence, DM and MDM, stack 150 (what CI runs).
+
+use std::path::PathBuf;
+
+use clap::Parser;
+use evaluation::EvalError;
+use evaluation::paths::workspace_root;
+use evaluation::reproduction::{Grid, csv, fly, markdown};
+
+/// The study's grid with the thesis mode.
+#[derive(Parser)]
+#[command(name = "thesis-reproduce")]
+struct Options {
+    /// Hover only, stack 150.
+    #[arg(long)]
+    quick: bool,
+    /// Only these trim speeds (m/s: 0, 10, 20; repeatable).
+    #[arg(long)]
+    speed: Vec<f64>,
+    /// Only this case (`ideal` or `noisy`).
+    #[arg(long)]
+    case: Option<String>,
+    /// Only this method (`DM` or `MDM`).
+    #[arg(long)]
+    method: Option<String>,
+    /// Only these stacks (50, 100, 150; repeatable).
+    #[arg(long)]
+    stack: Vec<usize>,
+    /// Output folder (default `out/reproduction`).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+fn main() -> std::process::ExitCode {
+    let o = Options::parse();
+    evaluation::run_main("thesis-reproduce", || reproduce(&o))
+}
+
+fn reproduce(o: &Options) -> Result<(), EvalError> {
+    let out = o
+        .out
+        .clone()
+        .unwrap_or_else(|| workspace_root().join("out/reproduction"));
+    std::fs::create_dir_all(&out).map_err(|e| EvalError::file(&out, e))?;
+    let mut grid = Grid::full();
+    if o.quick {
+        grid.speeds = vec![0];
+        grid.stacks = vec![150];
+    }
+    grid.narrow(&o.speed, o.case.as_deref(), o.method.as_deref(), &o.stack)?;
+    let counts = fly(&grid)?;
+    let csv_path = out.join("thesis_tables.csv");
+    std::fs::write(&csv_path, csv(&counts)).map_err(|e| EvalError::file(&csv_path, e))?;
+    let md_path = out.join("thesis_tables.md");
+    let md = format!(
+        "# The study's estimation tables, reproduced with the thesis mode\n\nCommand: `cargo xtask reproduce`{}. One 3211 flight per control (10 s at 50 Hz, from 0.5 s, 0.5 s unit), each derivative counted on the flight of its control over every step from the first full window to the end: steps within 5% (the study's \"95% confidence\") and, in brackets, within 40% (\"60%\") of the plant's reference. Turbulence: W20 7.6 m/s and 5% sensor noise. At hover the study's count (Kantue 2011, Tables 4.2-4.19) follows ours after the slash.\n{}",
+        if o.quick {
+            " (`--quick`: hover, stack 150)"
+        } else {
+            ""
+        },
+        markdown(&counts)
+    );
+    std::fs::write(&md_path, md).map_err(|e| EvalError::file(&md_path, e))?;
+    println!(
+        "thesis-reproduce: {} cells; wrote {} and {}",
+        counts.len(),
+        csv_path.display(),
+        md_path.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,355 @@
+//! The study's estimation grid flown with the estimator's thesis mode and counted as the
+//! study counts (Kantue 2011, section 4.6, Tables 4.2-4.56): per derivative, the number of
+//! 20 ms steps at which the published estimate is within 5% ("95% confidence") and within
+//! 40% ("60% confidence") of the reference, for stacks (windows) of 50, 100 and 150 samples,
+//! the DM and the MDM, in the ideal and the turbulence case, at 0, 10 and 20 m/s.
+//!
+//! Each derivative is counted on the flight of the control that excites it, as appendix C
+//! flies them (one 3211 per control; [`crate::estimation::FLIGHTS`]), over every step from
+//! the first full window to the end of the flight. The study's own hover counts (Tables
+//! 4.2-4.19) are carried in `evaluation/data/thesis_hover_counts.csv` beside ours.
+
+use fmu_estimator::signals::{DERIVATIVES, derivative};
+use fmu_estimator::{Method, Mode};
+
+use crate::EvalError;
+use crate::estimation::{
+    Case, FLIGHTS, FlightData, NEGLIGIBLE_REFERENCE, SPEEDS, Setting, WINDOWS, replay, simulate,
+};
+
+/// Within this fraction of the reference: the study's "95% confidence".
+pub const HIGH: f64 = 0.05;
+/// Within this fraction: the study's "60% confidence".
+pub const LOW: f64 = 0.40;
+
+/// The flights of the grid: one per control, the heading-lock gyro on (the flight the study
+/// flew; [`FLIGHTS`] adds the pedal flight with the gyro off as a diagnostic).
+pub const GRID_FLIGHTS: [&str; 5] = ["lon", "lat", "col", "ped", "thr"];
+
+/// One cell of the tables.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Count {
+    /// Trim speed (m/s).
+    pub speed: f64,
+    /// The estimator's name of the derivative.
+    pub derivative: &'static str,
+    /// Ideal or turbulence.
+    pub case: Case,
+    /// DM or MDM.
+    pub method: Method,
+    /// Window (samples).
+    pub stack: usize,
+    /// Steps within [`HIGH`] of the reference.
+    pub within_95: usize,
+    /// Steps within [`LOW`].
+    pub within_60: usize,
+    /// Steps counted (from the first full window to the end of the flight).
+    pub scored: usize,
+    /// The reference (SI).
+    pub reference: f64,
+}
+
+/// The study's hover count of one cell.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StudyCount {
+    /// Table number in the thesis.
+    pub table: &'static str,
+    /// Within 95%.
+    pub within_95: usize,
+    /// Within 60%.
+    pub within_60: usize,
+}
+
+/// The study's hover tables, as carried in `evaluation/data/thesis_hover_counts.csv`.
+const STUDY_HOVER: &str = include_str!("../data/thesis_hover_counts.csv");
+
+/// The study's hover count for a cell, if the study gives one.
+pub fn study_hover(
+    derivative: &str,
+    case: Case,
+    method: Method,
+    stack: usize,
+) -> Option<StudyCount> {
+    STUDY_HOVER.lines().skip(1).find_map(|line| {
+        let f: Vec<&str> = line.split(',').collect();
+        let [table, name, c, m, s, high, low] = f[..] else {
+            return None;
+        };
+        let matches = name == derivative
+            && c == case.name()
+            && m == method_name(method)
+            && s.parse() == Ok(stack);
+        matches.then(|| StudyCount {
+            table,
+            within_95: high.parse().unwrap_or(0),
+            within_60: low.parse().unwrap_or(0),
+        })
+    })
+}
+
+/// "DM" or "MDM".
+pub fn method_name(method: Method) -> &'static str {
+    match method {
+        Method::Delta => "DM",
+        Method::ModifiedDelta => "MDM",
+    }
+}
+
+/// The part of the grid to fly.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// Indices into [`SPEEDS`].
+    pub speeds: Vec<usize>,
+    /// Cases.
+    pub cases: Vec<Case>,
+    /// Methods.
+    pub methods: Vec<Method>,
+    /// Windows.
+    pub stacks: Vec<usize>,
+}
+
+impl Grid {
+    /// The study's whole grid.
+    pub fn full() -> Self {
+        Self {
+            speeds: (0..SPEEDS.len()).collect(),
+            cases: vec![Case::Ideal, Case::Noisy],
+            methods: vec![Method::Delta, Method::ModifiedDelta],
+            stacks: WINDOWS.to_vec(),
+        }
+    }
+
+    /// Keeps only the given speeds (m/s), case, method and stacks (each if given); an
+    /// unknown value is an error that names the known ones.
+    pub fn narrow(
+        &mut self,
+        speeds: &[f64],
+        case: Option<&str>,
+        method: Option<&str>,
+        stacks: &[usize],
+    ) -> Result<(), EvalError> {
+        let unknown = |what: &str, value: String, known: &str| {
+            EvalError::Model(format!("unknown {what} {value}: the grid has {known}"))
+        };
+        if !speeds.is_empty() {
+            self.speeds = speeds
+                .iter()
+                .map(|v| {
+                    SPEEDS
+                        .iter()
+                        .position(|s| s == v)
+                        .ok_or_else(|| unknown("speed", v.to_string(), "0, 10 and 20 m/s"))
+                })
+                .collect::<Result<_, _>>()?;
+        }
+        if let Some(c) = case {
+            self.cases = vec![match c {
+                "ideal" => Case::Ideal,
+                "noisy" => Case::Noisy,
+                _ => return Err(unknown("case", c.into(), "ideal and noisy")),
+            }];
+        }
+        if let Some(m) = method {
+            self.methods = vec![match m {
+                "DM" => Method::Delta,
+                "MDM" => Method::ModifiedDelta,
+                _ => return Err(unknown("method", m.into(), "DM and MDM")),
+            }];
+        }
+        if !stacks.is_empty() {
+            if let Some(s) = stacks.iter().find(|s| !WINDOWS.contains(s)) {
+                return Err(unknown("stack", s.to_string(), "50, 100 and 150"));
+            }
+            self.stacks = stacks.to_vec();
+        }
+        Ok(())
+    }
+}
+
+/// Counts one replay of `data` (flight `flight`) at `setting`.
+fn count_flight(
+    data: &FlightData,
+    speed: f64,
+    case: Case,
+    derivatives: &[&'static str],
+    setting: &Setting,
+) -> Result<Vec<Count>, EvalError> {
+    let series = replay(data, &setting.config())?;
+    let first = setting.window - 1;
+    Ok(derivatives
+        .iter()
+        .filter_map(|name| {
+            let k = derivative(name)?;
+            let reference = data.references[k];
+            if reference.abs() < NEGLIGIBLE_REFERENCE {
+                return None;
+            }
+            let scored = &series[first.min(series.len())..];
+            let within = |limit: f64| {
+                scored
+                    .iter()
+                    .filter(|o| (o[k].value - reference).abs() <= limit * reference.abs())
+                    .count()
+            };
+            Some(Count {
+                speed,
+                derivative: DERIVATIVES[k].name,
+                case,
+                method: setting.method,
+                stack: setting.window,
+                within_95: within(HIGH),
+                within_60: within(LOW),
+                scored: scored.len(),
+                reference,
+            })
+        })
+        .collect())
+}
+
+/// Flies `grid` with the thesis mode and counts every cell, in grid order (speed, case,
+/// flight, method, stack).
+pub fn fly(grid: &Grid) -> Result<Vec<Count>, EvalError> {
+    let mut jobs = Vec::new();
+    for &s in &grid.speeds {
+        for &case in &grid.cases {
+            for name in GRID_FLIGHTS {
+                let f = FLIGHTS
+                    .iter()
+                    .position(|f| f.name == name)
+                    .ok_or_else(|| EvalError::Model(format!("no flight {name}")))?;
+                jobs.push((s, case, f));
+            }
+        }
+    }
+    let flown = crate::parallel::map(&jobs, |&(s, case, f)| -> Result<Vec<Count>, EvalError> {
+        let data = simulate(s, case, f)?;
+        let mut counts = Vec::new();
+        for &method in &grid.methods {
+            for &window in &grid.stacks {
+                let setting = Setting {
+                    mode: Mode::Thesis,
+                    method,
+                    window,
+                };
+                counts.extend(count_flight(
+                    &data,
+                    SPEEDS[s],
+                    case,
+                    FLIGHTS[f].derivatives,
+                    &setting,
+                )?);
+            }
+        }
+        Ok(counts)
+    });
+    let mut all = Vec::new();
+    for counts in flown {
+        all.extend(counts?);
+    }
+    Ok(all)
+}
+
+/// The CSV of the counts: `speed,derivative,case,method,stack,within_95,within_60,scored`,
+/// then the reference and the study's hover counts where it gives them (empty otherwise).
+pub fn csv(counts: &[Count]) -> String {
+    let mut out = String::from(
+        "speed,derivative,case,method,stack,within_95,within_60,scored,reference,study_within_95,study_within_60\n",
+    );
+    for c in counts {
+        let study = (c.speed == 0.0)
+            .then(|| study_hover(c.derivative, c.case, c.method, c.stack))
+            .flatten();
+        let (s95, s60) = study.map_or((String::new(), String::new()), |s| {
+            (s.within_95.to_string(), s.within_60.to_string())
+        });
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{s95},{s60}\n",
+            c.speed,
+            c.derivative,
+            c.case.name(),
+            method_name(c.method),
+            c.stack,
+            c.within_95,
+            c.within_60,
+            c.scored,
+            c.reference,
+        ));
+    }
+    out
+}
+
+/// One markdown table per speed and derivative in the study's layout (rows: stacks;
+/// columns: ideal DM, ideal MDM, turbulence DM, turbulence MDM; cells `95(60)`), the study's
+/// hover count beside ours as `ours / study`.
+pub fn markdown(counts: &[Count]) -> String {
+    let mut out = String::new();
+    let mut keys: Vec<(f64, &str)> = Vec::new();
+    for c in counts {
+        if !keys.contains(&(c.speed, c.derivative)) {
+            keys.push((c.speed, c.derivative));
+        }
+    }
+    let columns = [
+        (Case::Ideal, Method::Delta),
+        (Case::Ideal, Method::ModifiedDelta),
+        (Case::Noisy, Method::Delta),
+        (Case::Noisy, Method::ModifiedDelta),
+    ];
+    for (speed, name) in keys {
+        let cells: Vec<&Count> = counts
+            .iter()
+            .filter(|c| c.speed == speed && c.derivative == name)
+            .collect();
+        let scored = cells.iter().map(|c| c.scored).max().unwrap_or(0);
+        let table = (speed == 0.0)
+            .then(|| study_hover(name, Case::Ideal, Method::Delta, 50))
+            .flatten()
+            .map_or(String::new(), |s| format!(", thesis Table {}", s.table));
+        out.push_str(&format!(
+            "\n### {name} at {speed} m/s{table}\n\nSteps within 5% (within 40%) of the reference, out of at most {scored}{}.\n\n| | ideal DM | ideal MDM | turbulence DM | turbulence MDM |\n|---|---|---|---|---|\n",
+            if speed == 0.0 { "; ours / the study's" } else { "" }
+        ));
+        let mut stacks: Vec<usize> = cells.iter().map(|c| c.stack).collect();
+        stacks.sort_unstable();
+        stacks.dedup();
+        for stack in stacks {
+            out.push_str(&format!("| stack {stack} |"));
+            for (case, method) in columns {
+                let ours = cells
+                    .iter()
+                    .find(|c| c.case == case && c.method == method && c.stack == stack);
+                let text = match ours {
+                    None => "".to_owned(),
+                    Some(c) => {
+                        let study = (speed == 0.0)
+                            .then(|| study_hover(name, case, method, stack))
+                            .flatten()
+                            .map_or(String::new(), |s| {
+                                format!(" / {}({})", s.within_95, s.within_60)
+                            });
+                        format!(" {}({}){study}", c.within_95, c.within_60)
+                    }
+                };
+                out.push_str(&format!("{text} |"));
+            }
+            out.push('\n');
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_study_tables_are_carried_whole() {
+        // 18 derivatives x 3 stacks x 4 columns.
+        assert_eq!(STUDY_HOVER.lines().skip(1).count(), 216);
+        let z = study_hover("Z_col", Case::Ideal, Method::Delta, 150).expect("Table 4.9");
+        assert_eq!((z.table, z.within_95, z.within_60), ("4.9", 351, 397));
+        let b = study_hover("B_lat", Case::Noisy, Method::ModifiedDelta, 150).expect("4.19");
+        assert_eq!((b.within_95, b.within_60), (158, 180));
+        assert!(study_hover("M_col", Case::Ideal, Method::Delta, 150).is_none());
+    }
+}
