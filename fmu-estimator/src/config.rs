@@ -91,7 +91,8 @@ pub enum Mode {
     /// predict the new window as well as their held-out samples.
     Adaptive,
     /// Adaptive, with a variable window (the thesis's third recommendation): a third of the
-    /// window after a detected change in the dynamics, growing back one sample per step.
+    /// window after a detected change in the dynamics, growing back one sample per step;
+    /// every due channel trains in the step it falls due (not phased).
     Variable,
     /// The flight-test peer: equation-error least squares on the same window and the same
     /// prefiltered, servo-modelled regressors, with coloured-residual standard errors
@@ -166,8 +167,14 @@ impl Mode {
             Self::Linear => linear,
             Self::Filtered => filtered,
             Self::Adaptive => adaptive,
+            // Not phased: its change detector compares the newest samples with networks
+            // trained on the present window; a network trained on a snapshot up to 0.5 s
+            // old reads as a change, the window collapses to a third and the inputs of a
+            // manoeuvre drop out of it (measured: A_lon never estimated on the hover lon
+            // flight at window 50 with the DM).
             Self::Variable => Variant {
                 variable_window: true,
+                phased_training: false,
                 ..adaptive
             },
             Self::EquationError => Variant {
