@@ -1,0 +1,47 @@
+//! The reduced reproduction CI runs (the full grid is `cargo xtask reproduce`): hover, ideal,
+//! stack 150, DM and MDM, with the thesis mode, counted as the study counts, beside the
+//! study's Tables 4.2-4.19. It holds the cells that reproduce (the MDM's X_theta, X_a1 and
+//! M_a1: at least half of the study's count, the goal) and that the table carries
+//! the study's numbers; the DM cells that do not reproduce are reported, not asserted.
+
+use evaluation::estimation::Case;
+use evaluation::reproduction::{Grid, csv, fly, markdown, study_hover};
+use fmu_estimator::Method;
+
+#[test]
+fn the_mdm_at_stack_150_reproduces_the_study_s_longitudinal_counts_at_hover() {
+    let mut grid = Grid::full();
+    grid.narrow(&[0.0], Some("ideal"), None, &[150])
+        .expect("a part of the grid");
+    let counts = fly(&grid).expect("the flights");
+    // 18 derivatives with a reference at hover (M_col's is 0), two methods.
+    assert_eq!(counts.len(), 36);
+    for c in &counts {
+        assert!(
+            c.within_95 <= c.within_60 && c.within_60 <= c.scored,
+            "{c:?}"
+        );
+        assert_eq!(c.scored, 500 - 150 + 1);
+    }
+    for name in ["X_theta", "X_a1", "M_a1"] {
+        let ours = counts
+            .iter()
+            .find(|c| c.derivative == name && c.method == Method::ModifiedDelta)
+            .expect("counted");
+        let study = study_hover(name, Case::Ideal, Method::ModifiedDelta, 150).expect("study");
+        assert!(
+            2 * ours.within_95 >= study.within_95,
+            "{name}: {} against the study's {}",
+            ours.within_95,
+            study.within_95
+        );
+    }
+    let table = csv(&counts);
+    assert!(table.starts_with(
+        "speed,derivative,case,method,stack,within_95,within_60,scored,reference,study_within_95,study_within_60\n"
+    ));
+    assert!(table.contains(",Z_col,ideal,DM,150,") && table.contains(",351,397\n"));
+    let md = markdown(&counts);
+    assert!(md.contains("### Z_col at 0 m/s, thesis Table 4.9"), "{md}");
+    assert!(md.contains("/ 351(397)"), "{md}");
+}
