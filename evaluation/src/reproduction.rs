@@ -106,6 +106,12 @@ pub struct Grid {
     pub methods: Vec<Method>,
     /// Windows.
     pub stacks: Vec<usize>,
+    /// newrb's spread, if not the thesis's (a hypothesis to measure, not the study's setting).
+    pub spread: Option<f64>,
+    /// newrb's MSE goal, if not the thesis's (likewise).
+    pub goal: Option<f64>,
+    /// Feed the networks the servo models' deflections instead of the commands (likewise).
+    pub servo_model: bool,
 }
 
 impl Grid {
@@ -116,6 +122,9 @@ impl Grid {
             cases: vec![Case::Ideal, Case::Noisy],
             methods: vec![Method::Delta, Method::ModifiedDelta],
             stacks: WINDOWS.to_vec(),
+            spread: None,
+            goal: None,
+            servo_model: false,
         }
     }
 
@@ -173,8 +182,17 @@ fn count_flight(
     case: Case,
     derivatives: &[&'static str],
     setting: &Setting,
+    grid: &Grid,
 ) -> Result<Vec<Count>, EvalError> {
-    let series = replay(data, &setting.config())?;
+    let mut config = setting.config();
+    if let Some(s) = grid.spread {
+        config.spread = s;
+    }
+    if let Some(g) = grid.goal {
+        config.goal = g;
+    }
+    config.variant.servo_model |= grid.servo_model;
+    let series = replay(data, &config)?;
     let first = setting.window - 1;
     Ok(derivatives
         .iter()
@@ -237,6 +255,7 @@ pub fn fly(grid: &Grid) -> Result<Vec<Count>, EvalError> {
                     case,
                     FLIGHTS[f].derivatives,
                     &setting,
+                    grid,
                 )?);
             }
         }

@@ -30,6 +30,16 @@ struct Options {
     /// Only these stacks (50, 100, 150; repeatable).
     #[arg(long)]
     stack: Vec<usize>,
+    /// newrb's spread instead of the thesis's 0.8326 (to measure a hypothesis).
+    #[arg(long)]
+    spread: Option<f64>,
+    /// newrb's MSE goal instead of the thesis's 1e-7 (to measure a hypothesis).
+    #[arg(long)]
+    goal: Option<f64>,
+    /// Feed the networks the nominal servo models' deflections instead of the commands (to
+    /// measure a hypothesis).
+    #[arg(long)]
+    servo_model: bool,
     /// Output folder (default `out/reproduction`).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -52,6 +62,9 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
         grid.stacks = vec![150];
     }
     grid.narrow(&o.speed, o.case.as_deref(), o.method.as_deref(), &o.stack)?;
+    grid.spread = o.spread;
+    grid.goal = o.goal;
+    grid.servo_model = o.servo_model;
     let counts = fly(&grid)?;
     let csv_path = out.join("thesis_tables.csv");
     std::fs::write(&csv_path, csv(&counts)).map_err(|e| EvalError::file(&csv_path, e))?;
