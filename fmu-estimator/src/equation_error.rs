@@ -222,6 +222,7 @@ impl EquationError {
     /// slope; the standard error, quantile, contribution and inflation (the costly part: a
     /// sum over every lag) only the inputs marked in `judged`, the others keep their "not
     /// identifiable" values.
+    #[allow(clippy::needless_range_loop)] // regressor indices, as the algebra reads
     pub fn fit(&mut self, y: &[f64], judged: &[bool; N_INPUTS]) -> Option<Fit> {
         let (rows, p) = (self.rows, self.p);
         if p == 0 || y.len() < rows {
@@ -279,8 +280,11 @@ impl EquationError {
             let lag_products = &self.lag_products[a * self.max_rows..a * self.max_rows + rows];
             let white = lag_products[0] * self.autocorrelation[0];
             let mut coloured = white;
-            for l in 1..=lags {
-                coloured += 2.0 * self.autocorrelation[l] * lag_products[l];
+            for (r, products) in self.autocorrelation[1..=lags]
+                .iter()
+                .zip(&lag_products[1..=lags])
+            {
+                coloured += 2.0 * r * products;
             }
             let var = coloured.max(white);
             out.standard_error[input] = var.sqrt() * self.scale[a];
