@@ -10,7 +10,7 @@
 //! 4.2-4.19) are carried in `evaluation/data/thesis_hover_counts.csv` beside ours.
 
 use fmu_estimator::signals::{DERIVATIVES, derivative};
-use fmu_estimator::{Method, Mode};
+use fmu_estimator::{Config, Method, Mode};
 
 use crate::EvalError;
 use crate::estimation::{
@@ -112,6 +112,9 @@ pub struct Grid {
     pub goal: Option<f64>,
     /// Feed the networks the servo models' deflections instead of the commands (likewise).
     pub servo_model: bool,
+    /// Count the FMU's shipped default (its settings, the grid's window and method) instead
+    /// of the thesis mode: what goes beyond the study, counted the study's way.
+    pub shipped: bool,
 }
 
 impl Grid {
@@ -125,6 +128,7 @@ impl Grid {
             spread: None,
             goal: None,
             servo_model: false,
+            shipped: false,
         }
     }
 
@@ -184,7 +188,15 @@ fn count_flight(
     setting: &Setting,
     grid: &Grid,
 ) -> Result<Vec<Count>, EvalError> {
-    let mut config = setting.config();
+    let mut config = if grid.shipped {
+        Config {
+            window: setting.window,
+            method: setting.method,
+            ..fmu_estimator::fmu::default_config().map_err(EvalError::Model)?
+        }
+    } else {
+        setting.config()
+    };
     if let Some(s) = grid.spread {
         config.spread = s;
     }
@@ -224,8 +236,8 @@ fn count_flight(
         .collect())
 }
 
-/// Flies `grid` with the thesis mode and counts every cell, in grid order (speed, case,
-/// flight, method, stack).
+/// Flies `grid` with the thesis mode (or the shipped default) and counts every cell, in grid
+/// order (speed, case, flight, method, stack).
 pub fn fly(grid: &Grid) -> Result<Vec<Count>, EvalError> {
     let mut jobs = Vec::new();
     for &s in &grid.speeds {

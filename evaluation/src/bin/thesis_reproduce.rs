@@ -40,6 +40,10 @@ struct Options {
     /// measure a hypothesis).
     #[arg(long)]
     servo_model: bool,
+    /// Count the FMU's shipped default instead of the thesis mode (default output
+    /// `out/reproduction/shipped`).
+    #[arg(long)]
+    shipped: bool,
     /// Output folder (default `out/reproduction`).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -51,10 +55,10 @@ fn main() -> std::process::ExitCode {
 }
 
 fn reproduce(o: &Options) -> Result<(), EvalError> {
-    let out = o
-        .out
-        .clone()
-        .unwrap_or_else(|| workspace_root().join("out/reproduction"));
+    let out = o.out.clone().unwrap_or_else(|| {
+        let out = workspace_root().join("out/reproduction");
+        if o.shipped { out.join("shipped") } else { out }
+    });
     std::fs::create_dir_all(&out).map_err(|e| EvalError::file(&out, e))?;
     let mut grid = Grid::full();
     if o.quick {
@@ -65,12 +69,23 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.spread = o.spread;
     grid.goal = o.goal;
     grid.servo_model = o.servo_model;
+    grid.shipped = o.shipped;
     let counts = fly(&grid)?;
     let csv_path = out.join("thesis_tables.csv");
     std::fs::write(&csv_path, csv(&counts)).map_err(|e| EvalError::file(&csv_path, e))?;
     let md_path = out.join("thesis_tables.md");
     let md = format!(
-        "# The study's estimation tables, reproduced with the thesis mode\n\nCommand: `cargo xtask reproduce`{}. One 3211 flight per control (10 s at 50 Hz, from 0.5 s, 0.5 s unit), each derivative counted on the flight of its control over every step from the first full window to the end: steps within 5% (the study's \"95% confidence\") and, in brackets, within 40% (\"60%\") of the plant's reference. Turbulence: W20 7.6 m/s and 5% sensor noise. At hover the study's count (Kantue 2011, Tables 4.2-4.19) follows ours after the slash.\n{}",
+        "# The study's estimation tables, {}\n\nCommand: `{}`{}. One 3211 flight per control (10 s at 50 Hz, from 0.5 s, 0.5 s unit), each derivative counted on the flight of its control over every step from the first full window to the end: steps within 5% (the study's \"95% confidence\") and, in brackets, within 40% (\"60%\") of the plant's reference. Turbulence: W20 7.6 m/s and 5% sensor noise. At hover the study's count (Kantue 2011, Tables 4.2-4.19) follows ours after the slash.\n{}",
+        if o.shipped {
+            "counted for the shipped default (adaptive mode, the FMU's settings at each stack and method)"
+        } else {
+            "reproduced with the thesis mode"
+        },
+        if o.shipped {
+            "cargo run --release -p evaluation --bin thesis-reproduce -- --shipped"
+        } else {
+            "cargo xtask reproduce"
+        },
         if o.quick {
             " (`--quick`: hover, stack 150)"
         } else {
