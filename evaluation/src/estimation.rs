@@ -315,10 +315,15 @@ impl Setting {
 
     /// "DM" or "MDM".
     pub fn method_name(&self) -> &'static str {
-        match self.method {
-            Method::Delta => "DM",
-            Method::ModifiedDelta => "MDM",
-        }
+        method_name(self.method)
+    }
+}
+
+/// A method's name in tables: "DM" or "MDM".
+pub fn method_name(method: Method) -> &'static str {
+    match method {
+        Method::Delta => "DM",
+        Method::ModifiedDelta => "MDM",
     }
 }
 

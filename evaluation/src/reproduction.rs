@@ -14,7 +14,8 @@ use fmu_estimator::{Config, Method, Mode};
 
 use crate::EvalError;
 use crate::estimation::{
-    Case, FLIGHTS, FlightData, NEGLIGIBLE_REFERENCE, SPEEDS, Setting, WINDOWS, replay, simulate,
+    Case, FLIGHTS, FlightData, NEGLIGIBLE_REFERENCE, SPEEDS, Setting, WINDOWS, method_name, replay,
+    simulate,
 };
 
 /// Within this fraction of the reference: the study's "95% confidence".
@@ -85,14 +86,6 @@ pub fn study_hover(
             within_60: low.parse().unwrap_or(0),
         })
     })
-}
-
-/// "DM" or "MDM".
-pub fn method_name(method: Method) -> &'static str {
-    match method {
-        Method::Delta => "DM",
-        Method::ModifiedDelta => "MDM",
-    }
 }
 
 /// The part of the grid to fly.

@@ -18,7 +18,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Parser;
 use evaluation::estimation::{
-    Case, FLIGHTS, METHODS, Row, SPEEDS, STEP, Setting, WINDOWS, evaluate_flight, simulate,
+    Case, FLIGHTS, METHODS, Row, SPEEDS, STEP, Setting, WINDOWS, evaluate_flight, method_name,
+    simulate,
 };
 use evaluation::paths::workspace_root;
 use fmu_estimator::signals::{DERIVATIVES, N_DERIVATIVES};
@@ -422,12 +423,7 @@ fn table_markdown(rows: &[Row], settings: &[Setting], quick: bool) -> String {
                 if cols.is_empty() {
                     continue;
                 }
-                let _ = writeln!(
-                    s,
-                    "### {} {sp} m/s, {}\n",
-                    case.name(),
-                    if method == Method::Delta { "DM" } else { "MDM" }
-                );
+                let _ = writeln!(s, "### {} {sp} m/s, {}\n", case.name(), method_name(method));
                 let _ = write!(s, "| derivative | reference |");
                 for c in &cols {
                     let _ = write!(s, " {} {} |", c.mode.name(), c.window);
