@@ -408,8 +408,6 @@ impl Estimator {
             }
             if self.train(c) {
                 retrained += 1;
-                self.retrains += 1;
-                self.extract(c);
             }
         }
         retrained
@@ -518,12 +516,7 @@ impl Estimator {
             ),
         };
         self.schedule.due_since[c] = None;
-        if !self.record(c, report) {
-            return 0;
-        }
-        self.retrains += 1;
-        self.extract(c);
-        1
+        usize::from(self.adopt(c, report))
     }
 
     /// The equation-error fit of every identified channel on the present window, and the
@@ -754,7 +747,8 @@ impl Estimator {
         [s / 2.0, s, 2.0 * s, 4.0 * s]
     }
 
-    /// Trains channel `c` on the loaded window; false if the target is unusable.
+    /// Trains channel `c` on the loaded window and reads its derivatives off the new
+    /// network; false if the target is unusable.
     fn train(&mut self, c: usize) -> bool {
         let training = self.training(c);
         let spreads = self.spreads();
@@ -769,16 +763,22 @@ impl Estimator {
             let b = SQRT_LN2 / self.config.spread;
             w.trainer.train(d, &w.active, &w.scaling, b, &training, net)
         };
-        self.record(c, report)
+        self.adopt(c, report)
     }
 
-    /// Records the outcome of channel `c`'s training; whether it has a network.
-    fn record(&mut self, c: usize, report: Option<TrainingReport>) -> bool {
+    /// Records the outcome of channel `c`'s training and, when it gave a network, counts it
+    /// and reads the channel's derivatives off it; whether it gave one.
+    fn adopt(&mut self, c: usize, report: Option<TrainingReport>) -> bool {
         let ch = &mut self.nets[c];
         ch.trained = report.is_some();
         ch.fit_mse = report.map_or(f64::INFINITY, |r| r.holdout_mse);
         ch.predicted.fill(false);
-        ch.trained
+        let trained = ch.trained;
+        if trained {
+            self.retrains += 1;
+            self.extract(c);
+        }
+        trained
     }
 
     /// Reads channel `c`'s derivatives off its new network.

@@ -192,24 +192,18 @@ pub struct HoldoutChoice {
 
 /// The even (fitting) and odd (held-out) sample indices of `rows` samples.
 fn halves(rows: usize) -> (&'static [usize], &'static [usize]) {
-    static EVEN: [usize; crate::config::MAX_WINDOW] = {
+    /// first, first + 2, first + 4, ...
+    const fn every_other(first: usize) -> [usize; crate::config::MAX_WINDOW] {
         let mut a = [0; crate::config::MAX_WINDOW];
         let mut k = 0;
         while k < a.len() {
-            a[k] = 2 * k;
+            a[k] = first + 2 * k;
             k += 1;
         }
         a
-    };
-    static ODD: [usize; crate::config::MAX_WINDOW] = {
-        let mut a = [0; crate::config::MAX_WINDOW];
-        let mut k = 0;
-        while k < a.len() {
-            a[k] = 2 * k + 1;
-            k += 1;
-        }
-        a
-    };
+    }
+    static EVEN: [usize; crate::config::MAX_WINDOW] = every_other(0);
+    static ODD: [usize; crate::config::MAX_WINDOW] = every_other(1);
     (&EVEN[..rows.div_ceil(2)], &ODD[..rows / 2])
 }
 
