@@ -376,4 +376,28 @@ mod tests {
         assert_eq!((b.within_95, b.within_60), (158, 180));
         assert!(study_hover("M_col", Case::Ideal, Method::Delta, 150).is_none());
     }
+
+    #[test]
+    fn a_part_of_the_grid_outside_it_is_refused_with_what_it_has() {
+        let mut grid = Grid::full();
+        for (speeds, case, method, stacks, named) in [
+            (&[5.0][..], None, None, &[][..], "0, 10 and 20 m/s"),
+            (&[], Some("windy"), None, &[], "ideal and noisy"),
+            (&[], None, Some("LS"), &[], "DM and MDM"),
+            (&[], None, None, &[120][..], "50, 100 and 150"),
+        ] {
+            let e = grid
+                .narrow(speeds, case, method, stacks)
+                .expect_err("outside the grid")
+                .to_string();
+            assert!(e.contains(named), "{e}");
+        }
+        assert_eq!(grid, Grid::full(), "a refused part leaves the grid whole");
+        grid.narrow(&[20.0], Some("noisy"), Some("DM"), &[50])
+            .expect("inside the grid");
+        assert_eq!(
+            (grid.speeds, grid.cases, grid.methods, grid.stacks),
+            (vec![2], vec![Case::Noisy], vec![Method::Delta], vec![50])
+        );
+    }
 }
