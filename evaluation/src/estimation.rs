@@ -146,17 +146,47 @@ pub struct FlightData {
     pub seed: u64,
 }
 
+/// When the 3211 of an identification flight starts, its unit and how long the flight is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    /// Start of the 3211 (s).
+    pub start: f64,
+    /// Unit time of the 3211 (s; the multistep lasts 7 units).
+    pub unit: f64,
+    /// Flight length (steps of [`STEP`]).
+    pub steps: usize,
+}
+
+impl Timing {
+    /// The accuracy evaluation's flights: from 0.5 s with a 0.5 s unit, 10 s.
+    pub const EVALUATION: Self = Self {
+        start: START,
+        unit: UNIT_TIME,
+        steps: STEPS,
+    };
+}
+
 /// Flies `flight` at `speed` in `case` with the plant library.
 pub fn simulate(
     speed_index: usize,
     case: Case,
     flight_index: usize,
 ) -> Result<FlightData, EvalError> {
+    simulate_timed(speed_index, case, flight_index, Timing::EVALUATION)
+}
+
+/// Flies `flight` at `speed` in `case` with the 3211 timed by `timing`.
+pub fn simulate_timed(
+    speed_index: usize,
+    case: Case,
+    flight_index: usize,
+    timing: Timing,
+) -> Result<FlightData, EvalError> {
     let flight = FLIGHTS[flight_index];
     let seed = BASE_SEED + 10 * speed_index as u64 + flight_index as u64;
     let controls = |t: f64| {
         let mut c = [0.0; 5];
-        c[flight.control] = multistep_3211(t, START, UNIT_TIME, flight.amplitude);
+        c[flight.control] = multistep_3211(t, timing.start, timing.unit, flight.amplitude);
         c
     };
     fly_plant(
@@ -164,7 +194,7 @@ pub fn simulate(
         case,
         seed,
         flight.gyro,
-        STEPS,
+        timing.steps,
         controls,
     )
 }

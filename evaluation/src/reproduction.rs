@@ -14,8 +14,8 @@ use fmu_estimator::{Config, Method, Mode};
 
 use crate::EvalError;
 use crate::estimation::{
-    Case, FLIGHTS, FlightData, NEGLIGIBLE_REFERENCE, SPEEDS, Setting, WINDOWS, method_name, replay,
-    simulate,
+    Case, FLIGHTS, FlightData, NEGLIGIBLE_REFERENCE, SPEEDS, STEP, Setting, Timing, WINDOWS,
+    method_name, replay, simulate_timed,
 };
 
 /// Within this fraction of the reference: the study's "95% confidence".
@@ -105,6 +105,14 @@ pub struct Grid {
     pub goal: Option<f64>,
     /// Feed the networks the servo models' deflections instead of the commands (likewise).
     pub servo_model: bool,
+    /// Train the thesis mode's DM networks on absolute values, as thesis 4.5.3 describes the
+    /// DM, instead of the sample differences appendix C prepares for both methods (likewise).
+    pub dm_on_absolute_values: bool,
+    /// When the 3211 starts, its unit and the flight length.
+    pub timing: Timing,
+    /// Start the window full of trim samples (zero perturbations), as a tapped delay line
+    /// starts, and score from the first step (likewise).
+    pub zero_padded: bool,
     /// Count the FMU's shipped default (its settings, the grid's window and method) instead
     /// of the thesis mode: what goes beyond the study, counted the study's way.
     pub shipped: bool,
@@ -121,6 +129,9 @@ impl Grid {
             spread: None,
             goal: None,
             servo_model: false,
+            dm_on_absolute_values: false,
+            timing: Timing::EVALUATION,
+            zero_padded: false,
             shipped: false,
         }
     }
@@ -170,6 +181,41 @@ impl Grid {
         }
         Ok(())
     }
+
+    /// Times the 3211 from `start` (s) with unit `unit` (s) in a flight of `length` (s), each
+    /// the evaluation's if not given; a flight shorter than the multistep or the largest
+    /// stack, or a negative or non-finite time, is an error.
+    pub fn retime(
+        &mut self,
+        start: Option<f64>,
+        unit: Option<f64>,
+        length: Option<f64>,
+    ) -> Result<(), EvalError> {
+        let start = start.unwrap_or(self.timing.start);
+        let unit = unit.unwrap_or(self.timing.unit);
+        let length = length.unwrap_or(self.timing.steps as f64 * STEP);
+        let largest_stack = self.stacks.iter().copied().max().unwrap_or(0) as f64 * STEP;
+        let shortest = (start + 7.0 * unit).max(largest_stack);
+        let in_range = start.is_finite()
+            && start >= 0.0
+            && unit.is_finite()
+            && unit > 0.0
+            && length.is_finite()
+            && length > shortest;
+        if !in_range {
+            return Err(EvalError::Model(format!(
+                "a 3211 from {start} s with a {unit} s unit in a {length} s flight: the start \
+                 must be at least 0, the unit above 0 and the flight longer than {shortest} s \
+                 (the multistep and the largest stack)"
+            )));
+        }
+        self.timing = Timing {
+            start,
+            unit,
+            steps: (length / STEP).round() as usize,
+        };
+        Ok(())
+    }
 }
 
 /// Counts one replay of `data` (flight `flight`) at `setting`.
@@ -197,8 +243,17 @@ fn count_flight(
         config.goal = g;
     }
     config.variant.servo_model |= grid.servo_model;
-    let series = replay(data, &config)?;
-    let first = setting.window - 1;
+    config.variant.dm_on_differences &= !grid.dm_on_absolute_values;
+    let (series, first) = if grid.zero_padded {
+        let pad = setting.window - 1;
+        let mut padded = data.clone();
+        padded
+            .samples
+            .splice(0..0, std::iter::repeat_n(Default::default(), pad));
+        (replay(&padded, &config)?, pad)
+    } else {
+        (replay(data, &config)?, setting.window - 1)
+    };
     Ok(derivatives
         .iter()
         .filter_map(|name| {
@@ -245,7 +300,7 @@ pub fn fly(grid: &Grid) -> Result<Vec<Count>, EvalError> {
         }
     }
     let flown = crate::parallel::map(&jobs, |&(s, case, f)| -> Result<Vec<Count>, EvalError> {
-        let data = simulate(s, case, f)?;
+        let data = simulate_timed(s, case, f, grid.timing)?;
         let mut counts = Vec::new();
         for &method in &grid.methods {
             for &window in &grid.stacks {
@@ -399,5 +454,27 @@ mod tests {
             (grid.speeds, grid.cases, grid.methods, grid.stacks),
             (vec![2], vec![Case::Noisy], vec![Method::Delta], vec![50])
         );
+    }
+
+    #[test]
+    fn a_flight_too_short_or_a_time_out_of_range_is_refused_and_the_timing_kept() {
+        let mut grid = Grid::full();
+        for (start, unit, length) in [
+            (Some(-1.0), None, None),
+            (None, Some(0.0), None),
+            (None, Some(f64::NAN), None),
+            (None, None, Some(2.9)),
+            (None, Some(1.0), Some(7.0)),
+        ] {
+            let e = grid
+                .retime(start, unit, length)
+                .expect_err("refused")
+                .to_string();
+            assert!(e.contains("longer than"), "{e}");
+        }
+        assert_eq!(grid.timing, Timing::EVALUATION);
+        grid.retime(Some(1.0), Some(1.0), Some(12.0))
+            .expect("a 7 s multistep in 12 s");
+        assert_eq!(grid.timing.steps, 600);
     }
 }

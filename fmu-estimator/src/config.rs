@@ -26,6 +26,12 @@ pub struct Variant {
     pub gyro_model: bool,
     /// Modified Delta Method: subtract the network's response to zero differences.
     pub zero_corrected: bool,
+    /// Delta Method: train on sample-to-sample differences, as appendix C prepares the data
+    /// for both methods (`input_set = diff(input_set')'` before either is applied), instead
+    /// of absolute values (the DM as thesis 4.5.3 describes it); the central differences are
+    /// then taken about each difference. The thesis mode only.
+    #[serde(default)]
+    pub dm_on_differences: bool,
     /// Which inputs are dropped.
     pub drop_rule: DropRule,
     /// Smallest |Δx| used as an MDM denominator: absolute (thesis 1e-5) when `None`,
@@ -60,6 +66,7 @@ impl Variant {
         servo_model: false,
         gyro_model: false,
         zero_corrected: false,
+        dm_on_differences: true,
         drop_rule: DropRule::Thesis,
         relative_min_step: None,
         excitation_gate: None,
@@ -143,6 +150,7 @@ impl Mode {
             scaling: true,
             servo_model: true,
             zero_corrected: true,
+            dm_on_differences: false,
             drop_rule: DropRule::Sized,
             relative_min_step: Some(RELATIVE_MIN_STEP),
             excitation_gate: Some(EXCITATION_GATE),

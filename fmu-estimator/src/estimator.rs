@@ -534,7 +534,7 @@ impl Estimator {
             let mean = s / n as f64;
             self.work.excitation[i] = (ss / n as f64 - mean * mean).max(0.0).sqrt();
         }
-        let intercept = self.config.method == Method::Delta;
+        let intercept = !self.differenced();
         let w = &mut self.work;
         let factored =
             !w.active.is_empty() && w.equation_error.factor(&w.x, w.rows, &w.active, intercept);
@@ -619,10 +619,10 @@ impl Estimator {
     /// Copies the newest `span` samples into training rows: absolute values (DM) or
     /// differences (MDM).
     fn fill_training_data(&mut self) {
+        let diff = self.differenced();
         let w = &mut self.work;
         let n = self.span.min(self.window.len());
         let first = self.window.len() - n;
-        let diff = self.config.method == Method::ModifiedDelta;
         w.rows = if diff { n - 1 } else { n };
         for r in 0..w.rows {
             let (now, before) = if diff {
@@ -642,8 +642,15 @@ impl Estimator {
         }
     }
 
+    /// Whether the networks are trained on sample-to-sample differences (the MDM, and the DM
+    /// with [`crate::Variant::dm_on_differences`]) rather than absolute values.
+    fn differenced(&self) -> bool {
+        self.config.method == Method::ModifiedDelta || self.config.variant.dm_on_differences
+    }
+
     /// The inputs that carry information in this window, and their scaling.
     fn choose_inputs(&mut self) {
+        let differenced = self.differenced();
         let w = &mut self.work;
         w.active.clear();
         w.scaling.offset.clear();
@@ -660,11 +667,14 @@ impl Estimator {
                 // Appendix C (written for the MDM's differences) keeps a signal unless both
                 // hold, its mean compared signed; for the DM's absolute values only the
                 // spread can say a signal is constant.
-                DropRule::Thesis => match self.config.method {
-                    Method::ModifiedDelta => !(std < 1e-6 && mean < 1e-7),
-                    Method::Delta => std >= 1e-6,
-                },
-                DropRule::Sized => std > sized_floor(i, self.config.method),
+                DropRule::Thesis => {
+                    if differenced {
+                        !(std < 1e-6 && mean < 1e-7)
+                    } else {
+                        std >= 1e-6
+                    }
+                }
+                DropRule::Sized => std > sized_floor(i, differenced),
             };
             if keep {
                 w.active.push(i);
@@ -683,7 +693,7 @@ impl Estimator {
     fn row_slot(&self, r: usize) -> usize {
         let n = self.span.min(self.window.len());
         let first = self.window.len() - n;
-        let newest = first + r + usize::from(self.config.method == Method::ModifiedDelta);
+        let newest = first + r + usize::from(self.differenced());
         self.window.slot(newest)
     }
 
@@ -855,17 +865,13 @@ fn column_max_abs(x: &[f64], rows: usize, i: usize) -> f64 {
 /// The spread below which input `i` counts as constant: about a thousandth of the signal's
 /// excursion in an identification flight (velocities 1 m/s, rates 0.1 rad/s, attitudes and
 /// flapping 0.01 rad, controls 0.005 rad), and a tenth of that for sample differences.
-fn sized_floor(i: usize, method: Method) -> f64 {
+fn sized_floor(i: usize, differenced: bool) -> f64 {
     let typical = match i {
         0..=2 => 1.0,
         3..=5 => 0.1,
         6..=9 => 0.01,
         _ => 0.005,
     };
-    let per_sample = if method == Method::ModifiedDelta {
-        0.1
-    } else {
-        1.0
-    };
+    let per_sample = if differenced { 0.1 } else { 1.0 };
     1e-3 * typical * per_sample
 }

@@ -136,7 +136,7 @@
     <ScalarVariable name="mode" valueReference="100" description="0 thesis (appendix C), 1 scaled, 2 linear, 3 filtered, 4 adaptive, 5 variable window, 6 equation-error least squares (the flight-test peer)" causality="parameter" variability="fixed">
       <Integer min="0" max="6" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="method" valueReference="101" description="0 Delta Method (absolute values), 1 Modified Delta Method (differences)" causality="parameter" variability="fixed">
+    <ScalarVariable name="method" valueReference="101" description="0 Delta Method (central differences of a network of absolute values; of sample differences in mode 0, as appendix C trains both methods), 1 Modified Delta Method (a network of sample differences, one input at a time)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="window" valueReference="102" description="moving window length in samples (thesis: 50, 100, 150)" causality="parameter" variability="fixed">

@@ -1,15 +1,16 @@
 //! The reduced reproduction CI runs (the full grid is `cargo xtask reproduce`): hover, ideal,
 //! stack 150, DM and MDM, with the thesis mode, counted as the study counts, beside the
-//! study's Tables 4.2-4.19. It holds the cells that reproduce (the MDM's X_theta, X_a1 and
-//! M_a1: at least half of the study's count, the goal) and that the table carries
-//! the study's numbers; the DM cells that do not reproduce are reported, not asserted.
+//! study's Tables 4.2-4.19. It holds the cells that reproduce (X_theta, X_a1 and M_a1 with
+//! both methods and L_b1 with the DM: at least half of the study's count, the goal)
+//! and that the table carries the study's numbers; the flapping and collective cells that do
+//! not reproduce (A_a1, A_lon, Z_col) are reported, not asserted.
 
 use evaluation::estimation::Case;
 use evaluation::reproduction::{Grid, csv, fly, markdown, study_hover};
 use fmu_estimator::Method;
 
 #[test]
-fn the_mdm_at_stack_150_reproduces_the_study_s_longitudinal_counts_at_hover() {
+fn stack_150_reproduces_the_study_s_longitudinal_and_roll_counts_at_hover() {
     let mut grid = Grid::full();
     grid.narrow(&[0.0], Some("ideal"), None, &[150])
         .expect("a part of the grid");
@@ -23,15 +24,24 @@ fn the_mdm_at_stack_150_reproduces_the_study_s_longitudinal_counts_at_hover() {
         );
         assert_eq!(c.scored, 500 - 150 + 1);
     }
-    for name in ["X_theta", "X_a1", "M_a1"] {
+    let reproduced = [
+        ("X_theta", Method::ModifiedDelta),
+        ("X_a1", Method::ModifiedDelta),
+        ("M_a1", Method::ModifiedDelta),
+        ("X_theta", Method::Delta),
+        ("X_a1", Method::Delta),
+        ("M_a1", Method::Delta),
+        ("L_b1", Method::Delta),
+    ];
+    for (name, method) in reproduced {
         let ours = counts
             .iter()
-            .find(|c| c.derivative == name && c.method == Method::ModifiedDelta)
+            .find(|c| c.derivative == name && c.method == method)
             .expect("counted");
-        let study = study_hover(name, Case::Ideal, Method::ModifiedDelta, 150).expect("study");
+        let study = study_hover(name, Case::Ideal, method, 150).expect("study");
         assert!(
             2 * ours.within_95 >= study.within_95,
-            "{name}: {} against the study's {}",
+            "{name} {method:?}: {} against the study's {}",
             ours.within_95,
             study.within_95
         );

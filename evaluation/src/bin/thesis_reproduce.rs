@@ -40,6 +40,23 @@ struct Options {
     /// measure a hypothesis).
     #[arg(long)]
     servo_model: bool,
+    /// Train the DM's networks on absolute values as thesis 4.5.3 describes the DM, not on
+    /// the sample differences appendix C prepares for both methods (to measure a hypothesis).
+    #[arg(long)]
+    dm_on_absolute_values: bool,
+    /// Start of the 3211 (s; default 0.5).
+    #[arg(long)]
+    start: Option<f64>,
+    /// Unit time of the 3211 (s; default 0.5: a 3.5 s multistep).
+    #[arg(long)]
+    unit_time: Option<f64>,
+    /// Flight length (s; default 10).
+    #[arg(long)]
+    length: Option<f64>,
+    /// Start each window full of trim samples and score from the first step (to measure a
+    /// hypothesis).
+    #[arg(long)]
+    zero_padded: bool,
     /// Count the FMU's shipped default instead of the thesis mode (default output
     /// `out/reproduction/shipped`).
     #[arg(long)]
@@ -69,6 +86,9 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.spread = o.spread;
     grid.goal = o.goal;
     grid.servo_model = o.servo_model;
+    grid.dm_on_absolute_values = o.dm_on_absolute_values;
+    grid.zero_padded = o.zero_padded;
+    grid.retime(o.start, o.unit_time, o.length)?;
     grid.shipped = o.shipped;
     let counts = fly(&grid)?;
     let csv_path = out.join("thesis_tables.csv");

@@ -54,7 +54,7 @@ pub const SETTINGS: [Field<Settings>; 11] = [
         "method",
         method,
         integer 0..=1,
-        "0 Delta Method (absolute values), 1 Modified Delta Method (differences)"
+        "0 Delta Method (central differences of a network of absolute values; of sample differences in mode 0, as appendix C trains both methods), 1 Modified Delta Method (a network of sample differences, one input at a time)"
     ),
     field!(
         Settings,
