@@ -5,8 +5,11 @@
 //! the DM and the MDM, in the ideal and the turbulence case, at 0, 10 and 20 m/s.
 //!
 //! Each derivative is counted on the flight of the control that excites it, as appendix C
-//! flies them (one 3211 per control; [`crate::estimation::FLIGHTS`]), over every step from
-//! the first full window to the end of the flight. The study's own hover counts (Tables
+//! flies them (one 3211 per control; [`crate::estimation::FLIGHTS`]), over every step of the
+//! flight, the window starting full of trim samples: appendix C loops over every time step
+//! from the first (`for cd = 1:counter`), each a full-width window row of the simulation's
+//! buffer, so the study's window was padded from t = 0 and its estimates scored from there.
+//! The study's own hover counts (Tables
 //! 4.2-4.19) are carried in `evaluation/data/thesis_hover_counts.csv` beside ours.
 
 use fmu_estimator::signals::{DERIVATIVES, derivative};
@@ -44,7 +47,7 @@ pub struct Count {
     pub within_95: usize,
     /// Steps within [`LOW`].
     pub within_60: usize,
-    /// Steps counted (from the first full window to the end of the flight).
+    /// Steps counted (every step of the flight; from the first full window without padding).
     pub scored: usize,
     /// The reference (SI).
     pub reference: f64,
@@ -103,16 +106,19 @@ pub struct Grid {
     pub spread: Option<f64>,
     /// newrb's MSE goal, if not the thesis's (likewise).
     pub goal: Option<f64>,
-    /// Feed the networks the servo models' deflections instead of the commands (likewise).
-    pub servo_model: bool,
+    /// The OLS collinearity floor, if not the thesis mode's (likewise).
+    pub collinearity: Option<f64>,
+    /// Feed the networks the commanded deltas instead of the servo models' deflections
+    /// (likewise).
+    pub commands: bool,
     /// Train the thesis mode's DM networks on absolute values, as thesis 4.5.3 describes the
     /// DM, instead of the sample differences appendix C prepares for both methods (likewise).
     pub dm_on_absolute_values: bool,
     /// When the 3211 starts, its unit and the flight length.
     pub timing: Timing,
-    /// Start the window full of trim samples (zero perturbations), as a tapped delay line
-    /// starts, and score from the first step (likewise).
-    pub zero_padded: bool,
+    /// Start the window full of trim samples (zero perturbations) and score from the first
+    /// step, as appendix C does; without, score from the first full window (a hypothesis).
+    pub padded: bool,
     /// Count the FMU's shipped default (its settings, the grid's window and method) instead
     /// of the thesis mode: what goes beyond the study, counted the study's way.
     pub shipped: bool,
@@ -128,10 +134,11 @@ impl Grid {
             stacks: WINDOWS.to_vec(),
             spread: None,
             goal: None,
-            servo_model: false,
+            collinearity: None,
+            commands: false,
             dm_on_absolute_values: false,
             timing: Timing::EVALUATION,
-            zero_padded: false,
+            padded: true,
             shipped: false,
         }
     }
@@ -242,9 +249,12 @@ fn count_flight(
     if let Some(g) = grid.goal {
         config.goal = g;
     }
-    config.variant.servo_model |= grid.servo_model;
+    config.variant.servo_model &= !grid.commands;
+    if let Some(c) = grid.collinearity {
+        config.variant.collinearity = c;
+    }
     config.variant.dm_on_differences &= !grid.dm_on_absolute_values;
-    let (series, first) = if grid.zero_padded {
+    let (series, first) = if grid.padded {
         let pad = setting.window - 1;
         let mut padded = data.clone();
         padded

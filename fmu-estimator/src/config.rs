@@ -34,6 +34,10 @@ pub struct Variant {
     pub dm_on_differences: bool,
     /// Which inputs are dropped.
     pub drop_rule: DropRule,
+    /// Relative energy below which an orthogonalized OLS candidate counts as collinear with
+    /// the chosen ones and is dropped ([`crate::ols`]).
+    #[serde(default = "default_collinearity")]
+    pub collinearity: f64,
     /// Smallest |Δx| used as an MDM denominator: absolute (thesis 1e-5) when `None`,
     /// otherwise this fraction of the largest |Δx| in the window.
     pub relative_min_step: Option<f64>,
@@ -58,16 +62,29 @@ pub struct Variant {
     pub phased_training: bool,
 }
 
+/// Relative energy below which an OLS candidate is collinear in modes 1-6: a candidate whose
+/// orthogonal remainder is under 1e-5 of its norm adds a direction the window barely
+/// carries, and weights on it would be amplified by as much.
+pub const COLLINEARITY: f64 = 1e-10;
+
+fn default_collinearity() -> f64 {
+    COLLINEARITY
+}
+
 impl Variant {
-    /// Appendix C as written.
+    /// Appendix C as the study ran it: the networks see the deflections the rotor gets (the
+    /// study's recorded deltas drove its rotor: its A_lon and Z_col counts need them, and
+    /// no fit of the commands reaches A_lon within 5% here), both methods train on sample
+    /// differences, and newrb's selection has no collinearity floor.
     pub const THESIS: Self = Self {
         scaling: false,
         linear_tail: false,
-        servo_model: false,
+        servo_model: true,
         gyro_model: false,
         zero_corrected: false,
         dm_on_differences: true,
         drop_rule: DropRule::Thesis,
+        collinearity: 0.0,
         relative_min_step: None,
         excitation_gate: None,
         prefilter_hz: None,
@@ -152,6 +169,7 @@ impl Mode {
             zero_corrected: true,
             dm_on_differences: false,
             drop_rule: DropRule::Sized,
+            collinearity: COLLINEARITY,
             relative_min_step: Some(RELATIVE_MIN_STEP),
             excitation_gate: Some(EXCITATION_GATE),
             phased_training: true,
@@ -288,6 +306,10 @@ impl Config {
             && !(f > 0.0 && f.is_finite())
         {
             return bad("prefilter_hz", f, "positive and finite");
+        }
+        let c = self.variant.collinearity;
+        if !(0.0..1.0).contains(&c) {
+            return bad("collinearity", c, "0 or more, below 1");
         }
         if let Some(f) = self.variant.relative_min_step
             && !(f > 0.0 && f < 1.0)

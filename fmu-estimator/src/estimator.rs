@@ -22,8 +22,6 @@ use crate::window::{SAMPLE_LEN, Window};
 const THESIS_MIN_STEP: f64 = 1e-5;
 /// Outlier passes (appendix C: two).
 const OUTLIER_PASSES: usize = 2;
-/// Relative energy below which an OLS candidate is collinear.
-const COLLINEARITY: f64 = 1e-10;
 /// DM perturbation as a fraction of the input's spread in the window.
 const DM_STEP: f64 = 1e-3;
 /// Fewest samples a variable window shrinks to.
@@ -747,7 +745,7 @@ impl Estimator {
             // to 0). The body channels keep free selection: forced there, the noisy 20 m/s
             // flight's M_a1 fell from 90% to 40% within 40%.
             forced_tail: matches!(crate::signals::CHANNELS[c], "a1_dot" | "b1_dot"),
-            collinearity: COLLINEARITY,
+            collinearity: self.config.variant.collinearity,
         }
     }
 

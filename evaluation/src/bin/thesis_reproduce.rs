@@ -36,10 +36,13 @@ struct Options {
     /// newrb's MSE goal instead of the thesis's 1e-7 (to measure a hypothesis).
     #[arg(long)]
     goal: Option<f64>,
-    /// Feed the networks the nominal servo models' deflections instead of the commands (to
-    /// measure a hypothesis).
+    /// The OLS collinearity floor instead of the thesis mode's (to measure a hypothesis).
     #[arg(long)]
-    servo_model: bool,
+    collinearity: Option<f64>,
+    /// Feed the networks the commanded deltas instead of the nominal servo models'
+    /// deflections (to measure a hypothesis).
+    #[arg(long)]
+    commands: bool,
     /// Train the DM's networks on absolute values as thesis 4.5.3 describes the DM, not on
     /// the sample differences appendix C prepares for both methods (to measure a hypothesis).
     #[arg(long)]
@@ -53,10 +56,10 @@ struct Options {
     /// Flight length (s; default 10).
     #[arg(long)]
     length: Option<f64>,
-    /// Start each window full of trim samples and score from the first step (to measure a
-    /// hypothesis).
+    /// Start each window empty and score from the first full window, instead of full of
+    /// trim samples from the first step as appendix C (to measure a hypothesis).
     #[arg(long)]
-    zero_padded: bool,
+    no_padding: bool,
     /// Count the FMU's shipped default instead of the thesis mode (default output
     /// `out/reproduction/shipped`).
     #[arg(long)]
@@ -85,9 +88,10 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.narrow(&o.speed, o.case.as_deref(), o.method.as_deref(), &o.stack)?;
     grid.spread = o.spread;
     grid.goal = o.goal;
-    grid.servo_model = o.servo_model;
+    grid.commands = o.commands;
+    grid.collinearity = o.collinearity;
     grid.dm_on_absolute_values = o.dm_on_absolute_values;
-    grid.zero_padded = o.zero_padded;
+    grid.padded = !o.no_padding;
     grid.retime(o.start, o.unit_time, o.length)?;
     grid.shipped = o.shipped;
     let counts = fly(&grid)?;
@@ -95,7 +99,7 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     std::fs::write(&csv_path, csv(&counts)).map_err(|e| EvalError::file(&csv_path, e))?;
     let md_path = out.join("thesis_tables.md");
     let md = format!(
-        "# The study's estimation tables, {}\n\nCommand: `{}`{}. One 3211 flight per control (10 s at 50 Hz, from 0.5 s, 0.5 s unit), each derivative counted on the flight of its control over every step from the first full window to the end: steps within 5% (the study's \"95% confidence\") and, in brackets, within 40% (\"60%\") of the plant's reference. Turbulence: W20 7.6 m/s and 5% sensor noise. At hover the study's count (Kantue 2011, Tables 4.2-4.19) follows ours after the slash.\n{}",
+        "# The study's estimation tables, {}\n\nCommand: `{}`{}. One 3211 flight per control (10 s at 50 Hz, from 0.5 s, 0.5 s unit), each derivative counted on the flight of its control over every step, the window starting full of trim samples as appendix C's does: steps within 5% (the study's \"95% confidence\") and, in brackets, within 40% (\"60%\") of the plant's reference. Turbulence: W20 7.6 m/s and 5% sensor noise. At hover the study's count (Kantue 2011, Tables 4.2-4.19) follows ours after the slash.\n{}",
         if o.shipped {
             "counted for the shipped default (adaptive mode, the FMU's settings at each stack and method)"
         } else {

@@ -84,9 +84,10 @@ impl Settings {
             variant.prefilter_hz = Some(self.prefilter_hz);
         }
         if self.gyro_model {
-            if !variant.servo_model {
+            // The thesis mode feeds the networks what the study fed its own: no gyro model.
+            if !variant.servo_model || mode == crate::Mode::Thesis {
                 return Err(format!(
-                    "gyro_model needs a mode with the servo models, not {}",
+                    "gyro_model is a setting of the modes past the thesis (1 to 6), not {}",
                     mode.name()
                 ));
             }
