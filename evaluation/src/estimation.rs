@@ -23,6 +23,10 @@ pub const STEPS: usize = 500;
 pub const START: f64 = 0.5;
 /// ... with this unit time (s).
 pub const UNIT_TIME: f64 = 0.5;
+/// Turbulence W20 of the noisy case (m/s).
+pub const NOISY_W20: f64 = 7.6;
+/// Sensor noise of the noisy case (fraction of a typical excursion).
+pub const NOISY_SENSOR_NOISE: f64 = 0.05;
 /// Base seed of turbulence and noise; flight `f` at condition `c` uses BASE_SEED + 10 c + f.
 pub const BASE_SEED: u64 = 2011;
 /// Derivatives whose reference is smaller than this (SI) are not scored at that condition
@@ -146,24 +150,46 @@ pub struct FlightData {
     pub seed: u64,
 }
 
-/// When the 3211 of an identification flight starts, its unit and how long the flight is.
+/// How an identification flight is flown: when its 3211 starts, its unit, how long the
+/// flight is, and how rough the noisy case is.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Timing {
+pub struct FlightPlan {
     /// Start of the 3211 (s).
     pub start: f64,
     /// Unit time of the 3211 (s; the multistep lasts 7 units).
     pub unit: f64,
     /// Flight length (steps of [`STEP`]).
     pub steps: usize,
+    /// Turbulence W20 of the noisy case (m/s).
+    pub turbulence_w20: f64,
+    /// Sensor noise of the noisy case (fraction of a typical excursion).
+    pub sensor_noise: f64,
 }
 
-impl Timing {
-    /// The accuracy evaluation's flights: from 0.5 s with a 0.5 s unit, 10 s.
+impl FlightPlan {
+    /// The accuracy evaluation's flights: from 0.5 s with a 0.5 s unit, 10 s; noisy: W20
+    /// 7.6 m/s (MIL-F-8785C light turbulence at low altitude) and 5% sensor noise.
     pub const EVALUATION: Self = Self {
         start: START,
         unit: UNIT_TIME,
         steps: STEPS,
+        turbulence_w20: NOISY_W20,
+        sensor_noise: NOISY_SENSOR_NOISE,
     };
+
+    /// The air of `case`: calm and noise-free, or this plan's turbulence and noise.
+    pub fn air(&self, case: Case) -> Air {
+        match case {
+            Case::Ideal => Air {
+                turbulence_w20: 0.0,
+                sensor_noise: 0.0,
+            },
+            Case::Noisy => Air {
+                turbulence_w20: self.turbulence_w20,
+                sensor_noise: self.sensor_noise,
+            },
+        }
+    }
 }
 
 /// Flies `flight` at `speed` in `case` with the plant library.
@@ -172,29 +198,29 @@ pub fn simulate(
     case: Case,
     flight_index: usize,
 ) -> Result<FlightData, EvalError> {
-    simulate_timed(speed_index, case, flight_index, Timing::EVALUATION)
+    simulate_planned(speed_index, case, flight_index, FlightPlan::EVALUATION)
 }
 
-/// Flies `flight` at `speed` in `case` with the 3211 timed by `timing`.
-pub fn simulate_timed(
+/// Flies `flight` at `speed` in `case` as `plan` says.
+pub fn simulate_planned(
     speed_index: usize,
     case: Case,
     flight_index: usize,
-    timing: Timing,
+    plan: FlightPlan,
 ) -> Result<FlightData, EvalError> {
     let flight = FLIGHTS[flight_index];
     let seed = BASE_SEED + 10 * speed_index as u64 + flight_index as u64;
     let controls = |t: f64| {
         let mut c = [0.0; 5];
-        c[flight.control] = multistep_3211(t, timing.start, timing.unit, flight.amplitude);
+        c[flight.control] = multistep_3211(t, plan.start, plan.unit, flight.amplitude);
         c
     };
     fly_plant(
         SPEEDS[speed_index],
-        case,
+        plan.air(case),
         seed,
         flight.gyro,
-        timing.steps,
+        plan.steps,
         controls,
     )
 }
@@ -208,12 +234,28 @@ pub fn simulate_schedule(
     steps: usize,
     controls: impl Fn(f64) -> [f64; 5],
 ) -> Result<FlightData, EvalError> {
-    fly_plant(speed, case, seed, true, steps, controls)
+    fly_plant(
+        speed,
+        FlightPlan::EVALUATION.air(case),
+        seed,
+        true,
+        steps,
+        controls,
+    )
+}
+
+/// Turbulence W20 (m/s) and sensor noise of a flight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Air {
+    /// Turbulence W20 (m/s).
+    pub turbulence_w20: f64,
+    /// Sensor noise (fraction of a typical excursion).
+    pub sensor_noise: f64,
 }
 
 fn fly_plant(
     speed: f64,
-    case: Case,
+    air: Air,
     seed: u64,
     gyro_on: bool,
     steps: usize,
@@ -221,8 +263,8 @@ fn fly_plant(
 ) -> Result<FlightData, EvalError> {
     let config = PlantConfig {
         trim_speed: speed,
-        turbulence_w20: if case == Case::Noisy { 7.6 } else { 0.0 },
-        sensor_noise: if case == Case::Noisy { 0.05 } else { 0.0 },
+        turbulence_w20: air.turbulence_w20,
+        sensor_noise: air.sensor_noise,
         seed,
         ..PlantConfig::default()
     };

@@ -17,8 +17,8 @@ use fmu_estimator::{Config, Method, Mode};
 
 use crate::EvalError;
 use crate::estimation::{
-    Case, FLIGHTS, FlightData, NEGLIGIBLE_REFERENCE, SPEEDS, STEP, Setting, Timing, WINDOWS,
-    method_name, replay, simulate_timed,
+    Case, FLIGHTS, FlightData, FlightPlan, NEGLIGIBLE_REFERENCE, SPEEDS, STEP, Setting, WINDOWS,
+    method_name, replay, simulate_planned,
 };
 
 /// Within this fraction of the reference: the study's "95% confidence".
@@ -114,8 +114,8 @@ pub struct Grid {
     /// Train the thesis mode's DM networks on absolute values, as thesis 4.5.3 describes the
     /// DM, instead of the sample differences appendix C prepares for both methods (likewise).
     pub dm_on_absolute_values: bool,
-    /// When the 3211 starts, its unit and the flight length.
-    pub timing: Timing,
+    /// How the flights are flown: the 3211's start and unit, the length, the noisy air.
+    pub plan: FlightPlan,
     /// Start the window full of trim samples (zero perturbations) and score from the first
     /// step, as appendix C does; without, score from the first full window (a hypothesis).
     pub padded: bool,
@@ -137,7 +137,7 @@ impl Grid {
             collinearity: None,
             commands: false,
             dm_on_absolute_values: false,
-            timing: Timing::EVALUATION,
+            plan: FlightPlan::EVALUATION,
             padded: true,
             shipped: false,
         }
@@ -198,9 +198,9 @@ impl Grid {
         unit: Option<f64>,
         length: Option<f64>,
     ) -> Result<(), EvalError> {
-        let start = start.unwrap_or(self.timing.start);
-        let unit = unit.unwrap_or(self.timing.unit);
-        let length = length.unwrap_or(self.timing.steps as f64 * STEP);
+        let start = start.unwrap_or(self.plan.start);
+        let unit = unit.unwrap_or(self.plan.unit);
+        let length = length.unwrap_or(self.plan.steps as f64 * STEP);
         let largest_stack = self.stacks.iter().copied().max().unwrap_or(0) as f64 * STEP;
         let shortest = (start + 7.0 * unit).max(largest_stack);
         let in_range = start.is_finite()
@@ -216,11 +216,28 @@ impl Grid {
                  (the multistep and the largest stack)"
             )));
         }
-        self.timing = Timing {
+        self.plan = FlightPlan {
             start,
             unit,
             steps: (length / STEP).round() as usize,
+            ..self.plan
         };
+        Ok(())
+    }
+
+    /// The noisy case's turbulence W20 (m/s) and sensor noise (fraction), each the
+    /// evaluation's if not given; a negative, non-finite or (noise) over-1 value is an error.
+    pub fn set_air(&mut self, w20: Option<f64>, noise: Option<f64>) -> Result<(), EvalError> {
+        let w20 = w20.unwrap_or(self.plan.turbulence_w20);
+        let noise = noise.unwrap_or(self.plan.sensor_noise);
+        if !(w20.is_finite() && w20 >= 0.0 && (0.0..=1.0).contains(&noise)) {
+            return Err(EvalError::Model(format!(
+                "turbulence W20 {w20} m/s and sensor noise {noise}: W20 must be at least 0 \
+                 and finite, the noise between 0 and 1"
+            )));
+        }
+        self.plan.turbulence_w20 = w20;
+        self.plan.sensor_noise = noise;
         Ok(())
     }
 }
@@ -310,7 +327,7 @@ pub fn fly(grid: &Grid) -> Result<Vec<Count>, EvalError> {
         }
     }
     let flown = crate::parallel::map(&jobs, |&(s, case, f)| -> Result<Vec<Count>, EvalError> {
-        let data = simulate_timed(s, case, f, grid.timing)?;
+        let data = simulate_planned(s, case, f, grid.plan)?;
         let mut counts = Vec::new();
         for &method in &grid.methods {
             for &window in &grid.stacks {
@@ -467,7 +484,7 @@ mod tests {
     }
 
     #[test]
-    fn a_flight_too_short_or_a_time_out_of_range_is_refused_and_the_timing_kept() {
+    fn a_flight_or_air_out_of_range_is_refused_and_the_plan_kept() {
         let mut grid = Grid::full();
         for (start, unit, length) in [
             (Some(-1.0), None, None),
@@ -482,9 +499,26 @@ mod tests {
                 .to_string();
             assert!(e.contains("longer than"), "{e}");
         }
-        assert_eq!(grid.timing, Timing::EVALUATION);
+        assert_eq!(grid.plan, FlightPlan::EVALUATION);
         grid.retime(Some(1.0), Some(1.0), Some(12.0))
             .expect("a 7 s multistep in 12 s");
-        assert_eq!(grid.timing.steps, 600);
+        assert_eq!(grid.plan.steps, 600);
+        for (w20, noise) in [
+            (Some(-1.0), None),
+            (Some(f64::INFINITY), None),
+            (None, Some(1.5)),
+        ] {
+            let e = grid.set_air(w20, noise).expect_err("refused").to_string();
+            assert!(e.contains("between 0 and 1"), "{e}");
+        }
+        grid.set_air(Some(3.8), Some(0.02)).expect("lighter air");
+        assert_eq!(
+            (
+                grid.plan.turbulence_w20,
+                grid.plan.sensor_noise,
+                grid.plan.steps
+            ),
+            (3.8, 0.02, 600)
+        );
     }
 }

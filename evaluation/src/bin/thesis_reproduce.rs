@@ -56,6 +56,12 @@ struct Options {
     /// Flight length (s; default 10).
     #[arg(long)]
     length: Option<f64>,
+    /// Turbulence W20 of the noisy case (m/s; default 7.6).
+    #[arg(long)]
+    w20: Option<f64>,
+    /// Sensor noise of the noisy case (fraction of a typical excursion; default 0.05).
+    #[arg(long)]
+    sensor_noise: Option<f64>,
     /// Start each window empty and score from the first full window, instead of full of
     /// trim samples from the first step as appendix C (to measure a hypothesis).
     #[arg(long)]
@@ -93,6 +99,7 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.dm_on_absolute_values = o.dm_on_absolute_values;
     grid.padded = !o.no_padding;
     grid.retime(o.start, o.unit_time, o.length)?;
+    grid.set_air(o.w20, o.sensor_noise)?;
     grid.shipped = o.shipped;
     let counts = fly(&grid)?;
     let csv_path = out.join("thesis_tables.csv");
