@@ -99,9 +99,9 @@ impl Variant {
 /// before (judged by the same accuracy measure).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Mode {
-    /// Appendix C as written.
+    /// Appendix C as the study ran it ([`Variant::THESIS`]).
     Thesis,
-    /// Inputs standardized over the window; the commands through the nominal servo models;
+    /// Inputs standardized over the window; the DM on absolute values; a collinearity floor;
     /// signal-sized thresholds; zero-corrected MDM; estimates updated only while their input
     /// is excited (60% of the largest spread seen); trainings phased over steps.
     Scaled,

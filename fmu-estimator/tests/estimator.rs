@@ -333,7 +333,7 @@ fn phased_training_trains_one_channel_at_a_time_and_restores_mid_training() {
     }
 }
 
-/// Appendix C as written: the thesis mode trains every due channel in the same step.
+/// Appendix C: the thesis mode trains every due channel in the same step.
 #[test]
 fn the_thesis_mode_trains_every_due_channel_at_once() {
     let cfg = config(Mode::Thesis.variant(), Method::ModifiedDelta, 60);
