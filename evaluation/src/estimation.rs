@@ -151,7 +151,7 @@ pub struct FlightData {
 }
 
 /// How an identification flight is flown: when its 3211 starts, its unit, how long the
-/// flight is, and how rough the noisy case is.
+/// flight is, and the air of the noisy case.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlightPlan {
     /// Start of the 3211 (s).
@@ -160,10 +160,8 @@ pub struct FlightPlan {
     pub unit: f64,
     /// Flight length (steps of [`STEP`]).
     pub steps: usize,
-    /// Turbulence W20 of the noisy case (m/s).
-    pub turbulence_w20: f64,
-    /// Sensor noise of the noisy case (fraction of a typical excursion).
-    pub sensor_noise: f64,
+    /// Turbulence and sensor noise of the noisy case.
+    pub noisy: Air,
 }
 
 impl FlightPlan {
@@ -173,21 +171,17 @@ impl FlightPlan {
         start: START,
         unit: UNIT_TIME,
         steps: STEPS,
-        turbulence_w20: NOISY_W20,
-        sensor_noise: NOISY_SENSOR_NOISE,
+        noisy: Air {
+            turbulence_w20: NOISY_W20,
+            sensor_noise: NOISY_SENSOR_NOISE,
+        },
     };
 
-    /// The air of `case`: calm and noise-free, or this plan's turbulence and noise.
+    /// The air of `case`: calm and noise-free, or this plan's noisy air.
     pub fn air(&self, case: Case) -> Air {
         match case {
-            Case::Ideal => Air {
-                turbulence_w20: 0.0,
-                sensor_noise: 0.0,
-            },
-            Case::Noisy => Air {
-                turbulence_w20: self.turbulence_w20,
-                sensor_noise: self.sensor_noise,
-            },
+            Case::Ideal => Air::CALM,
+            Case::Noisy => self.noisy,
         }
     }
 }
@@ -251,6 +245,14 @@ pub struct Air {
     pub turbulence_w20: f64,
     /// Sensor noise (fraction of a typical excursion).
     pub sensor_noise: f64,
+}
+
+impl Air {
+    /// Calm air, no sensor noise.
+    pub const CALM: Self = Self {
+        turbulence_w20: 0.0,
+        sensor_noise: 0.0,
+    };
 }
 
 fn fly_plant(

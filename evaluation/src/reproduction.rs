@@ -17,8 +17,8 @@ use fmu_estimator::{Config, Method, Mode};
 
 use crate::EvalError;
 use crate::estimation::{
-    Case, FLIGHTS, FlightData, FlightPlan, NEGLIGIBLE_REFERENCE, SPEEDS, STEP, Setting, WINDOWS,
-    method_name, replay, simulate_planned,
+    Air, Case, FLIGHTS, FlightData, FlightPlan, NEGLIGIBLE_REFERENCE, SPEEDS, STEP, Setting,
+    WINDOWS, method_name, replay, simulate_planned,
 };
 
 /// Within this fraction of the reference: the study's "95% confidence".
@@ -228,16 +228,18 @@ impl Grid {
     /// The noisy case's turbulence W20 (m/s) and sensor noise (fraction), each the
     /// evaluation's if not given; a negative, non-finite or (noise) over-1 value is an error.
     pub fn set_air(&mut self, w20: Option<f64>, noise: Option<f64>) -> Result<(), EvalError> {
-        let w20 = w20.unwrap_or(self.plan.turbulence_w20);
-        let noise = noise.unwrap_or(self.plan.sensor_noise);
+        let w20 = w20.unwrap_or(self.plan.noisy.turbulence_w20);
+        let noise = noise.unwrap_or(self.plan.noisy.sensor_noise);
         if !(w20.is_finite() && w20 >= 0.0 && (0.0..=1.0).contains(&noise)) {
             return Err(EvalError::Model(format!(
                 "turbulence W20 {w20} m/s and sensor noise {noise}: W20 must be at least 0 \
                  and finite, the noise between 0 and 1"
             )));
         }
-        self.plan.turbulence_w20 = w20;
-        self.plan.sensor_noise = noise;
+        self.plan.noisy = Air {
+            turbulence_w20: w20,
+            sensor_noise: noise,
+        };
         Ok(())
     }
 }
@@ -514,8 +516,8 @@ mod tests {
         grid.set_air(Some(3.8), Some(0.02)).expect("lighter air");
         assert_eq!(
             (
-                grid.plan.turbulence_w20,
-                grid.plan.sensor_noise,
+                grid.plan.noisy.turbulence_w20,
+                grid.plan.noisy.sensor_noise,
                 grid.plan.steps
             ),
             (3.8, 0.02, 600)
