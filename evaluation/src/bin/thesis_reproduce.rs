@@ -8,6 +8,7 @@ use std::path::PathBuf;
 
 use clap::Parser;
 use evaluation::EvalError;
+use evaluation::estimation::STEP;
 use evaluation::paths::workspace_root;
 use evaluation::reproduction::{Grid, csv, fly, markdown};
 
@@ -106,22 +107,29 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     std::fs::write(&csv_path, csv(&counts)).map_err(|e| EvalError::file(&csv_path, e))?;
     let md_path = out.join("thesis_tables.md");
     let md = format!(
-        "# The study's estimation tables, {}\n\nCommand: `{}`{}. One 3211 flight per control (10 s at 50 Hz, from 0.5 s, 0.5 s unit), each derivative counted on the flight of its control over every step, the window starting full of trim samples as appendix C's does: steps within 5% (the study's \"95% confidence\") and, in brackets, within 40% (\"60%\") of the plant's reference. Turbulence: W20 7.6 m/s and 5% sensor noise. At hover the study's count (Kantue 2011, Tables 4.2-4.19) follows ours after the slash.\n{}",
+        "# The study's estimation tables, {}\n\nCommand: `{}`{}.{} One 3211 flight per control ({} s at 50 Hz, from {} s, {} s unit), each derivative counted on the flight of its control over every step{}: steps within 5% (the study's \"95% confidence\") and, in brackets, within 40% (\"60%\") of the plant's reference. Turbulence: W20 {} m/s and {}% sensor noise. At hover the study's count (Kantue 2011, Tables 4.2-4.19) follows ours after the slash.\n{}",
         if o.shipped {
             "counted for the shipped default (adaptive mode, the FMU's settings at each stack and method)"
         } else {
             "reproduced with the thesis mode"
         },
-        if o.shipped {
-            "cargo run --release -p evaluation --bin thesis-reproduce -- --shipped"
-        } else {
-            "cargo xtask reproduce"
-        },
+        command(),
         if o.quick {
             " (`--quick`: hover, stack 150)"
         } else {
             ""
         },
+        departures(&grid),
+        grid.plan.steps as f64 * STEP,
+        grid.plan.start,
+        grid.plan.unit,
+        if grid.padded {
+            ", the window starting full of trim samples as appendix C's does"
+        } else {
+            " from the first full window"
+        },
+        grid.plan.noisy.turbulence_w20,
+        (grid.plan.noisy.sensor_noise * 1e5).round() / 1e3,
         markdown(&counts)
     );
     std::fs::write(&md_path, md).map_err(|e| EvalError::file(&md_path, e))?;
@@ -132,4 +140,51 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
         md_path.display()
     );
     Ok(())
+}
+
+/// The command of this run: `cargo xtask reproduce` when it is that task's, else the binary
+/// with the options given (`--out` left out).
+fn command() -> String {
+    let mut args = Vec::new();
+    let mut given = std::env::args().skip(1);
+    while let Some(a) = given.next() {
+        if a == "--out" {
+            given.next();
+        } else if !a.starts_with("--out=") {
+            args.push(a);
+        }
+    }
+    if args.iter().all(|a| a == "--quick") {
+        "cargo xtask reproduce".to_string()
+    } else {
+        format!(
+            "cargo run --release -p evaluation --bin thesis-reproduce -- {}",
+            args.join(" ")
+        )
+    }
+}
+
+/// The hypotheses measured in this run, where it departs from the thesis mode (empty if none).
+fn departures(grid: &Grid) -> String {
+    let mut d = Vec::new();
+    if let Some(v) = grid.spread {
+        d.push(format!("spread {v}"));
+    }
+    if let Some(v) = grid.goal {
+        d.push(format!("goal {v}"));
+    }
+    if let Some(v) = grid.collinearity {
+        d.push(format!("collinearity floor {v}"));
+    }
+    if grid.commands {
+        d.push("the commanded deltas instead of the deflections".to_string());
+    }
+    if grid.dm_on_absolute_values {
+        d.push("the DM on absolute values".to_string());
+    }
+    if d.is_empty() {
+        String::new()
+    } else {
+        format!(" Hypotheses measured: {}.", d.join(", "))
+    }
 }
