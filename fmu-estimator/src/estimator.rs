@@ -614,8 +614,8 @@ impl Estimator {
         })
     }
 
-    /// Copies the newest `span` samples into training rows: absolute values (DM) or
-    /// differences (MDM).
+    /// Copies the newest `span` samples into training rows: sample differences when
+    /// [`Self::differenced`], absolute values otherwise.
     fn fill_training_data(&mut self) {
         let diff = self.differenced();
         let w = &mut self.work;
@@ -662,9 +662,9 @@ impl Estimator {
             w.spread[i] = std;
             self.peak_spread[i] = self.peak_spread[i].max(std);
             let keep = match self.config.variant.drop_rule {
-                // Appendix C (written for the MDM's differences) keeps a signal unless both
-                // hold, its mean compared signed; for the DM's absolute values only the
-                // spread can say a signal is constant.
+                // Appendix C (written for sample differences) keeps a signal unless both
+                // hold, its mean compared signed; for absolute values (the DM outside the
+                // thesis mode) only the spread can say a signal is constant.
                 DropRule::Thesis => {
                     if differenced {
                         !(std < 1e-6 && mean < 1e-7)
