@@ -245,6 +245,17 @@ fn settings_out_of_range_are_refused() {
             ..
         }
     ));
+    for collinearity in [-1e-12, 1.0, f64::NAN] {
+        let mut c = Config::for_mode(Mode::Thesis);
+        c.variant.collinearity = collinearity;
+        assert!(matches!(
+            Estimator::new(c).expect_err("refused"),
+            ConfigError::OutOfRange {
+                name: "collinearity",
+                ..
+            }
+        ));
+    }
     let msg = bad(|c| c.window = 501).to_string();
     assert!(
         msg.contains("window = 501") && msg.contains("10 to 500"),
