@@ -103,7 +103,7 @@ fn evaluate(o: &Options) -> Result<(), EvalError> {
         "speed,case,variant,completed,safe,largest_excursion_deg,rise_time_s,overshoot_percent,settling_time_s,rms_before_roll_deg,rms_before_pitch_deg,rms_after_roll_deg,rms_after_pitch_deg,activity_lon_rad_s,activity_lat_rad_s\n",
     );
     let mut md = format!(
-        "# Closed-loop evaluation\n\nEvery run: 40 s at 50 Hz through cosim on closed_loop.ssp (plant, estimator adaptive MDM window 150, NN-RFC), cyclic excitation: square waves of {EXCITATION_AMPLITUDE} rad, half periods {:?} s (lon, lat); noisy = W20 7.6 m/s and 5% sensor noise; seed {SEED}. RMS: model-following error (reference model − true attitude), before and after t = 20 s. Rise (10–90%), overshoot and settling (10% band) of the true attitude on each step or first doublet half. Command: `cargo run --release -p evaluation --bin closed-loop-eval`.\n\n| speed | case | variant | safe | max att. ° | rise s | overshoot % | settling s | RMS roll/pitch before ° | RMS roll/pitch after ° | activity lon/lat rad/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "# Closed-loop evaluation\n\nEvery run: 40 s at 50 Hz through cosim on closed_loop.ssp (plant, estimator at its defaults, adaptive MDM window 100, NN-RFC), cyclic excitation: square waves of {EXCITATION_AMPLITUDE} rad, half periods {:?} s (lon, lat); noisy = W20 7.6 m/s and 5% sensor noise; seed {SEED}. RMS: model-following error (reference model − true attitude), before and after t = 20 s. Rise (10–90%), overshoot and settling (10% band) of the true attitude on each step or first doublet half. Command: `cargo run --release -p evaluation --bin closed-loop-eval`.\n\n| speed | case | variant | safe | max att. ° | rise s | overshoot % | settling s | RMS roll/pitch before ° | RMS roll/pitch after ° | activity lon/lat rad/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
         EXCITATION_HALF_PERIOD
     );
     for (c, v, m) in &results {
@@ -111,8 +111,8 @@ fn evaluate(o: &Options) -> Result<(), EvalError> {
             csv,
             "{},{},{},{},{},{:.3},{},{:.2},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4}",
             c.speed,
-            c.name,
-            v,
+            csv_field(&c.name),
+            csv_field(v),
             m.completed,
             m.safe,
             m.largest_excursion_deg,
@@ -291,4 +291,26 @@ fn sweeps(ssp: &std::path::Path, out: &std::path::Path) -> Result<(), EvalError>
     md.push_str(&points_md);
     let path = out.join("sweep.md");
     std::fs::write(&path, md).map_err(|e| EvalError::file(&path, e))
+}
+
+/// `text` as one CSV field (RFC 4180): quoted, inner quotes doubled, when it holds a comma,
+/// a quote or a line break (the case names do: "5 deg steps and doublets, calm").
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::csv_field;
+
+    #[test]
+    fn a_case_name_with_a_comma_stays_one_field() {
+        assert_eq!(csv_field("DI a priori"), "DI a priori");
+        assert_eq!(csv_field("5 deg steps, calm"), "\"5 deg steps, calm\"");
+        assert_eq!(csv_field("a \"b\", c"), "\"a \"\"b\"\", c\"");
+    }
 }
