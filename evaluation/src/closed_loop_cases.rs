@@ -288,9 +288,6 @@ pub fn scenario_with(case: &Case, variant: &Variant, extras: &Extras) -> String 
         ("nnrfc.trim_speed", format!("{:?}", case.speed)),
         ("nnrfc.use_estimates", variant.use_estimates.to_string()),
         ("nnrfc.adaptation", variant.adaptation.to_string()),
-        ("estimator.mode", "4".into()),
-        ("estimator.method", "1".into()),
-        ("estimator.window", "150".into()),
     ]
     .into_iter()
     .map(|(k, v)| (k.to_string(), v))

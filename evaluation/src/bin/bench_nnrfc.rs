@@ -4,7 +4,7 @@
 //!
 //! The flight is the CI fault scenario (hover, 5 degree roll and pitch doublets, cyclic
 //! excitation, lateral cyclic effectiveness 50% at 20 s, NN-RFC with the estimator at
-//! window 150, adaptive MDM; 2000 steps of 20 ms). Direct: plant, estimator and controller
+//! its defaults, adaptive MDM at window 100; 2000 steps of 20 ms). Direct: plant, estimator and controller
 //! libraries called in a loop (`evaluation::closed_loop::fly`), each controller and
 //! estimator step timed. cosim: `closed_loop.ssp` with the scenario of
 //! `closed_loop_cases::scenario`, run in memory. Runs alternate, medians of 5 each.
@@ -70,10 +70,9 @@ fn bench() -> Result<(), EvalError> {
             ..PlantConfig::default()
         },
         controller: Config::default(),
-        estimator: Some(fmu_estimator::Config {
-            window: 150,
-            ..fmu_estimator::Config::for_mode(fmu_estimator::Mode::Adaptive)
-        }),
+        estimator: Some(fmu_estimator::Config::for_mode(
+            fmu_estimator::Mode::Adaptive,
+        )),
         commands,
         excitation,
         fault: Some(FaultEvent {
