@@ -17,6 +17,12 @@
 //! window (the biased autocorrelation estimate tapers the long lags; truncating them, e.g.
 //! to a quarter of the window, would be cheaper and has not been measured).
 //!
+//! The colour correction is the costly part (a sum over every lag for the residuals and for
+//! each regressor's weights, O(n²) each). Its ratio to the white variance changes slowly, with
+//! the spectra of the residuals and of the regressors over the window, so a caller may hold
+//! it between refreshes ([`Colour`]): a held fit scales the present white variance, which is
+//! recomputed every time, by the ratio last measured on the same regressor set.
+//!
 //! Collinear regressors (closed-loop data, where the cyclic follows the states) give large
 //! standard errors, not wrong confident ones: the Cholesky factorization reports a pivot
 //! that vanishes against its column, and that coefficient's error is infinite.
@@ -54,6 +60,17 @@ pub struct Fit {
     pub inflation: [f64; N_INPUTS],
 }
 
+/// One channel's colour correction held between refreshes: per input the ratio of the
+/// coloured-residual variance of its estimate to the white one (at least 1; 0 where not yet
+/// measured), and the regressor set it was measured on.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct Colour {
+    /// Coloured over white variance per input (0: not measured on this regressor set).
+    pub ratio: [f64; N_INPUTS],
+    /// [`EquationError::key`] of the regressors the ratios were measured on.
+    pub key: u64,
+}
+
 /// Buffers for fits on up to `max_rows` samples (sized once: a fit allocates nothing).
 ///
 /// Use: [`EquationError::factor`] the window's regressors once per step, then
@@ -65,6 +82,9 @@ pub struct EquationError {
     /// Rows and regressors of the factored window (p = 0: nothing factored).
     rows: usize,
     p: usize,
+    /// The factored regressor set: a bit per column's input (bit 15 the intercept) and the
+    /// rows above them.
+    key: u64,
     /// Regressors, column-major, scaled.
     columns: Vec<f64>,
     /// Which input each column is (`None`: the intercept).
@@ -84,6 +104,8 @@ pub struct EquationError {
     /// a * max_rows). They depend on the regressors only, so the channels share them.
     z: [[f64; MAX_REGRESSORS]; MAX_REGRESSORS],
     lag_products: Vec<f64>,
+    /// Which regressors have z, and which their lag products, for the factored window.
+    solved: [bool; MAX_REGRESSORS],
     computed: [bool; MAX_REGRESSORS],
 }
 
@@ -94,6 +116,7 @@ impl EquationError {
             max_rows,
             rows: 0,
             p: 0,
+            key: 0,
             columns: vec![0.0; max_rows * MAX_REGRESSORS],
             which: [None; MAX_REGRESSORS],
             scale: [1.0; MAX_REGRESSORS],
@@ -105,6 +128,7 @@ impl EquationError {
             autocorrelation: vec![0.0; max_rows],
             z: [[0.0; MAX_REGRESSORS]; MAX_REGRESSORS],
             lag_products: vec![0.0; max_rows * MAX_REGRESSORS],
+            solved: [false; MAX_REGRESSORS],
             computed: [false; MAX_REGRESSORS],
         }
     }
@@ -176,8 +200,29 @@ impl EquationError {
         }
         self.rows = rows;
         self.p = p;
+        self.key = self.which[..p]
+            .iter()
+            .fold((rows as u64) << 16, |key, w| key | (1 << w.unwrap_or(15)));
+        self.solved = [false; MAX_REGRESSORS];
         self.computed = [false; MAX_REGRESSORS];
         true
+    }
+
+    /// The regressor set of the last [`EquationError::factor`] (which inputs, whether an
+    /// intercept, how many rows): a held [`Colour`] applies only to the same key.
+    pub fn key(&self) -> u64 {
+        self.key
+    }
+
+    /// Solves G z = e_a for regressor `a` (row a of G⁻¹), once per
+    /// [`EquationError::factor`].
+    fn solve_z(&mut self, a: usize) {
+        if !self.solved[a] {
+            let mut e = [0.0; MAX_REGRESSORS];
+            e[a] = 1.0;
+            self.z[a] = solve(&self.chol, &self.usable, self.p, &e);
+            self.solved[a] = true;
+        }
     }
 
     /// Computes regressor `a`'s z = G⁻¹ e_a and the lag products of its weights, once per
@@ -186,9 +231,7 @@ impl EquationError {
         let (rows, p) = (self.rows, self.p);
         if !self.computed[a] {
             // c_a = row a of G⁻¹ Xᵀ: solve G z = e_a, c = X z.
-            let mut e = [0.0; MAX_REGRESSORS];
-            e[a] = 1.0;
-            self.z[a] = solve(&self.chol, &self.usable, p, &e);
+            self.solve_z(a);
             Self::combine(&self.columns, rows, &self.z[a][..p], &mut self.weights);
             let w = &self.weights[..rows];
             let out = &mut self.lag_products[a * self.max_rows..a * self.max_rows + rows];
@@ -219,11 +262,19 @@ impl EquationError {
 
     /// Fits `y` (one value per factored row) on the regressors of the last
     /// [`EquationError::factor`]; `None` when nothing is factored. Every regressor gets its
-    /// slope; the standard error, quantile, contribution and inflation (the costly part: a
-    /// sum over every lag) only the inputs marked in `judged`, the others keep their "not
-    /// identifiable" values.
+    /// slope; the standard error, quantile, contribution and inflation only the inputs
+    /// marked in `judged`, the others keep their "not identifiable" values. The colour
+    /// correction of a judged input is measured (the costly part: a sum over every lag) when
+    /// `refresh`, when `colour` was measured on other regressors or not yet for that input,
+    /// and stored in `colour`; otherwise its held ratio scales the present white variance.
     #[allow(clippy::needless_range_loop)] // regressor indices, as the algebra reads
-    pub fn fit(&mut self, y: &[f64], judged: &[bool; N_INPUTS]) -> Option<Fit> {
+    pub fn fit(
+        &mut self,
+        y: &[f64],
+        judged: &[bool; N_INPUTS],
+        colour: &mut Colour,
+        refresh: bool,
+    ) -> Option<Fit> {
         let (rows, p) = (self.rows, self.p);
         if p == 0 || y.len() < rows {
             return None;
@@ -245,8 +296,18 @@ impl EquationError {
             .saturating_sub(self.usable[..p].iter().filter(|u| **u).count())
             .max(1);
         let lags = rows - 1;
-        // R(l) with the degrees-of-freedom correction at lag 0, the biased estimate beyond.
-        for l in 0..=lags {
+        if refresh || colour.key != self.key {
+            *colour = Colour {
+                ratio: [0.0; N_INPUTS],
+                key: self.key,
+            };
+        }
+        // R(l) with the degrees-of-freedom correction at lag 0, the biased estimate beyond;
+        // beyond lag 0 only when a colour correction is to be measured.
+        let measure =
+            |input: Option<usize>| input.is_some_and(|i| judged[i] && colour.ratio[i] == 0.0);
+        let all_lags = (0..p).any(|a| self.usable[a] && measure(self.which[a]));
+        for l in 0..=if all_lags { lags } else { 0 } {
             let s = dot(&residuals[..rows - l], &residuals[l..]);
             self.autocorrelation[l] = if l == 0 {
                 s / dof as f64
@@ -275,18 +336,26 @@ impl EquationError {
             if !judged[input] {
                 continue;
             }
-            self.weight_lags(a);
+            let var = if colour.ratio[input] == 0.0 {
+                self.weight_lags(a);
+                let lag_products = &self.lag_products[a * self.max_rows..a * self.max_rows + rows];
+                let white = lag_products[0] * self.autocorrelation[0];
+                let mut coloured = white;
+                for (r, products) in self.autocorrelation[1..=lags]
+                    .iter()
+                    .zip(&lag_products[1..=lags])
+                {
+                    coloured += 2.0 * r * products;
+                }
+                let var = coloured.max(white);
+                colour.ratio[input] = if white > 0.0 { var / white } else { 1.0 };
+                var
+            } else {
+                // Σ_k c_k² = zᵀ G z = z_a: the white variance without the weights.
+                self.solve_z(a);
+                colour.ratio[input] * self.z[a][a] * self.autocorrelation[0]
+            };
             let za = self.z[a][a];
-            let lag_products = &self.lag_products[a * self.max_rows..a * self.max_rows + rows];
-            let white = lag_products[0] * self.autocorrelation[0];
-            let mut coloured = white;
-            for (r, products) in self.autocorrelation[1..=lags]
-                .iter()
-                .zip(&lag_products[1..=lags])
-            {
-                coloured += 2.0 * r * products;
-            }
-            let var = coloured.max(white);
             out.standard_error[input] = var.sqrt() * self.scale[a];
             // (G⁻¹)_aa G_aa: the inflation of the scaled regressor's variance (with the
             // intercept in the fit, of the centred one).
@@ -298,8 +367,7 @@ impl EquationError {
                 0.0
             };
             // Effective samples: the window over the inflation the colour causes.
-            let inflation = if white > 0.0 { var / white } else { 1.0 };
-            let effective = rows as f64 / inflation;
+            let effective = rows as f64 / colour.ratio[input];
             out.quantile[input] = t_975(effective - p as f64);
         }
         Some(out)
@@ -396,7 +464,7 @@ mod tests {
             intercept: bool,
         ) -> Option<Fit> {
             self.factor(x, rows, active, intercept);
-            self.fit(y, &[true; N_INPUTS])
+            self.fit(y, &[true; N_INPUTS], &mut Colour::default(), true)
         }
     }
 
@@ -448,6 +516,56 @@ mod tests {
             .expect("a fit");
         assert!(fit.standard_error[1].is_infinite() || fit.slope[1] == Some(0.0));
         assert!((fit.slope[2].expect("slope") - 1.0).abs() < 1e-9);
+    }
+
+    /// A held colour correction on the window it was measured on gives the measured interval;
+    /// on other regressors it is measured again, not carried over.
+    #[test]
+    fn a_held_colour_correction_applies_only_to_its_own_regressors() {
+        let rows = 150;
+        let (u, v, e) = (noise(3, rows), noise(5, rows), noise(7, rows));
+        let mut slow = 0.0;
+        let x = sample(rows, |r, i| match i {
+            0 => u[r],
+            1 => v[r],
+            _ => 0.0,
+        });
+        let y: Vec<f64> = (0..rows)
+            .map(|r| {
+                slow = 0.9 * slow + e[r];
+                2.0 * u[r] - v[r] + 0.2 * slow
+            })
+            .collect();
+        let mut ee = EquationError::new(rows);
+        let mut colour = Colour::default();
+        ee.factor(&x, rows, &[0, 1], false);
+        let measured = ee
+            .fit(&y, &[true; N_INPUTS], &mut colour, true)
+            .expect("fit");
+        assert!(colour.ratio[0] > 1.0 && colour.key == ee.key());
+        let held = ee
+            .fit(&y, &[true; N_INPUTS], &mut colour, false)
+            .expect("fit");
+        for i in [0, 1] {
+            let (a, b) = (measured.standard_error[i], held.standard_error[i]);
+            assert!(
+                (a - b).abs() <= 1e-9 * a,
+                "input {i}: {a} measured, {b} held"
+            );
+            assert_eq!(measured.quantile[i], held.quantile[i]);
+        }
+        // Input 1 alone: another key, so the ratio of input 0 is not used and input 1's is
+        // measured on the new regression.
+        let fresh = {
+            let mut own = Colour::default();
+            ee.factor(&x, rows, &[1], false);
+            ee.fit(&y, &[true; N_INPUTS], &mut own, true).expect("fit")
+        };
+        let reused = ee
+            .fit(&y, &[true; N_INPUTS], &mut colour, false)
+            .expect("fit");
+        assert_eq!(colour.ratio[0], 0.0);
+        assert_eq!(fresh.standard_error[1], reused.standard_error[1]);
     }
 
     /// White noise: the interval is the textbook one and holds the truth about 95% of the

@@ -9,7 +9,7 @@
 
 use crate::actuators::ServoFilters;
 use crate::config::{Config, ConfigError, DropRule};
-use crate::equation_error::{EquationError, Fit};
+use crate::equation_error::{Colour, EquationError, Fit};
 use crate::extract::{Method, delta_values, modified_delta_values};
 use crate::prefilter::Prefilter;
 use crate::rbf::{Network, SQRT_LN2, Scaling, Trainer, Training, TrainingReport};
@@ -125,6 +125,10 @@ pub struct Estimator {
     qualified_for: [f64; N_DERIVATIVES],
     /// Which channel trains next and how far its training has got (phased training).
     schedule: Schedule,
+    /// Each channel's interval colour correction, held between refreshes.
+    colour: [Colour; N_CHANNELS],
+    /// The channel whose colour correction is measured next: one per step, in turn.
+    colour_turn: usize,
     #[serde(skip, default = "Workspace::empty")]
     work: Workspace,
 }
@@ -219,6 +223,8 @@ impl Estimator {
             span: config.window,
             qualified_for: [0.0; N_DERIVATIVES],
             schedule: Schedule::new(config.window),
+            colour: [Colour::default(); N_CHANNELS],
+            colour_turn: 0,
             work: Workspace::new(config.window),
             config,
         })
@@ -536,6 +542,13 @@ impl Estimator {
         let w = &mut self.work;
         let factored =
             !w.active.is_empty() && w.equation_error.factor(&w.x, w.rows, &w.active, intercept);
+        // One channel's colour correction measured this step, in turn over the identified
+        // channels (every channel's at least every N_CHANNELS steps); the others hold
+        // theirs unless their regressors changed.
+        let refreshed = (0..N_CHANNELS)
+            .map(|k| (self.colour_turn + k) % N_CHANNELS)
+            .find(|&c| self.config.channels[c]);
+        self.colour_turn = refreshed.map_or(0, |c| (c + 1) % N_CHANNELS);
         for c in 0..N_CHANNELS {
             w.fits[c] = if self.config.channels[c] && factored {
                 // Intervals only for the inputs whose derivative this channel publishes.
@@ -543,8 +556,12 @@ impl Estimator {
                 for spec in DERIVATIVES.iter().filter(|d| d.channel == c) {
                     judged[spec.input] = true;
                 }
-                w.equation_error
-                    .fit(&w.y[c * w.rows..(c + 1) * w.rows], &judged)
+                w.equation_error.fit(
+                    &w.y[c * w.rows..(c + 1) * w.rows],
+                    &judged,
+                    &mut self.colour[c],
+                    refreshed == Some(c),
+                )
             } else {
                 None
             };
