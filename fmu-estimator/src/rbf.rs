@@ -307,12 +307,7 @@ impl Trainer {
     /// `rows` into `out`, column-major.
     fn fill(&self, out: &mut [f64], rows: &[usize], centres: &[usize], b: f64) {
         let m = rows.len();
-        out[..m].fill(1.0);
-        for i in 0..self.tail {
-            for (k, &r) in rows.iter().enumerate() {
-                out[(1 + i) * m + k] = self.scaled[r * self.n + i];
-            }
-        }
+        self.fill_linear(out, rows);
         let b2 = b * b;
         for (c, &centre) in centres.iter().enumerate() {
             let col = (1 + self.tail + c) * m;
@@ -322,6 +317,17 @@ impl Trainer {
                 } else {
                     (-b2 * self.r2(r, centre)).exp()
                 };
+            }
+        }
+    }
+
+    /// Writes the bias and linear-tail columns evaluated at `rows` into `out`, column-major.
+    fn fill_linear(&self, out: &mut [f64], rows: &[usize]) {
+        let m = rows.len();
+        out[..m].fill(1.0);
+        for i in 0..self.tail {
+            for (k, &r) in rows.iter().enumerate() {
+                out[(1 + i) * m + k] = self.scaled[r * self.n + i];
             }
         }
     }
@@ -424,10 +430,59 @@ impl Trainer {
 
     /// Builds the hold-out candidate matrices of every spread in `spreads` (the part of a
     /// hold-out training that does not depend on the target; kept until the next load).
+    /// Spreads that double one after another (the adaptive mode's ½, 1, 2, 4 × spread)
+    /// share one exponential per entry: halving the spread raises a Gaussian to the fourth
+    /// power, exp(−4b²r²) = exp(−b²r²)⁴, two squarings instead of an `exp`.
     pub fn prepare_holdout(&mut self, spreads: &[f64]) {
+        let spreads = &spreads[..spreads.len().min(MAX_SPREADS)];
+        let b = |si: usize| SQRT_LN2 / spreads[si];
+        if (0..spreads.len()).all(|si| self.halves[si].0 == b(si)) {
+            return;
+        }
         let (fit_rows, check_rows) = halves(self.rows);
-        for (si, &spread) in spreads.iter().take(MAX_SPREADS).enumerate() {
-            self.fill_half(si, SQRT_LN2 / spread, fit_rows, check_rows);
+        let doubling = spreads.len() > 1 && spreads.windows(2).all(|w| w[1] == 2.0 * w[0]);
+        if !doubling {
+            for si in 0..spreads.len() {
+                self.fill_half(si, b(si), fit_rows, check_rows);
+            }
+            return;
+        }
+        let widest = spreads.len() - 1;
+        let mut matrices: [(Vec<f64>, Vec<f64>); MAX_SPREADS] = Default::default();
+        for (si, m) in matrices.iter_mut().enumerate().take(spreads.len()) {
+            *m = (
+                std::mem::take(&mut self.halves[si].1),
+                std::mem::take(&mut self.halves[si].2),
+            );
+        }
+        for (first, rows) in [(true, fit_rows), (false, check_rows)] {
+            let m = rows.len();
+            for (fit, check) in matrices.iter_mut().take(spreads.len()) {
+                let out = if first { fit } else { check };
+                self.fill_linear(out, rows);
+            }
+            let b2 = b(widest) * b(widest);
+            for (c, &centre) in fit_rows.iter().enumerate() {
+                let col = (1 + self.tail + c) * m;
+                for (k, &r) in rows.iter().enumerate() {
+                    let mut g = if r == centre {
+                        1.0
+                    } else {
+                        (-b2 * self.r2(r, centre)).exp()
+                    };
+                    for si in (0..=widest).rev() {
+                        let (fit, check) = &mut matrices[si];
+                        let out = if first { fit } else { check };
+                        out[col + k] = g;
+                        // Below 1e-76 the fourth power would be subnormal (slow, and
+                        // nothing a selection can use): zero instead.
+                        g = if g < 1e-76 { 0.0 } else { (g * g) * (g * g) };
+                    }
+                }
+            }
+        }
+        for (si, (fit, check)) in matrices.into_iter().enumerate().take(spreads.len()) {
+            self.halves[si] = (b(si), fit, check);
         }
     }
 
@@ -462,8 +517,8 @@ impl Trainer {
         }
         let columns = 1 + self.tail + ne;
         let mut best: Option<HoldoutChoice> = None;
+        self.prepare_holdout(spreads);
         for (si, &spread) in spreads.iter().take(MAX_SPREADS).enumerate() {
-            self.fill_half(si, SQRT_LN2 / spread, fit_rows, check_rows);
             let holdout = HoldOut {
                 candidates: &self.halves[si].2,
                 rows: no,
