@@ -619,3 +619,37 @@ impl Trainer {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The hold-out matrices of doubling spreads derived from one exponential agree with
+    /// each spread's own exponentials to rounding (and are zero only where those are
+    /// negligible).
+    #[test]
+    fn doubling_spreads_share_one_exponential_to_rounding() {
+        let (rows, n) = (60, 3);
+        let samples: Vec<f64> = (0..rows * n)
+            .map(|k| ((k * 7 + 3) as f64 * 0.61).sin() * (1.0 + (k % 5) as f64))
+            .collect();
+        let mut shared = Trainer::new(rows, n);
+        assert!(shared.load(&samples, n, rows, &[0, 1, 2], &Scaling::identity(n), true));
+        let mut own = shared.clone();
+        let spreads = [0.4, 0.8, 1.6, 3.2];
+        shared.prepare_holdout(&spreads);
+        let (fit_rows, check_rows) = halves(rows);
+        for (si, &spread) in spreads.iter().enumerate() {
+            own.fill_half(si, SQRT_LN2 / spread, fit_rows, check_rows);
+            for (a, b) in [
+                (&shared.halves[si].1, &own.halves[si].1),
+                (&shared.halves[si].2, &own.halves[si].2),
+            ] {
+                assert_eq!(shared.halves[si].0, own.halves[si].0);
+                for (x, y) in a.iter().zip(b.iter()) {
+                    assert!((x - y).abs() <= 1e-13 * y.abs().max(1e-290), "{x} vs {y}");
+                }
+            }
+        }
+    }
+}
