@@ -96,3 +96,42 @@ pub fn ok_share_and_error(
     errors.sort_by(f64::total_cmp);
     Ok((share, errors.get(errors.len() / 2).copied()))
 }
+
+/// What a derivative's `.ok` steps claimed in a flight, against the derivative in effect.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct OkTally {
+    /// Steps with `.ok` true.
+    pub ok: usize,
+    /// Of those, steps whose `.ci95` interval holds the truth.
+    pub covered: usize,
+    /// Of those, steps more than 40% off the truth.
+    pub false_ok: usize,
+}
+
+impl std::ops::AddAssign for OkTally {
+    fn add_assign(&mut self, other: Self) {
+        self.ok += other.ok;
+        self.covered += other.covered;
+        self.false_ok += other.false_ok;
+    }
+}
+
+/// Tallies the rows from `from` (s) on where `value.ok` is true: how many, how many with
+/// |value − truth| ≤ `value.ci95`, how many with |value − truth| > 0.4 |truth|.
+pub fn tally_ok(table: &Table, value: &str, truth: &str, from: f64) -> Result<OkTally, EvalError> {
+    let v = table.column(value)?;
+    let ok = table.column(&format!("{value}.ok"))?;
+    let ci = table.column(&format!("{value}.ci95"))?;
+    let t = table.column(truth)?;
+    let mut tally = OkTally::default();
+    for (i, &time) in table.times.iter().enumerate() {
+        if time < from || ok[i] == 0.0 {
+            continue;
+        }
+        let error = (v[i] - t[i]).abs();
+        tally.ok += 1;
+        tally.covered += usize::from(error <= ci[i]);
+        tally.false_ok += usize::from(error > 0.4 * t[i].abs());
+    }
+    Ok(tally)
+}

@@ -9,7 +9,7 @@ use std::path::Path;
 use evaluation::EvalError;
 use evaluation::closed_loop_cases::{Case, Extras, VARIANTS, all_cases, fault_error, plant_at};
 use evaluation::robustness::linear::LinearCase;
-use evaluation::robustness::{Flight, fly, ok_share_and_error};
+use evaluation::robustness::{Flight, OkTally, fly, ok_share_and_error, tally_ok};
 
 use super::{linear_table, write};
 
@@ -37,6 +37,7 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
             [
                 format!("estimator.{d}"),
                 format!("estimator.{d}.ok"),
+                format!("estimator.{d}.ci95"),
                 format!("heli.truth.{d}"),
             ]
         })
@@ -55,6 +56,8 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
     estimates_md.push_str("\n|---|---|---|");
     estimates_md.push_str(&"---|".repeat(DERIVATIVES.len()));
     estimates_md.push('\n');
+    // Per excitation (on, off) and air (calm, noisy), per derivative: what `.ok` claimed.
+    let mut trust = [[[OkTally::default(); DERIVATIVES.len()]; 2]; 2];
     let mut linear = vec![
         trim_case(0.0, true),
         trim_case(10.0, true),
@@ -104,7 +107,14 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
                 );
             }
             let _ = write!(estimates_md, "| {on} | {} | {} |", case.speed, case.name);
-            for d in DERIVATIVES {
+            for (k, d) in DERIVATIVES.iter().enumerate() {
+                let tally = tally_ok(
+                    &shipped.table,
+                    &format!("estimator.{d}"),
+                    &format!("heli.truth.{d}"),
+                    JUDGED_FROM,
+                )?;
+                trust[usize::from(!excitation)][usize::from(case.noisy)][k] += tally;
                 let (share, error) = ok_share_and_error(
                     &shipped.table,
                     &format!("estimator.{d}"),
@@ -127,8 +137,9 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
             );
         }
     }
+    let trust_md = trust_table(&trust);
     let md = format!(
-        "# Closed-loop cases with and without excitation\n\nEvery case of closed-loop-eval (40 s, 50 Hz, cosim on closed_loop.ssp, estimator at its defaults, adaptive MDM window 100), flown by plain DI (a priori derivatives, no adaptation) and the NN-RFC as shipped, once with the square-wave excitation (0.002 rad, 31 and 39 rad/s) and once without it. RMS: model-following error before and after t = 20 s. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only flights`.\n\n{runs_md}\n## Fault goal (NN-RFC RMS after the fault ≤ 1/2 of plain DI's, affected axis)\n\n{goal_md}\n## What the estimator gave in the NN-RFC's flights\n\nShare of the steps from {JUDGED_FROM} s on with `.ok` true, and the median relative error against the derivative in effect (`heli.truth.*`) over those steps.\n\n{estimates_md}"
+        "# Closed-loop cases with and without excitation\n\nEvery case of closed-loop-eval (40 s, 50 Hz, cosim on closed_loop.ssp, estimator at its defaults, adaptive MDM window 100), flown by plain DI (a priori derivatives, no adaptation) and the NN-RFC as shipped, once with the square-wave excitation (0.002 rad, 31 and 39 rad/s) and once without it. RMS: model-following error before and after t = 20 s. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only flights`.\n\n{runs_md}\n## Fault goal (NN-RFC RMS after the fault ≤ 1/2 of plain DI's, affected axis)\n\n{goal_md}\n## What the estimator gave in the NN-RFC's flights\n\nShare of the steps from {JUDGED_FROM} s on with `.ok` true, and the median relative error against the derivative in effect (`heli.truth.*`) over those steps.\n\n{estimates_md}\n## Whether `.ok` and `.ci95` mean what they say in closed loop\n\nOver every NN-RFC flight of the kind (attitude cases at 0, 10 and 20 m/s and, in calm air, the four faults), the steps from {JUDGED_FROM} s on with `.ok` true: how many, the share whose `.ci95` holds the derivative in effect (coverage, goal ≥ 90%) and the share more than 40% off it (false `.ok`, goal ≤ 2%).\n\n{trust_md}"
     );
     write(out, "flights.md", &md)?;
     let table = linear_table(&linear, out)?;
@@ -176,4 +187,37 @@ fn snapshot_cases(case: &Case, flight: &Flight, excitation: &str) -> Vec<LinearC
             }
         })
         .collect()
+}
+
+/// The closed-loop trust table: per excitation and air, per derivative, `.ok` steps,
+/// coverage and false `.ok` (%).
+fn trust_table(trust: &[[[OkTally; DERIVATIVES.len()]; 2]; 2]) -> String {
+    let mut md = String::from("| excitation | air |");
+    for d in DERIVATIVES {
+        let _ = write!(md, " {d} `.ok` steps / coverage % / false `.ok` % |");
+    }
+    md.push_str("\n|---|---|");
+    md.push_str(&"---|".repeat(DERIVATIVES.len()));
+    md.push('\n');
+    for (e, on) in ["on", "off"].iter().enumerate() {
+        for (n, air) in ["calm", "noisy"].iter().enumerate() {
+            let _ = write!(md, "| {on} | {air} |");
+            for t in &trust[e][n] {
+                let share = |k: usize| 100.0 * k as f64 / t.ok as f64;
+                if t.ok == 0 {
+                    md.push_str(" 0 / - / - |");
+                } else {
+                    let _ = write!(
+                        md,
+                        " {} / {:.1} / {:.1} |",
+                        t.ok,
+                        share(t.covered),
+                        share(t.false_ok)
+                    );
+                }
+            }
+            md.push('\n');
+        }
+    }
+    md
 }
