@@ -10,6 +10,7 @@ pub mod error;
 pub mod estimation;
 pub mod loop_metrics;
 pub mod loop_sweep;
+pub mod markdown;
 pub mod parallel;
 pub mod paths;
 pub mod reproduction;

@@ -18,6 +18,7 @@ use evaluation::closed_loop_cases::{
     fault_cases, fault_error,
 };
 use evaluation::cosim::run_master;
+use evaluation::markdown::table_header;
 use evaluation::paths::{packaged, python_tool, venv_python, workspace_root};
 use evaluation::robustness::fly;
 
@@ -254,13 +255,13 @@ fn sweeps(ssp: &std::path::Path, out: &std::path::Path) -> Result<(), EvalError>
     let mut md = String::from(
         "# Broken-loop frequency sweep through the co-simulation\n\nA sine of 0.002 rad injected at the loop break (`excitation_lat` or `excitation_lon`, added to the controller's cyclic), 10 periods (at least 12 s) per frequency, the last 60% fitted at the injected frequency; L(jω) = −C/U with C the controller's part and U the total cyclic. Controller on a priori derivatives, no adaptation (the linear controller the linearization describes). Beside it, the linearization through ME and directional derivatives with the 30 ms sample delay (`specs.md`). Command: `cargo run --release -p evaluation --bin closed-loop-eval`.\n\n| speed | axis | ωc sweep | ωc linear | PM sweep ° | PM linear ° | GM sweep dB | GM linear dB |\n|---|---|---|---|---|---|---|---|\n",
     );
-    let mut points_md = String::from("\n## Measured points |L|, ∠L\n\n| speed | axis | ");
-    for w in SWEEP_FREQUENCIES {
-        let _ = write!(points_md, "{w} rad/s | ");
-    }
-    points_md.push_str("\n|---|---|");
-    points_md.push_str(&"---|".repeat(SWEEP_FREQUENCIES.len()));
-    points_md.push('\n');
+    let titles = ["speed", "axis"].map(String::from).into_iter();
+    let mut points_md = String::from("\n## Measured points |L|, ∠L\n\n");
+    points_md.push_str(&table_header(
+        &titles
+            .chain(SWEEP_FREQUENCIES.iter().map(|w| format!("{w} rad/s")))
+            .collect::<Vec<_>>(),
+    ));
     for speed in [0.0, 10.0, 20.0] {
         for axis in [Axis::Roll, Axis::Pitch] {
             let mut points = Vec::with_capacity(SWEEP_FREQUENCIES.len());

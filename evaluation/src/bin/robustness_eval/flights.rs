@@ -8,6 +8,7 @@ use std::path::Path;
 
 use evaluation::EvalError;
 use evaluation::closed_loop_cases::{Case, Extras, VARIANTS, all_cases, fault_error, plant_at};
+use evaluation::markdown::table_header;
 use evaluation::robustness::linear::LinearCase;
 use evaluation::robustness::{Flight, OkTally, fly, ok_share_and_error, tally_ok};
 
@@ -49,13 +50,14 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
     let mut goal_md = String::from(
         "| excitation | fault | DI a priori RMS ° | NN-RFC RMS ° | ratio | goal |\n|---|---|---|---|---|---|\n",
     );
-    let mut estimates_md = String::from("| excitation | speed | case |");
-    for d in DERIVATIVES {
-        let _ = write!(estimates_md, " {d} ok % / median error % |");
-    }
-    estimates_md.push_str("\n|---|---|---|");
-    estimates_md.push_str(&"---|".repeat(DERIVATIVES.len()));
-    estimates_md.push('\n');
+    let titles = ["excitation", "speed", "case"]
+        .map(String::from)
+        .into_iter();
+    let mut estimates_md = table_header(
+        &titles
+            .chain(DERIVATIVES.map(|d| format!("{d} ok % / median error %")))
+            .collect::<Vec<_>>(),
+    );
     // Per excitation (on, off) and air (calm, noisy), per derivative: what `.ok` claimed.
     let mut trust = [[[OkTally::default(); DERIVATIVES.len()]; 2]; 2];
     let mut linear = vec![
@@ -192,13 +194,12 @@ fn snapshot_cases(case: &Case, flight: &Flight, excitation: &str) -> Vec<LinearC
 /// The closed-loop trust table: per excitation and air, per derivative, `.ok` steps,
 /// coverage and false `.ok` (%).
 fn trust_table(trust: &[[[OkTally; DERIVATIVES.len()]; 2]; 2]) -> String {
-    let mut md = String::from("| excitation | air |");
-    for d in DERIVATIVES {
-        let _ = write!(md, " {d} `.ok` steps / coverage % / false `.ok` % |");
-    }
-    md.push_str("\n|---|---|");
-    md.push_str(&"---|".repeat(DERIVATIVES.len()));
-    md.push('\n');
+    let titles = ["excitation", "air"].map(String::from).into_iter();
+    let mut md = table_header(
+        &titles
+            .chain(DERIVATIVES.map(|d| format!("{d} `.ok` steps / coverage % / false `.ok` %")))
+            .collect::<Vec<_>>(),
+    );
     for (e, on) in ["on", "off"].iter().enumerate() {
         for (n, air) in ["calm", "noisy"].iter().enumerate() {
             let _ = write!(md, "| {on} | {air} |");
