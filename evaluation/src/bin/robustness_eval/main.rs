@@ -9,6 +9,7 @@
 //! - `sweep.md`: the broken-loop sine sweep;
 //! - `sweep_trained.md`: the same sweep from the states the flights leave the controller in;
 //! - `margins.md`: gain and time-delay margins by simulation (bisection);
+//! - `trained_gains.md`: gains at the lateral actuator from states trained in turbulence;
 //! - `bad_estimates.md`: estimator outputs replaced by 1/4, 4× and oscillating values;
 //! - `model_error.md`: the plant's inertias, hub stiffness, mass and flapping time constant
 //!   off nominal.
@@ -20,6 +21,7 @@ mod flights;
 mod margins;
 mod model_error;
 mod sweep;
+mod trained_gains;
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -40,6 +42,8 @@ enum Study {
     TrainedSweep,
     /// Gain and delay margins by simulation.
     Margins,
+    /// Gains at the lateral actuator from states trained in turbulence, by simulation.
+    TrainedGains,
     /// Deliberately bad estimates.
     BadEstimates,
     /// Plant parameters off nominal.
@@ -87,6 +91,9 @@ fn evaluate(o: &Options) -> Result<(), EvalError> {
     }
     if wanted(Study::Margins) {
         margins::study(&ssp, &out)?;
+    }
+    if wanted(Study::TrainedGains) {
+        trained_gains::study(&ssp, out.as_path())?;
     }
     if wanted(Study::BadEstimates) {
         bad_estimates::study(&ssp, &out)?;
