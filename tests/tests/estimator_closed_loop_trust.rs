@@ -8,24 +8,14 @@
 //! 89.9% pooled, under the 90% goal (the README says so).
 
 use evaluation::closed_loop_cases::{Extras, VARIANTS, attitude_case};
-use evaluation::robustness::{OkTally, fly, tally_ok};
+use evaluation::robustness::{OkTally, estimate_signals, fly, tally_ok};
 
 const JUDGED: [&str; 6] = ["B_lat", "A_lon", "L_b1", "M_a1", "A_a1", "B_b1"];
 
 #[test]
 fn closed_loop_ok_steps_are_rarely_wrong_and_calm_intervals_cover() {
     let ssp = testbed_tests::cosim::ssp_path("closed_loop.ssp");
-    let record: Vec<String> = JUDGED
-        .iter()
-        .flat_map(|d| {
-            [
-                format!("estimator.{d}"),
-                format!("estimator.{d}.ok"),
-                format!("estimator.{d}.ci95"),
-                format!("heli.truth.{d}"),
-            ]
-        })
-        .collect();
+    let record = estimate_signals(&JUDGED);
     let cases: Vec<(f64, bool)> = [0.0, 20.0]
         .into_iter()
         .flat_map(|speed| [false, true].map(|noisy| (speed, noisy)))

@@ -116,6 +116,22 @@ impl std::ops::AddAssign for OkTally {
     }
 }
 
+/// The signals [`tally_ok`] reads for each of `derivatives`, to record in a flight: the
+/// estimator's output, its `.ok` and `.ci95`, and the plant's derivative in effect.
+pub fn estimate_signals(derivatives: &[&str]) -> Vec<String> {
+    derivatives
+        .iter()
+        .flat_map(|d| {
+            [
+                format!("estimator.{d}"),
+                format!("estimator.{d}.ok"),
+                format!("estimator.{d}.ci95"),
+                format!("heli.truth.{d}"),
+            ]
+        })
+        .collect()
+}
+
 /// Tallies the rows from `from` (s) on where `value.ok` is true: how many, how many with
 /// |value − truth| ≤ `value.ci95`, how many with |value − truth| > 0.4 |truth|.
 pub fn tally_ok(table: &Table, value: &str, truth: &str, from: f64) -> Result<OkTally, EvalError> {

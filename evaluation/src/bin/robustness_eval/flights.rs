@@ -10,7 +10,9 @@ use evaluation::EvalError;
 use evaluation::closed_loop_cases::{Case, Extras, VARIANTS, all_cases, fault_error, plant_at};
 use evaluation::markdown::table_header;
 use evaluation::robustness::linear::LinearCase;
-use evaluation::robustness::{Flight, OkTally, fly, ok_share_and_error, tally_ok};
+use evaluation::robustness::{
+    Flight, OkTally, estimate_signals, fly, ok_share_and_error, tally_ok,
+};
 
 use super::{linear_table, write};
 
@@ -32,17 +34,7 @@ fn snapshot_times(case: &Case) -> &'static [f64] {
 
 /// Flies everything, writes `flights.md` and `linear.md`.
 pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> {
-    let record: Vec<String> = DERIVATIVES
-        .iter()
-        .flat_map(|d| {
-            [
-                format!("estimator.{d}"),
-                format!("estimator.{d}.ok"),
-                format!("estimator.{d}.ci95"),
-                format!("heli.truth.{d}"),
-            ]
-        })
-        .collect();
+    let record = estimate_signals(&DERIVATIVES);
     let (di, nn) = (&VARIANTS[0], &VARIANTS[3]);
     let mut runs_md = String::from(
         "| excitation | speed | case | DI RMS roll/pitch before ° | DI after ° | NN-RFC before ° | NN-RFC after ° | DI max ° | NN-RFC max ° | safe DI / NN-RFC |\n|---|---|---|---|---|---|---|---|---|---|\n",
