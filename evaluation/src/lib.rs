@@ -10,7 +10,6 @@ pub mod error;
 pub mod estimation;
 pub mod loop_metrics;
 pub mod loop_sweep;
-pub mod markdown;
 pub mod parallel;
 pub mod paths;
 pub mod reproduction;

@@ -4,7 +4,7 @@
 //! [`fmu`] opens FMUs (all import-side `unsafe` is in [`fmu::import`]); [`ssp`] and
 //! [`scenario`] read what to run; [`system`] resolves and checks it and [`order`] orders it; [`limits`] bounds its
 //! size; [`engine`] runs it; [`metrics`] measures it as it records; [`record`], [`plot`] and [`report`] write what came out, into
-//! the folder [`output`] clears first; [`show`] formats numbers for people; [`campaign`] runs
+//! the folder [`output`] clears first; [`show`] formats numbers for people; [`tabular`] writes CSV fields and markdown headers; [`campaign`] runs
 //! grid and Monte Carlo studies of many runs.
 
 pub mod campaign;
@@ -22,4 +22,5 @@ pub mod scenario;
 pub mod show;
 pub mod ssp;
 pub mod system;
+pub mod tabular;
 pub mod xml;

@@ -18,9 +18,9 @@ use evaluation::closed_loop_cases::{
     fault_cases, fault_error,
 };
 use evaluation::cosim::run_master;
-use evaluation::markdown::table_header;
 use evaluation::paths::{packaged, python_tool, venv_python, workspace_root};
 use evaluation::robustness::fly;
+use master::tabular::{csv_field, markdown_header};
 
 fn opt(x: Option<f64>, digits: usize) -> String {
     x.map_or("-".into(), |v| format!("{v:.digits$}"))
@@ -257,7 +257,7 @@ fn sweeps(ssp: &std::path::Path, out: &std::path::Path) -> Result<(), EvalError>
     );
     let titles = ["speed", "axis"].map(String::from).into_iter();
     let mut points_md = String::from("\n## Measured points |L|, ∠L\n\n");
-    points_md.push_str(&table_header(
+    points_md.push_str(&markdown_header(
         &titles
             .chain(SWEEP_FREQUENCIES.iter().map(|w| format!("{w} rad/s")))
             .collect::<Vec<_>>(),
@@ -292,26 +292,4 @@ fn sweeps(ssp: &std::path::Path, out: &std::path::Path) -> Result<(), EvalError>
     md.push_str(&points_md);
     let path = out.join("sweep.md");
     std::fs::write(&path, md).map_err(|e| EvalError::file(&path, e))
-}
-
-/// `text` as one CSV field (RFC 4180): quoted, inner quotes doubled, when it holds a comma,
-/// a quote or a line break (the case names do: "5 deg steps and doublets, calm").
-fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::csv_field;
-
-    #[test]
-    fn a_case_name_with_a_comma_stays_one_field() {
-        assert_eq!(csv_field("DI a priori"), "DI a priori");
-        assert_eq!(csv_field("5 deg steps, calm"), "\"5 deg steps, calm\"");
-        assert_eq!(csv_field("a \"b\", c"), "\"a \"\"b\"\", c\"");
-    }
 }

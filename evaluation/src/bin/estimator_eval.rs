@@ -24,6 +24,7 @@ use evaluation::estimation::{
 use evaluation::paths::workspace_root;
 use fmu_estimator::signals::{DERIVATIVES, N_DERIVATIVES};
 use fmu_estimator::{DerivativeOutput, MODES, Method, Mode};
+use master::tabular::markdown_header;
 
 /// The derivatives of the goals.
 const GOAL_DERIVATIVES: [&str; 7] = ["L_b1", "M_a1", "A_a1", "A_lon", "B_b1", "B_lat", "Z_col"];
@@ -424,12 +425,15 @@ fn table_markdown(rows: &[Row], settings: &[Setting], quick: bool) -> String {
                     continue;
                 }
                 let _ = writeln!(s, "### {} {sp} m/s, {}\n", case.name(), method_name(method));
-                let _ = write!(s, "| derivative | reference |");
-                for c in &cols {
-                    let _ = write!(s, " {} {} |", c.mode.name(), c.window);
-                }
-                let _ = writeln!(s);
-                let _ = writeln!(s, "|---|---|{}", "---|".repeat(cols.len()));
+                let titles = ["derivative", "reference"].map(String::from).into_iter();
+                s.push_str(&markdown_header(
+                    &titles
+                        .chain(
+                            cols.iter()
+                                .map(|c| format!("{} {}", c.mode.name(), c.window)),
+                        )
+                        .collect::<Vec<_>>(),
+                ));
                 for d in DERIVATIVES.iter().map(|d| d.name) {
                     let mine: Vec<&Row> = select(rows, case, sp, false)
                         .filter(|r| r.derivative == d && r.setting.method == method)

@@ -16,6 +16,7 @@ use super::CampaignError;
 use super::charts::quantile;
 use super::report::wilson;
 use super::table::{Cell, ROLES, Role, TABLE};
+use crate::tabular::{csv_field, markdown_header};
 
 /// The summary's files in the campaign folder.
 pub const FILES: [&str; 3] = ["summary.csv", "summary.md", "comparison.csv"];
@@ -225,21 +226,6 @@ fn groups<'a>(rows: &'a [TableRow], by: &[String]) -> Vec<Group<'a>> {
     out
 }
 
-/// A CSV field, quoted where it must be.
-fn field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_owned()
-    }
-}
-
-/// A markdown table's header row and its rule.
-fn markdown_head(md: &mut String, header: &[&str]) {
-    let _ = writeln!(md, "| {} |", header.join(" | "));
-    let _ = writeln!(md, "|{}", "---|".repeat(header.len()));
-}
-
 /// A number for the page: four significant figures.
 fn figure(x: f64) -> String {
     if !x.is_finite() {
@@ -321,7 +307,7 @@ pub fn write(dir: &Path, options: &SummaryOptions) -> Result<PathBuf, CampaignEr
     }
     let out = |e: std::io::Error, p: &Path| CampaignError::Output(format!("{}: {e}", p.display()));
     let grouped = groups(&table.rows, &by);
-    let mut csv: String = by.iter().map(|c| field(c) + ",").collect();
+    let mut csv: String = by.iter().map(|c| csv_field(c) + ",").collect();
     csv.push_str("runs,failed,metric,n,mean,median,min,max,share,share_low,share_high\n");
     let mut md = format!(
         "# Summary of {}\n\nPer group: runs, failed runs, and per metric the mean over the runs that have a value (a yes/no metric: the share that is yes, with its 95% Wilson interval). Medians, extremes and counts are in summary.csv.\n\n",
@@ -333,10 +319,10 @@ pub fn write(dir: &Path, options: &SummaryOptions) -> Result<PathBuf, CampaignEr
         .chain(["runs", "failed"])
         .chain(metrics.iter().map(|m| m.as_str()))
         .collect();
-    markdown_head(&mut md, &header);
+    md.push_str(&markdown_header(&header));
     for (key, rows) in &grouped {
         let failed = failed_runs(rows);
-        let prefix: String = key.iter().map(|k| field(k) + ",").collect();
+        let prefix: String = key.iter().map(|k| csv_field(k) + ",").collect();
         let mut line: Vec<String> = key.clone();
         line.extend([rows.len().to_string(), failed.to_string()]);
         for m in &metrics {
@@ -359,7 +345,7 @@ pub fn write(dir: &Path, options: &SummaryOptions) -> Result<PathBuf, CampaignEr
                 csv,
                 "{prefix}{},{failed},{},{numbers}",
                 rows.len(),
-                field(m)
+                csv_field(m)
             );
             line.push(cell(&s));
         }
@@ -410,7 +396,7 @@ fn comparison(
     c: &Comparison,
 ) -> Result<String, CampaignError> {
     let rest: Vec<String> = by.iter().filter(|b| **b != c.axis).cloned().collect();
-    let mut csv: String = rest.iter().map(|b| field(b) + ",").collect();
+    let mut csv: String = rest.iter().map(|b| csv_field(b) + ",").collect();
     csv.push_str("metric,mean_first,mean_second,ratio\n");
     let mut md = format!(
         "\n## {first} against {second}\n\nPer group, each metric's mean over the runs with {axis} = {first} divided by its mean over those with {axis} = {second} (their means in brackets).\n\n",
@@ -423,10 +409,10 @@ fn comparison(
         .map(String::as_str)
         .chain(metrics.iter().map(|m| m.as_str()))
         .collect();
-    markdown_head(&mut md, &header);
+    md.push_str(&markdown_header(&header));
     for (key, rows) in groups(&table.rows, &rest) {
         let mut line = key.clone();
-        let prefix: String = key.iter().map(|k| field(k) + ",").collect();
+        let prefix: String = key.iter().map(|k| csv_field(k) + ",").collect();
         for m in metrics {
             let mean = |setting: &str| {
                 let values: Vec<&Cell> = rows
@@ -442,7 +428,7 @@ fn comparison(
             };
             let (a, b) = (mean(&c.first), mean(&c.second));
             let ratio = a / b;
-            let _ = writeln!(csv, "{prefix}{},{a},{b},{ratio}", field(m));
+            let _ = writeln!(csv, "{prefix}{},{a},{b},{ratio}", csv_field(m));
             line.push(format!("{} ({} / {})", figure(ratio), figure(a), figure(b)));
         }
         let _ = writeln!(md, "| {} |", line.join(" | "));

@@ -8,11 +8,11 @@ use std::path::Path;
 
 use evaluation::EvalError;
 use evaluation::closed_loop_cases::{Case, Extras, VARIANTS, all_cases, fault_error, plant_at};
-use evaluation::markdown::table_header;
 use evaluation::robustness::linear::LinearCase;
 use evaluation::robustness::{
     Flight, OkTally, estimate_signals, fly, ok_share_and_error, tally_ok,
 };
+use master::tabular::markdown_header;
 
 use super::{linear_table, write};
 
@@ -45,7 +45,7 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
     let titles = ["excitation", "speed", "case"]
         .map(String::from)
         .into_iter();
-    let mut estimates_md = table_header(
+    let mut estimates_md = markdown_header(
         &titles
             .chain(DERIVATIVES.map(|d| format!("{d} ok % / median error %")))
             .collect::<Vec<_>>(),
@@ -187,7 +187,7 @@ fn snapshot_cases(case: &Case, flight: &Flight, excitation: &str) -> Vec<LinearC
 /// coverage and false `.ok` (%).
 fn trust_table(trust: &[[[OkTally; DERIVATIVES.len()]; 2]; 2]) -> String {
     let titles = ["excitation", "air"].map(String::from).into_iter();
-    let mut md = table_header(
+    let mut md = markdown_header(
         &titles
             .chain(DERIVATIVES.map(|d| format!("{d} `.ok` steps / coverage % / false `.ok` %")))
             .collect::<Vec<_>>(),

@@ -10,6 +10,7 @@ use evaluation::EvalError;
 use evaluation::closed_loop_cases::{DURATION, Extras, SPEEDS, VARIANTS, attitude_case};
 use evaluation::parallel;
 use evaluation::robustness::fly;
+use master::tabular::markdown_header;
 
 use super::write;
 
@@ -89,15 +90,15 @@ pub fn study(ssp: &Path, out: &Path) -> Result<(), EvalError> {
     .into_iter()
     .collect::<Result<Vec<_>, _>>()?;
     let mut md = format!(
-        "# Gains from trained states\n\nThe shipped controller flies the noisy 10° steps and doublets (W20 7.6 m/s, 5% noise) for {DURATION} s, with the square-wave excitation or without it; then `heli.eff_lat` steps to k and the loop flies {AFTER} s more, no manoeuvres, no excitation, the estimator and the adaptation running (so a k the estimator identifies is compensated). Held: the run completes, |φ| stays within {HELD_ATTITUDE_DEG}° and the roll RMS model-following error over the last {} s is at most {HELD_RMS_DEG}°. Each cell: held or **lost**, that RMS and the peak |φ| (°). Goal (issue 11): k from 0.5 to 2 held. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only trained-gains`.\n\n| speed | excitation |",
+        "# Gains from trained states\n\nThe shipped controller flies the noisy 10° steps and doublets (W20 7.6 m/s, 5% noise) for {DURATION} s, with the square-wave excitation or without it; then `heli.eff_lat` steps to k and the loop flies {AFTER} s more, no manoeuvres, no excitation, the estimator and the adaptation running (so a k the estimator identifies is compensated). Held: the run completes, |φ| stays within {HELD_ATTITUDE_DEG}° and the roll RMS model-following error over the last {} s is at most {HELD_RMS_DEG}°. Each cell: held or **lost**, that RMS and the peak |φ| (°). Goal (issue 11): k from 0.5 to 2 held. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only trained-gains`.\n\n",
         AFTER / 2.0
     );
-    for k in GAINS {
-        let _ = write!(md, " k {k} |");
-    }
-    md.push_str("\n|---|---|");
-    md.push_str(&"---|".repeat(GAINS.len()));
-    md.push('\n');
+    let titles = ["speed", "excitation"].map(String::from).into_iter();
+    md.push_str(&markdown_header(
+        &titles
+            .chain(GAINS.map(|k| format!("k {k}")))
+            .collect::<Vec<_>>(),
+    ));
     for (row, chunk) in outcomes.chunks(GAINS.len()).enumerate() {
         let (speed, excitation, _) = jobs[row * GAINS.len()];
         let _ = write!(
