@@ -8,6 +8,7 @@ use std::path::Path;
 
 use evaluation::EvalError;
 use evaluation::closed_loop_cases::{DURATION, Extras, SPEEDS, VARIANTS, attitude_case};
+use evaluation::loop_metrics::{Axis, rms_following_error};
 use evaluation::parallel;
 use evaluation::robustness::fly;
 use master::tabular::markdown_header;
@@ -52,7 +53,6 @@ pub fn study(ssp: &Path, out: &Path) -> Result<(), EvalError> {
                 toml: format!(
                     "\n[[fault]]\ntarget = \"heli.eff_lat\"\ntime = {DURATION:?}\nvalue = {k:?}\n"
                 ),
-                record: vec!["heli.truth.phi".into(), "nnrfc.phi_rm".into()],
                 ..Extras::default()
             };
             let flight = fly(
@@ -63,27 +63,24 @@ pub fn study(ssp: &Path, out: &Path) -> Result<(), EvalError> {
                 None,
             )?;
             let t = &flight.table;
-            let (phi, reference) = (t.column("heli.truth.phi")?, t.column("nnrfc.phi_rm")?);
-            let (mut ss, mut n, mut peak) = (0.0, 0usize, 0.0f64);
-            for (i, &time) in t.times.iter().enumerate() {
-                if time < DURATION {
-                    continue;
-                }
-                peak = peak.max(phi[i].to_degrees().abs());
-                if time >= DURATION + AFTER / 2.0 {
-                    ss += (reference[i] - phi[i]).to_degrees().powi(2);
-                    n += 1;
-                }
-            }
-            let end = t.times.last().copied().unwrap_or(0.0);
+            let phi = t.column("heli.truth.phi")?;
+            let peak = t
+                .times
+                .iter()
+                .zip(&phi)
+                .filter(|(time, _)| **time >= DURATION)
+                .fold(0.0f64, |peak, (_, p)| peak.max(p.to_degrees().abs()));
+            // The last half after the step, the final sample included.
+            let (from, to) = (DURATION + AFTER / 2.0, DURATION + AFTER + 1e-6);
+            let rms = rms_following_error(t, Axis::Roll, from, to)?;
             Ok(Outcome {
-                rms_deg: if n == 0 {
+                rms_deg: if rms.is_nan() {
                     f64::INFINITY
                 } else {
-                    (ss / n as f64).sqrt()
+                    rms.to_degrees()
                 },
                 peak_deg: peak,
-                completed: end >= DURATION + AFTER - 1e-9,
+                completed: flight.metrics.completed,
             })
         },
     )
