@@ -8,7 +8,7 @@
 //! 89.9% pooled, under the 90% goal (the README says so).
 
 use evaluation::closed_loop_cases::{Extras, VARIANTS, attitude_case};
-use evaluation::robustness::{OkTally, estimate_signals, fly, tally_ok};
+use evaluation::robustness::{OkTally, estimate_signals, fly, ok_steps};
 
 const JUDGED: [&str; 6] = ["B_lat", "A_lon", "L_b1", "M_a1", "A_a1", "B_b1"];
 
@@ -36,13 +36,14 @@ fn closed_loop_ok_steps_are_rarely_wrong_and_calm_intervals_cover() {
         let tallies: Vec<OkTally> = JUDGED
             .iter()
             .map(|d| {
-                tally_ok(
+                ok_steps(
                     &flight.table,
                     &format!("estimator.{d}"),
                     &format!("heli.truth.{d}"),
                     3.0,
                 )
                 .expect("recorded")
+                .tally
             })
             .collect();
         (speed, noisy, tallies)

@@ -66,37 +66,6 @@ pub fn fly(
     })
 }
 
-/// The share of recorded rows from `from` (s) on where `column` is true (non-zero), and
-/// the median relative error |value − truth|/|truth| over those rows (None if none).
-pub fn ok_share_and_error(
-    table: &Table,
-    value: &str,
-    truth: &str,
-    from: f64,
-) -> Result<(f64, Option<f64>), EvalError> {
-    let v = table.column(value)?;
-    let ok = table.column(&format!("{value}.ok"))?;
-    let t = table.column(truth)?;
-    let mut rows = 0usize;
-    let mut errors = Vec::new();
-    for (i, &time) in table.times.iter().enumerate() {
-        if time < from {
-            continue;
-        }
-        rows += 1;
-        if ok[i] != 0.0 {
-            errors.push(((v[i] - t[i]) / t[i]).abs());
-        }
-    }
-    let share = if rows == 0 {
-        0.0
-    } else {
-        errors.len() as f64 / rows as f64
-    };
-    errors.sort_by(f64::total_cmp);
-    Ok((share, errors.get(errors.len() / 2).copied()))
-}
-
 /// What a derivative's `.ok` steps claimed in a flight, against the derivative in effect.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct OkTally {
@@ -116,7 +85,7 @@ impl std::ops::AddAssign for OkTally {
     }
 }
 
-/// The signals [`tally_ok`] reads for each of `derivatives`, to record in a flight: the
+/// The signals [`ok_steps`] reads for each of `derivatives`, to record in a flight: the
 /// estimator's output, its `.ok` and `.ci95`, and the plant's derivative in effect.
 pub fn estimate_signals(derivatives: &[&str]) -> Vec<String> {
     derivatives
@@ -132,22 +101,58 @@ pub fn estimate_signals(derivatives: &[&str]) -> Vec<String> {
         .collect()
 }
 
-/// Tallies the rows from `from` (s) on where `value.ok` is true: how many, how many with
-/// |value − truth| ≤ `value.ci95`, how many with |value − truth| > 0.4 |truth|.
-pub fn tally_ok(table: &Table, value: &str, truth: &str, from: f64) -> Result<OkTally, EvalError> {
+/// A derivative's `.ok` steps in a recorded flight, from a time on.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct OkSteps {
+    /// Recorded rows from that time on.
+    pub rows: usize,
+    /// What the `.ok` ones claimed.
+    pub tally: OkTally,
+    /// |value − truth| / |truth| at each `.ok` step, sorted.
+    pub relative_errors: Vec<f64>,
+}
+
+impl OkSteps {
+    /// The share of the rows at which it was `.ok` (0 with no rows).
+    pub fn share(&self) -> f64 {
+        if self.rows == 0 {
+            0.0
+        } else {
+            self.tally.ok as f64 / self.rows as f64
+        }
+    }
+
+    /// The median relative error over the `.ok` steps (None if there are none).
+    pub fn median_error(&self) -> Option<f64> {
+        self.relative_errors
+            .get(self.relative_errors.len() / 2)
+            .copied()
+    }
+}
+
+/// Reads the rows from `from` (s) on: how many, and at those where `value.ok` is true how
+/// many have |value − truth| ≤ `value.ci95`, how many |value − truth| > 0.4 |truth|, and the
+/// relative errors.
+pub fn ok_steps(table: &Table, value: &str, truth: &str, from: f64) -> Result<OkSteps, EvalError> {
     let v = table.column(value)?;
     let ok = table.column(&format!("{value}.ok"))?;
     let ci = table.column(&format!("{value}.ci95"))?;
     let t = table.column(truth)?;
-    let mut tally = OkTally::default();
+    let mut steps = OkSteps::default();
     for (i, &time) in table.times.iter().enumerate() {
-        if time < from || ok[i] == 0.0 {
+        if time < from {
+            continue;
+        }
+        steps.rows += 1;
+        if ok[i] == 0.0 {
             continue;
         }
         let error = (v[i] - t[i]).abs();
-        tally.ok += 1;
-        tally.covered += usize::from(error <= ci[i]);
-        tally.false_ok += usize::from(error > 0.4 * t[i].abs());
+        steps.tally.ok += 1;
+        steps.tally.covered += usize::from(error <= ci[i]);
+        steps.tally.false_ok += usize::from(error > 0.4 * t[i].abs());
+        steps.relative_errors.push((error / t[i]).abs());
     }
-    Ok(tally)
+    steps.relative_errors.sort_by(f64::total_cmp);
+    Ok(steps)
 }

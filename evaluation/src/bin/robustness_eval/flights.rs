@@ -9,9 +9,7 @@ use std::path::Path;
 use evaluation::EvalError;
 use evaluation::closed_loop_cases::{Case, Extras, VARIANTS, all_cases, fault_error, plant_at};
 use evaluation::robustness::linear::LinearCase;
-use evaluation::robustness::{
-    Flight, OkTally, estimate_signals, fly, ok_share_and_error, tally_ok,
-};
+use evaluation::robustness::{Flight, OkTally, estimate_signals, fly, ok_steps};
 use master::tabular::markdown_header;
 
 use super::{linear_table, write};
@@ -102,21 +100,17 @@ pub fn study(ssp: &Path, out: &Path, snapshots: &Path) -> Result<(), EvalError> 
             }
             let _ = write!(estimates_md, "| {on} | {} | {} |", case.speed, case.name);
             for (k, d) in DERIVATIVES.iter().enumerate() {
-                let tally = tally_ok(
+                let steps = ok_steps(
                     &shipped.table,
                     &format!("estimator.{d}"),
                     &format!("heli.truth.{d}"),
                     JUDGED_FROM,
                 )?;
-                trust[usize::from(!excitation)][usize::from(case.noisy)][k] += tally;
-                let (share, error) = ok_share_and_error(
-                    &shipped.table,
-                    &format!("estimator.{d}"),
-                    &format!("heli.truth.{d}"),
-                    JUDGED_FROM,
-                )?;
-                let error = error.map_or("-".into(), |e| format!("{:.1}", 100.0 * e));
-                let _ = write!(estimates_md, " {:.0} / {error} |", 100.0 * share);
+                trust[usize::from(!excitation)][usize::from(case.noisy)][k] += steps.tally;
+                let error = steps
+                    .median_error()
+                    .map_or("-".into(), |e| format!("{:.1}", 100.0 * e));
+                let _ = write!(estimates_md, " {:.0} / {error} |", 100.0 * steps.share());
             }
             estimates_md.push('\n');
             linear.extend(snapshot_cases(case, &shipped, on));
