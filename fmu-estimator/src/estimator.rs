@@ -87,10 +87,17 @@ pub const EXCITED: [f64; N_INPUTS] = [
 /// What one step did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepReport {
-    /// Channels retrained this step.
-    pub retrained: usize,
+    /// Which channels (in [`crate::signals::CHANNELS`] order) got a new network this step.
+    pub trained: [bool; N_CHANNELS],
     /// The sample was refused (non-finite values): nothing changed but `.ok`.
     pub refused: bool,
+}
+
+impl StepReport {
+    /// How many channels got a new network this step.
+    pub fn retrained(&self) -> usize {
+        self.trained.iter().filter(|&&t| t).count()
+    }
 }
 
 /// One channel's network and whether it holds one.
@@ -156,6 +163,8 @@ struct Workspace {
     excitation: [f64; N_INPUTS],
     /// The snapshot (its step) the trainer holds, if it holds one.
     loaded_snapshot: Option<u64>,
+    /// Which channels got a new network this step.
+    trained_now: [bool; N_CHANNELS],
 }
 
 impl Workspace {
@@ -174,6 +183,7 @@ impl Workspace {
             fits: [None; N_CHANNELS],
             excitation: [0.0; N_INPUTS],
             loaded_snapshot: None,
+            trained_now: [false; N_CHANNELS],
         }
     }
 
@@ -299,6 +309,27 @@ impl Estimator {
         if c.trained { c.net.size() } else { 0 }
     }
 
+    /// The inputs (in [`crate::signals::INPUTS`] order) that carry information in the
+    /// present window: appendix C's `signals` after it drops the constant ones.
+    pub fn active_inputs(&self) -> &[usize] {
+        &self.work.active
+    }
+
+    /// Channel `c`'s derivative with respect to each of its network's inputs, in the
+    /// network's input order, by the configured method on the present window (NaN where
+    /// the outlier passes leave nothing; empty without a network): appendix C's
+    /// `par_est(:, cd)` for a step at which the channel's network is new.
+    pub fn input_estimates(&mut self, c: usize) -> Vec<f64> {
+        if c >= N_CHANNELS || !self.nets[c].trained {
+            return Vec::new();
+        }
+        let inputs = self.nets[c].net.inputs.clone();
+        inputs
+            .into_iter()
+            .map(|i| self.estimate_input(c, i).map_or(f64::NAN, |e| e.value))
+            .collect()
+    }
+
     /// Trainings so far (all channels).
     pub fn retrains(&self) -> u64 {
         self.retrains
@@ -337,8 +368,8 @@ impl Estimator {
                 o.ok = false;
             }
             return StepReport {
-                retrained: 0,
                 refused: true,
+                ..StepReport::default()
             };
         }
         let mut sample = [0.0; SAMPLE_LEN];
@@ -373,23 +404,23 @@ impl Estimator {
             }
         }
         let train = !self.work.active.is_empty() && !self.config.variant.equation_error_estimates;
-        let retrained = match (train, self.config.variant.phased_training) {
-            (false, _) => 0,
+        self.work.trained_now = [false; N_CHANNELS];
+        match (train, self.config.variant.phased_training) {
+            (false, _) => {}
             (true, false) => self.train_every_due_channel(),
             (true, true) => self.train_one_phase(),
-        };
+        }
         self.fit_equation_error();
         self.judge(h);
         StepReport {
-            retrained,
+            trained: self.work.trained_now,
             refused: false,
         }
     }
 
     /// Appendix C: every channel whose network no longer fits retrains now, on the present
-    /// window. Returns the channels trained.
-    fn train_every_due_channel(&mut self) -> usize {
-        let mut retrained = 0;
+    /// window.
+    fn train_every_due_channel(&mut self) {
         let mut loaded = false;
         for c in 0..N_CHANNELS {
             if !self.config.channels[c] || self.keeps_network(c) {
@@ -410,16 +441,13 @@ impl Estimator {
                 w.loaded_snapshot = None;
                 loaded = true;
             }
-            if self.train(c) {
-                retrained += 1;
-            }
+            self.train(c);
         }
-        retrained
     }
 
     /// Phased training ([`crate::schedule`]): one phase of one due channel's training this
-    /// step. Returns the channels whose training ended with a network (0 or 1).
-    fn train_one_phase(&mut self) -> usize {
+    /// step.
+    fn train_one_phase(&mut self) {
         self.schedule.step += 1;
         for c in 0..N_CHANNELS {
             let due = self.config.channels[c] && !self.keeps_network(c);
@@ -428,12 +456,13 @@ impl Estimator {
         let serves = self.schedule.snapshot_serves(&self.work.active);
         if let Some(job) = self.schedule.job {
             if serves {
-                return self.run_phase(job);
+                self.run_phase(job);
+                return;
             }
             self.schedule.job = None;
         }
         let Some(c) = self.schedule.next_due() else {
-            return 0;
+            return;
         };
         // The snapshot must show what made the channel due.
         let fresh = self
@@ -443,10 +472,11 @@ impl Estimator {
             .zip(self.schedule.due_since[c])
             .is_some_and(|(taken, due)| taken >= due);
         if serves && fresh {
-            return self.run_phase(Job {
+            self.run_phase(Job {
                 channel: c,
                 phase: Phase::Choose,
             });
+            return;
         }
         // This step's phase: the snapshot and the candidates every training on it shares.
         let w = &self.work;
@@ -460,7 +490,6 @@ impl Estimator {
                 self.work.trainer.build(SQRT_LN2 / self.config.spread);
             }
         }
-        0
     }
 
     /// Loads the snapshot into the trainer unless it holds it already; false if the
@@ -482,12 +511,12 @@ impl Estimator {
         loaded
     }
 
-    /// Runs `job`'s phase on the snapshot; returns 1 when the channel got its network.
-    fn run_phase(&mut self, job: Job) -> usize {
+    /// Runs `job`'s phase on the snapshot.
+    fn run_phase(&mut self, job: Job) {
         let c = job.channel;
         self.schedule.job = None;
         if !self.load_snapshot() {
-            return 0;
+            return;
         }
         let training = self.training(c);
         let spreads = self.spreads();
@@ -501,7 +530,7 @@ impl Estimator {
                         channel: c,
                         phase: Phase::Finish(choice),
                     });
-                    return 0;
+                    return;
                 }
                 None
             }
@@ -520,7 +549,7 @@ impl Estimator {
             ),
         };
         self.schedule.due_since[c] = None;
-        usize::from(self.adopt(c, report))
+        self.adopt(c, report);
     }
 
     /// The equation-error fit of every identified channel on the present window, and the
@@ -773,8 +802,8 @@ impl Estimator {
     }
 
     /// Trains channel `c` on the loaded window and reads its derivatives off the new
-    /// network; false if the target is unusable.
-    fn train(&mut self, c: usize) -> bool {
+    /// network.
+    fn train(&mut self, c: usize) {
         let training = self.training(c);
         let spreads = self.spreads();
         let w = &mut self.work;
@@ -788,22 +817,21 @@ impl Estimator {
             let b = SQRT_LN2 / self.config.spread;
             w.trainer.train(d, &w.active, &w.scaling, b, &training, net)
         };
-        self.adopt(c, report)
+        self.adopt(c, report);
     }
 
     /// Records the outcome of channel `c`'s training and, when it gave a network, counts it
-    /// and reads the channel's derivatives off it; whether it gave one.
-    fn adopt(&mut self, c: usize, report: Option<TrainingReport>) -> bool {
+    /// and reads the channel's derivatives off it.
+    fn adopt(&mut self, c: usize, report: Option<TrainingReport>) {
         let ch = &mut self.nets[c];
         ch.trained = report.is_some();
         ch.fit_mse = report.map_or(f64::INFINITY, |r| r.holdout_mse);
         ch.predicted.fill(false);
-        let trained = ch.trained;
-        if trained {
+        if ch.trained {
             self.retrains += 1;
+            self.work.trained_now[c] = true;
             self.extract(c);
         }
-        trained
     }
 
     /// Reads channel `c`'s derivatives off its new network.
@@ -825,30 +853,7 @@ impl Estimator {
             {
                 continue;
             }
-            let w = &mut self.work;
-            match self.config.method {
-                Method::Delta => {
-                    let std = column_std(&w.x, w.rows, spec.input);
-                    let h = (DM_STEP * std).max(1e-9);
-                    delta_values(net, &w.x, w.rows, spec.input, h, &mut w.values);
-                }
-                Method::ModifiedDelta => {
-                    let min_step = match self.config.variant.relative_min_step {
-                        None => THESIS_MIN_STEP,
-                        Some(f) => f * column_max_abs(&w.x, w.rows, spec.input),
-                    };
-                    modified_delta_values(
-                        net,
-                        &w.x,
-                        w.rows,
-                        spec.input,
-                        min_step,
-                        self.config.variant.zero_corrected,
-                        &mut w.values,
-                    );
-                }
-            }
-            if let Some(Estimate { value, ci95, .. }) = robust_mean(&mut w.values, OUTLIER_PASSES) {
+            if let Some(Estimate { value, ci95, .. }) = self.estimate_input(c, spec.input) {
                 self.outputs[k] = DerivativeOutput {
                     value,
                     ci95,
@@ -857,6 +862,36 @@ impl Estimator {
                 };
             }
         }
+    }
+
+    /// The DM or MDM estimate of channel `c`'s derivative with respect to `input` on the
+    /// present window, off the channel's network, outliers removed (None if nothing is left).
+    fn estimate_input(&mut self, c: usize, input: usize) -> Option<Estimate> {
+        let net = &self.nets[c].net;
+        let w = &mut self.work;
+        match self.config.method {
+            Method::Delta => {
+                let std = column_std(&w.x, w.rows, input);
+                let h = (DM_STEP * std).max(1e-9);
+                delta_values(net, &w.x, w.rows, input, h, &mut w.values);
+            }
+            Method::ModifiedDelta => {
+                let min_step = match self.config.variant.relative_min_step {
+                    None => THESIS_MIN_STEP,
+                    Some(f) => f * column_max_abs(&w.x, w.rows, input),
+                };
+                modified_delta_values(
+                    net,
+                    &w.x,
+                    w.rows,
+                    input,
+                    min_step,
+                    self.config.variant.zero_corrected,
+                    &mut w.values,
+                );
+            }
+        }
+        robust_mean(&mut w.values, OUTLIER_PASSES)
     }
 }
 

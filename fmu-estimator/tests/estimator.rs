@@ -312,11 +312,11 @@ fn phased_training_trains_one_channel_at_a_time_and_restores_mid_training() {
         saved.push(bincode::serialize(&est).expect("serialize"));
         let report = est.step(&x, &y, H);
         assert!(
-            report.retrained <= 1,
+            report.retrained() <= 1,
             "step {k}: {} channels",
-            report.retrained
+            report.retrained()
         );
-        if report.retrained == 1 {
+        if report.retrained() == 1 {
             trained_at.push(k);
         }
     }
@@ -352,8 +352,44 @@ fn the_thesis_mode_trains_every_due_channel_at_once() {
     let most = (0..80)
         .map(|k| {
             let (x, y) = sample(k);
-            est.step(&x, &y, H).retrained
+            est.step(&x, &y, H).retrained()
         })
         .max();
     assert_eq!(most, Some(N_CHANNELS));
+}
+
+/// The per-input estimates (appendix C's `par_est` column, for the row bookkeeping of the
+/// reproduction) are, for the estimator's own derivatives, the values it publishes: at every
+/// step a channel's network is new, its entry for a derivative's input equals that output,
+/// and the entries follow the network's inputs, the window's active ones.
+#[test]
+fn the_per_input_estimates_are_the_published_ones_where_they_meet() {
+    let cfg = config(Mode::Thesis.variant(), Method::ModifiedDelta, 60);
+    let mut est = Estimator::new(cfg).expect("valid settings");
+    let mut compared = 0;
+    for k in 0..90 {
+        let (x, y) = sample(k);
+        let report = est.step(&x, &y, H);
+        for (c, _) in CHANNELS
+            .iter()
+            .enumerate()
+            .filter(|&(c, _)| report.trained[c])
+        {
+            let active = est.active_inputs().to_vec();
+            let values = est.input_estimates(c);
+            assert_eq!(values.len(), active.len(), "step {k}, channel {c}");
+            for (d, o) in DERIVATIVES.iter().zip(est.outputs()) {
+                if d.channel != c {
+                    continue;
+                }
+                let Some(position) = active.iter().position(|&i| i == d.input) else {
+                    continue;
+                };
+                assert_eq!(values[position].to_bits(), o.value.to_bits(), "{}", d.name);
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared >= DERIVATIVES.len(), "compared {compared}");
+    assert!(est.input_estimates(N_CHANNELS).is_empty());
 }

@@ -40,7 +40,7 @@ fn no_step_allocates_after_the_estimator_is_made() {
             let mut retrained = 0;
             let info = allocation_counter::measure(|| {
                 for (x, y) in &samples {
-                    retrained += est.step(x, y, 0.02).retrained;
+                    retrained += est.step(x, y, 0.02).retrained();
                 }
             });
             let allocated = info.count_total;

@@ -283,9 +283,9 @@ impl Fmi2Model for EstimatorFmu {
                 ));
             }
         }
-        if report.retrained > 0 {
+        if report.retrained() > 0 {
             log.debug("logTraining", || {
-                format!("t = {t}: {} channel(s) retrained", report.retrained)
+                format!("t = {t}: {} channel(s) retrained", report.retrained())
             });
         }
         Ok(())
