@@ -67,6 +67,11 @@ struct Options {
     /// trim samples from the first step as appendix C (to measure a hypothesis).
     #[arg(long)]
     no_padding: bool,
+    /// Read each derivative's series through appendix C's row bookkeeping (estimates stored
+    /// by the input's position in each step's active list, read back by its position in the
+    /// last step's) instead of by name (to measure a hypothesis).
+    #[arg(long)]
+    appendix_c_rows: bool,
     /// Count the FMU's shipped default instead of the thesis mode (default output
     /// `out/reproduction/shipped`).
     #[arg(long)]
@@ -102,6 +107,7 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.retime(o.start, o.unit_time, o.length)?;
     grid.set_air(o.w20, o.sensor_noise)?;
     grid.shipped = o.shipped;
+    grid.appendix_c_rows = o.appendix_c_rows;
     let counts = fly(&grid)?;
     let csv_path = out.join("thesis_tables.csv");
     std::fs::write(&csv_path, csv(&counts)).map_err(|e| EvalError::file(&csv_path, e))?;
@@ -181,6 +187,9 @@ fn departures(grid: &Grid) -> String {
     }
     if grid.dm_on_absolute_values {
         d.push("the DM on absolute values".to_string());
+    }
+    if grid.appendix_c_rows {
+        d.push("appendix C's row bookkeeping".to_string());
     }
     if d.is_empty() {
         String::new()

@@ -10,7 +10,11 @@
 //! from the first (`for cd = 1:counter`), each a full-width window row of the simulation's
 //! buffer, so the study's window was padded from t = 0 and its estimates scored from there.
 //! The study's own hover counts (Tables
-//! 4.2-4.19) are carried in `evaluation/data/thesis_hover_counts.csv` beside ours.
+//! 4.2-4.19) are carried in `evaluation/data/thesis_hover_counts.csv` beside ours. Each
+//! derivative's series is read by name, or, as a hypothesis, through appendix C's row
+//! bookkeeping ([`rows`]).
+
+pub mod rows;
 
 use fmu_estimator::signals::{DERIVATIVES, derivative};
 use fmu_estimator::{Config, Method, Mode};
@@ -65,7 +69,7 @@ pub struct StudyCount {
 }
 
 /// The study's hover tables, as carried in `evaluation/data/thesis_hover_counts.csv`.
-const STUDY_HOVER: &str = include_str!("../data/thesis_hover_counts.csv");
+const STUDY_HOVER: &str = include_str!("../../data/thesis_hover_counts.csv");
 
 /// The study's hover count for a cell, if the study gives one.
 pub fn study_hover(
@@ -122,6 +126,9 @@ pub struct Grid {
     /// Count the FMU's shipped default (its settings, the grid's window and method) instead
     /// of the thesis mode: what goes beyond the study, counted the study's way.
     pub shipped: bool,
+    /// Read each derivative's series through appendix C's row bookkeeping ([`rows`])
+    /// instead of by name (a hypothesis).
+    pub appendix_c_rows: bool,
 }
 
 impl Grid {
@@ -140,6 +147,7 @@ impl Grid {
             plan: FlightPlan::EVALUATION,
             padded: true,
             shipped: false,
+            appendix_c_rows: false,
         }
     }
 
@@ -244,15 +252,8 @@ impl Grid {
     }
 }
 
-/// Counts one replay of `data` (flight `flight`) at `setting`.
-fn count_flight(
-    data: &FlightData,
-    speed: f64,
-    case: Case,
-    derivatives: &[&'static str],
-    setting: &Setting,
-    grid: &Grid,
-) -> Result<Vec<Count>, EvalError> {
+/// The estimator's configuration for `setting` with the grid's hypotheses applied.
+fn configure(setting: &Setting, grid: &Grid) -> Result<Config, EvalError> {
     let mut config = if grid.shipped {
         Config {
             window: setting.window,
@@ -273,42 +274,75 @@ fn count_flight(
         config.variant.collinearity = c;
     }
     config.variant.dm_on_differences &= !grid.dm_on_absolute_values;
-    let (series, first) = if grid.padded {
-        let pad = setting.window - 1;
-        let mut padded = data.clone();
-        padded
-            .samples
-            .splice(0..0, std::iter::repeat_n(Default::default(), pad));
-        (replay(&padded, &config)?, pad)
-    } else {
-        (replay(data, &config)?, setting.window - 1)
+    Ok(config)
+}
+
+/// The flight as replayed (led by a window of trim samples when the grid pads) and the
+/// index of its first scored step.
+fn as_replayed(data: &FlightData, window: usize, grid: &Grid) -> (FlightData, usize) {
+    let pad = window - 1;
+    if !grid.padded {
+        return (data.clone(), pad);
+    }
+    let mut padded = data.clone();
+    padded
+        .samples
+        .splice(0..0, std::iter::repeat_n(Default::default(), pad));
+    (padded, pad)
+}
+
+/// The cell of derivative `k` from its scored `series`, or None for a negligible
+/// reference.
+fn count(
+    k: usize,
+    series: &[f64],
+    data: &FlightData,
+    speed: f64,
+    case: Case,
+    setting: &Setting,
+) -> Option<Count> {
+    let reference = data.references[k];
+    if reference.abs() < NEGLIGIBLE_REFERENCE {
+        return None;
+    }
+    let within = |limit: f64| {
+        series
+            .iter()
+            .filter(|&&v| (v - reference).abs() <= limit * reference.abs())
+            .count()
     };
+    Some(Count {
+        speed,
+        derivative: DERIVATIVES[k].name,
+        case,
+        method: setting.method,
+        stack: setting.window,
+        within_95: within(HIGH),
+        within_60: within(LOW),
+        scored: series.len(),
+        reference,
+    })
+}
+
+/// Counts one replay of `data` at `setting`, each derivative read by name.
+fn count_flight(
+    data: &FlightData,
+    speed: f64,
+    case: Case,
+    derivatives: &[&'static str],
+    setting: &Setting,
+    grid: &Grid,
+) -> Result<Vec<Count>, EvalError> {
+    let config = configure(setting, grid)?;
+    let (replayed, first) = as_replayed(data, setting.window, grid);
+    let series = replay(&replayed, &config)?;
+    let scored = &series[first.min(series.len())..];
     Ok(derivatives
         .iter()
         .filter_map(|name| {
             let k = derivative(name)?;
-            let reference = data.references[k];
-            if reference.abs() < NEGLIGIBLE_REFERENCE {
-                return None;
-            }
-            let scored = &series[first.min(series.len())..];
-            let within = |limit: f64| {
-                scored
-                    .iter()
-                    .filter(|o| (o[k].value - reference).abs() <= limit * reference.abs())
-                    .count()
-            };
-            Some(Count {
-                speed,
-                derivative: DERIVATIVES[k].name,
-                case,
-                method: setting.method,
-                stack: setting.window,
-                within_95: within(HIGH),
-                within_60: within(LOW),
-                scored: scored.len(),
-                reference,
-            })
+            let values: Vec<f64> = scored.iter().map(|o| o[k].value).collect();
+            count(k, &values, data, speed, case, setting)
         })
         .collect())
 }
@@ -328,25 +362,22 @@ pub fn fly(grid: &Grid) -> Result<Vec<Count>, EvalError> {
             }
         }
     }
+    if grid.appendix_c_rows {
+        return fly_rows(grid, &jobs);
+    }
+    let settings = settings(grid);
     let flown = crate::parallel::map(&jobs, |&(s, case, f)| -> Result<Vec<Count>, EvalError> {
         let data = simulate_planned(s, case, f, grid.plan)?;
         let mut counts = Vec::new();
-        for &method in &grid.methods {
-            for &window in &grid.stacks {
-                let setting = Setting {
-                    mode: Mode::Thesis,
-                    method,
-                    window,
-                };
-                counts.extend(count_flight(
-                    &data,
-                    SPEEDS[s],
-                    case,
-                    FLIGHTS[f].derivatives,
-                    &setting,
-                    grid,
-                )?);
-            }
+        for setting in &settings {
+            counts.extend(count_flight(
+                &data,
+                SPEEDS[s],
+                case,
+                FLIGHTS[f].derivatives,
+                setting,
+                grid,
+            )?);
         }
         Ok(counts)
     });
@@ -355,6 +386,77 @@ pub fn fly(grid: &Grid) -> Result<Vec<Count>, EvalError> {
         all.extend(counts?);
     }
     Ok(all)
+}
+
+/// The grid's settings in its order (method, then stack).
+fn settings(grid: &Grid) -> Vec<Setting> {
+    let mut settings = Vec::new();
+    for &method in &grid.methods {
+        for &window in &grid.stacks {
+            settings.push(Setting {
+                mode: Mode::Thesis,
+                method,
+                window,
+            });
+        }
+    }
+    settings
+}
+
+/// The grid counted through appendix C's row bookkeeping ([`rows`]): the flights replayed
+/// in parallel, then booked per speed, case and setting over the flights in appendix C's
+/// order; cells in grid order. `jobs` are (speed index, case, flight index), the flights of
+/// one speed and case consecutive in [`GRID_FLIGHTS`] order.
+fn fly_rows(grid: &Grid, jobs: &[(usize, Case, usize)]) -> Result<Vec<Count>, EvalError> {
+    let settings = settings(grid);
+    let traced = crate::parallel::map(jobs, |&(s, case, f)| {
+        let data = simulate_planned(s, case, f, grid.plan)?;
+        let channels = rows::traced_channels(FLIGHTS[f].name, SPEEDS[s]);
+        let traces = settings
+            .iter()
+            .map(|setting| {
+                let config = configure(setting, grid)?;
+                let (replayed, first) = as_replayed(&data, setting.window, grid);
+                let mut trace = rows::trace(&replayed, &config, &channels)?;
+                trace.drain(..first.min(trace.len()));
+                Ok(trace)
+            })
+            .collect::<Result<Vec<_>, EvalError>>()?;
+        Ok::<_, EvalError>((data, traces))
+    });
+    let traced: Vec<_> = traced.into_iter().collect::<Result<_, _>>()?;
+    let mut keyed = Vec::new();
+    let flown: Vec<_> = jobs.iter().zip(&traced).collect();
+    for (run, flights) in flown.chunks(GRID_FLIGHTS.len()).enumerate() {
+        for (si, setting) in settings.iter().enumerate() {
+            let steps = flights.first().map_or(0, |(_, (_, t))| t[si].len());
+            let mut ledger = rows::Ledger::new(steps);
+            for (fi, ((s, case, f), (data, traces))) in flights.iter().enumerate() {
+                let flight = FLIGHTS[*f];
+                for plotted in rows::plotted(flight.name, SPEEDS[*s]) {
+                    for read in ledger.run(&traces[si], plotted) {
+                        let name = DERIVATIVES[read.derivative].name;
+                        if !flight.derivatives.contains(&name) {
+                            continue;
+                        }
+                        let cell = count(
+                            read.derivative,
+                            &read.series,
+                            data,
+                            SPEEDS[*s],
+                            *case,
+                            setting,
+                        );
+                        if let Some(cell) = cell {
+                            keyed.push(((run, fi, si), cell));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    keyed.sort_by_key(|(key, _)| *key);
+    Ok(keyed.into_iter().map(|(_, cell)| cell).collect())
 }
 
 /// The CSV of the counts: `speed,derivative,case,method,stack,within_95,within_60,scored`,
