@@ -303,6 +303,16 @@ impl Trainer {
         x.iter().zip(y).map(|(p, q)| (p - q) * (p - q)).sum()
     }
 
+    /// The Gaussian of width² `b2` centred on loaded sample `centre`, at sample `r` (exactly
+    /// 1 at its own centre).
+    fn gaussian(&self, r: usize, centre: usize, b2: f64) -> f64 {
+        if r == centre {
+            1.0
+        } else {
+            (-b2 * self.r2(r, centre)).exp()
+        }
+    }
+
     /// Writes candidate columns (bias, linear tail, Gaussians at `centres`) evaluated at
     /// `rows` into `out`, column-major.
     fn fill(&self, out: &mut [f64], rows: &[usize], centres: &[usize], b: f64) {
@@ -312,11 +322,7 @@ impl Trainer {
         for (c, &centre) in centres.iter().enumerate() {
             let col = (1 + self.tail + c) * m;
             for (k, &r) in rows.iter().enumerate() {
-                out[col + k] = if r == centre {
-                    1.0
-                } else {
-                    (-b2 * self.r2(r, centre)).exp()
-                };
+                out[col + k] = self.gaussian(r, centre, b2);
             }
         }
     }
@@ -356,7 +362,7 @@ impl Trainer {
                     // Symmetric: sample s at centre c equals sample c at centre s.
                     self.candidates[(1 + tail + s) * rows + c]
                 } else {
-                    (-b2 * self.r2(s, c)).exp()
+                    self.gaussian(s, c, b2)
                 };
             }
         }
@@ -465,11 +471,7 @@ impl Trainer {
             for (c, &centre) in fit_rows.iter().enumerate() {
                 let col = (1 + self.tail + c) * m;
                 for (k, &r) in rows.iter().enumerate() {
-                    let mut g = if r == centre {
-                        1.0
-                    } else {
-                        (-b2 * self.r2(r, centre)).exp()
-                    };
+                    let mut g = self.gaussian(r, centre, b2);
                     for si in (0..=widest).rev() {
                         let (fit, check) = &mut matrices[si];
                         let out = if first { fit } else { check };
