@@ -1,16 +1,16 @@
 //! The reduced reproduction CI runs (the full grid is `cargo xtask reproduce`): hover, ideal,
 //! stack 150, DM and MDM, with the thesis mode, counted as the study counts, beside the
-//! study's Tables 4.2-4.19. It holds the cells that reproduce (M_a1, A_a1 and A_lon with both
-//! methods, L_b1 and Z_col with the DM: at least half of the study's count, the goal)
-//! and that the table carries the study's numbers; the a_x cells that do not reproduce
-//! (X_u, X_theta, X_a1) are reported, not asserted.
+//! study's Tables 4.2-4.19. It holds the cells that reproduce (M_a1, A_a1, A_lon and X_theta
+//! with both methods, X_a1 with the MDM, L_b1 and Z_col with the DM: at least half of the
+//! study's count, the goal) and that the table carries the study's numbers; the cells
+//! that do not (X_u with the MDM, X_a1 with the DM) are reported, not asserted.
 
 use evaluation::estimation::Case;
 use evaluation::reproduction::{Grid, csv, fly, markdown, study_hover};
 use fmu_estimator::Method;
 
 #[test]
-fn stack_150_reproduces_the_study_s_rotor_flapping_and_collective_counts_at_hover() {
+fn stack_150_reproduces_the_study_s_hover_counts_where_it_counts_many() {
     let mut grid = Grid::full();
     grid.narrow(&[0.0], Some("ideal"), None, &[150])
         .expect("a part of the grid");
@@ -32,6 +32,9 @@ fn stack_150_reproduces_the_study_s_rotor_flapping_and_collective_counts_at_hove
         ("M_a1", Method::Delta),
         ("A_a1", Method::Delta),
         ("A_lon", Method::Delta),
+        ("X_theta", Method::ModifiedDelta),
+        ("X_a1", Method::ModifiedDelta),
+        ("X_theta", Method::Delta),
         ("L_b1", Method::Delta),
         ("Z_col", Method::Delta),
     ];

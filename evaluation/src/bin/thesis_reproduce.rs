@@ -67,6 +67,10 @@ struct Options {
     /// trim samples from the first step as appendix C (to measure a hypothesis).
     #[arg(long)]
     no_padding: bool,
+    /// Pad the window with zeros, a Simulink Buffer block's default initial condition,
+    /// instead of the trim sample (to measure a hypothesis).
+    #[arg(long)]
+    pad_with_zeros: bool,
     /// Read each derivative's series through appendix C's row bookkeeping (estimates stored
     /// by the input's position in each step's active list, read back by its position in the
     /// last step's) instead of by name (to measure a hypothesis).
@@ -104,6 +108,7 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.collinearity = o.collinearity;
     grid.dm_on_absolute_values = o.dm_on_absolute_values;
     grid.padded = !o.no_padding;
+    grid.pad_with_zeros = o.pad_with_zeros;
     grid.retime(o.start, o.unit_time, o.length)?;
     grid.set_air(o.w20, o.sensor_noise)?;
     grid.shipped = o.shipped;
@@ -130,7 +135,7 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
         grid.plan.start,
         grid.plan.unit,
         if grid.padded {
-            ", the window starting full of trim samples as appendix C's does"
+            ", the window starting full of trim samples (the flight's first) as appendix C's does"
         } else {
             " from the first full window"
         },
@@ -190,6 +195,9 @@ fn departures(grid: &Grid) -> String {
     }
     if grid.appendix_c_rows {
         d.push("appendix C's row bookkeeping".to_string());
+    }
+    if grid.padded && grid.pad_with_zeros {
+        d.push("the window padded with zeros, not the trim sample".to_string());
     }
     if d.is_empty() {
         String::new()

@@ -6,7 +6,8 @@
 //!
 //! Each derivative is counted on the flight of the control that excites it, as appendix C
 //! flies them (one 3211 per control; [`crate::estimation::FLIGHTS`]), over every step of the
-//! flight, the window starting full of trim samples: appendix C loops over every time step
+//! flight, the window starting full of trim samples (the flight's first, the signals being
+//! absolute): appendix C loops over every time step
 //! from the first (`for cd = 1:counter`), each a full-width window row of the simulation's
 //! buffer, so the study's window was padded from t = 0 and its estimates scored from there.
 //! The study's own hover counts (Tables
@@ -120,9 +121,14 @@ pub struct Grid {
     pub dm_on_absolute_values: bool,
     /// How the flights are flown: the 3211's start and unit, the length, the noisy air.
     pub plan: FlightPlan,
-    /// Start the window full of trim samples (zero perturbations) and score from the first
+    /// Start the window full of trim samples (the flight's first) and score from the first
     /// step, as appendix C does; without, score from the first full window (a hypothesis).
     pub padded: bool,
+    /// Pad with zeros (a Simulink Buffer block's default initial condition) instead of the
+    /// flight's first sample, the trim state: the sensed signals are absolute, so zeros put
+    /// a step of the trim attitude and flapping (5.1 deg of roll at hover) into the first
+    /// windows (a hypothesis).
+    pub pad_with_zeros: bool,
     /// Count the FMU's shipped default (its settings, the grid's window and method) instead
     /// of the thesis mode: what goes beyond the study, counted the study's way.
     pub shipped: bool,
@@ -146,6 +152,7 @@ impl Grid {
             dm_on_absolute_values: false,
             plan: FlightPlan::EVALUATION,
             padded: true,
+            pad_with_zeros: false,
             shipped: false,
             appendix_c_rows: false,
         }
@@ -277,17 +284,19 @@ fn configure(setting: &Setting, grid: &Grid) -> Result<Config, EvalError> {
     Ok(config)
 }
 
-/// The flight as replayed (led by a window of trim samples when the grid pads) and the
-/// index of its first scored step.
+/// The flight as replayed (led by a window less one of its first sample, the trim state, or
+/// of zeros, when the grid pads) and the index of its first scored step.
 fn as_replayed(data: &FlightData, window: usize, grid: &Grid) -> (FlightData, usize) {
     let pad = window - 1;
     if !grid.padded {
         return (data.clone(), pad);
     }
+    let lead = match data.samples.first() {
+        Some(&first) if !grid.pad_with_zeros => first,
+        _ => Default::default(),
+    };
     let mut padded = data.clone();
-    padded
-        .samples
-        .splice(0..0, std::iter::repeat_n(Default::default(), pad));
+    padded.samples.splice(0..0, std::iter::repeat_n(lead, pad));
     (padded, pad)
 }
 
