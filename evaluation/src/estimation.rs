@@ -162,6 +162,10 @@ pub struct FlightPlan {
     pub steps: usize,
     /// Turbulence and sensor noise of the noisy case.
     pub noisy: Air,
+    /// Whether the sensor noise reaches the sensed states the networks take as inputs
+    /// (true) or only the sensed accelerations they identify (false: a hypothesis of the
+    /// reproduction, the states then noise-free).
+    pub noisy_states: bool,
 }
 
 impl FlightPlan {
@@ -175,6 +179,7 @@ impl FlightPlan {
             turbulence_w20: NOISY_W20,
             sensor_noise: NOISY_SENSOR_NOISE,
         },
+        noisy_states: true,
     };
 
     /// The air of `case`: calm and noise-free, or this plan's noisy air.
@@ -211,7 +216,7 @@ pub fn simulate_planned(
     };
     fly_plant(
         SPEEDS[speed_index],
-        plan.air(case),
+        (plan.air(case), plan.noisy_states),
         seed,
         flight.gyro,
         plan.steps,
@@ -230,7 +235,7 @@ pub fn simulate_schedule(
 ) -> Result<FlightData, EvalError> {
     fly_plant(
         speed,
-        FlightPlan::EVALUATION.air(case),
+        (FlightPlan::EVALUATION.air(case), true),
         seed,
         true,
         steps,
@@ -255,9 +260,11 @@ impl Air {
     };
 }
 
+/// Flies the plant at `speed` (m/s) in `air` for `steps` steps with `controls(t)`, the
+/// networks' state inputs sensed with the noise when `noisy_states`, noise-free otherwise.
 fn fly_plant(
     speed: f64,
-    air: Air,
+    (air, noisy_states): (Air, bool),
     seed: u64,
     gyro_on: bool,
     steps: usize,
@@ -291,10 +298,12 @@ fn fly_plant(
     for k in 0..steps {
         let t = k as f64 * STEP;
         let c = controls(t);
-        let s = &plant.outputs().sensed;
+        let outputs = plant.outputs();
+        let s = &outputs.sensed;
+        let q = if noisy_states { s } else { &outputs.truth };
         // Sensed order: u v w phi theta psi p q r a1 b1 ax ay az p_dot q_dot r_dot a1_dot b1_dot.
         let inputs = [
-            s[0], s[1], s[2], s[6], s[7], s[8], s[3], s[4], s[9], s[10], c[0], c[1], c[2], c[3],
+            q[0], q[1], q[2], q[6], q[7], q[8], q[3], q[4], q[9], q[10], c[0], c[1], c[2], c[3],
             c[4],
         ];
         let channels = [s[11], s[12], s[13], s[14], s[15], s[16], s[17], s[18]];

@@ -67,6 +67,10 @@ struct Options {
     /// trim samples from the first step as appendix C (to measure a hypothesis).
     #[arg(long)]
     no_padding: bool,
+    /// In the noisy case put the sensor noise on the sensed accelerations only, the states
+    /// the networks take as inputs noise-free (to measure a hypothesis).
+    #[arg(long)]
+    noise_on_outputs_only: bool,
     /// Pad the window with zeros, a Simulink Buffer block's default initial condition,
     /// instead of the trim sample (to measure a hypothesis).
     #[arg(long)]
@@ -111,6 +115,7 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.pad_with_zeros = o.pad_with_zeros;
     grid.retime(o.start, o.unit_time, o.length)?;
     grid.set_air(o.w20, o.sensor_noise)?;
+    grid.plan.noisy_states = !o.noise_on_outputs_only;
     grid.shipped = o.shipped;
     grid.appendix_c_rows = o.appendix_c_rows;
     let counts = fly(&grid)?;
@@ -195,6 +200,9 @@ fn departures(grid: &Grid) -> String {
     }
     if grid.appendix_c_rows {
         d.push("appendix C's row bookkeeping".to_string());
+    }
+    if !grid.plan.noisy_states {
+        d.push("the sensor noise on the accelerations only".to_string());
     }
     if grid.padded && grid.pad_with_zeros {
         d.push("the window padded with zeros, not the trim sample".to_string());
