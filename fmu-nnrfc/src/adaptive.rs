@@ -84,8 +84,9 @@ fn companion(d: &DesiredDynamics) -> Matrix3<f64> {
 /// its directional derivatives and its discrete update) and gives the learning rate at which
 /// it loses stability. With ε = 1 on pitch that limit was about 2 (a continuous version of
 /// the tool: 2.1 at 14.5 rad/s), flown as a 16 rad/s pitch cycle from Γ = 2.5. With the
-/// shipped ε and low-pass it is roll 7.4 (17.5 rad/s) and pitch 8.7–10.5 (15 rad/s) at
-/// 0–20 m/s; flown after the hub fault at hover, roll cycles from Γ = 7–8 and pitch from 8.5.
+/// shipped ε and the 30 rad/s low-pass it is roll 7.6 (17 rad/s) and pitch 9.0–10.9
+/// (15 rad/s) at 0–20 m/s; flown after the hub fault at hover with the 35 rad/s low-pass
+/// (predicted roll 7.4, pitch 8.7), roll cycled from Γ = 7–8 and pitch from 8.5.
 /// Roll keeps ε = 1: its tracking lives on the rate error (ε 0.8 raises its RMS error by a
 /// quarter). Pitch's ε trades phase margin for gain margin in the broken-loop sweep at hover
 /// (calm): at Γ = 4.5, ε 0.35 gave 40° / 8.0 dB, 0.5 50° / 6.3 dB, 0.7 58° / 2.6 dB; at the

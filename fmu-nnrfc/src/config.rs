@@ -100,11 +100,13 @@ pub struct Config {
     pub gain_rise_rate: f64,
     /// Bandwidth of the first-order low-pass between the network and the pseudo-control
     /// (rad/s; 0: none): what the adaptive element may change in the loop above it is
-    /// rolled off, as the filter of L1 adaptive designs does. 35 rad/s: without it the
-    /// update law, which learns from the measured accelerations, acts as a high-frequency
-    /// feedback near the rotor-fuselage mode (about 20 rad/s) and the broken-loop sweep of
-    /// the roll loop gave 4.6 dB of gain margin; with it 10.1-10.3 dB at 0-20 m/s. Lower
-    /// it costs phase at the crossover (at 10 rad/s the roll phase margin was 35 deg).
+    /// rolled off, as the filter of L1 adaptive designs does. Without it the update law,
+    /// which learns from the measured accelerations, acts as a high-frequency feedback near
+    /// the rotor-fuselage mode (about 20 rad/s) and the broken-loop sweep of the roll loop
+    /// gave 4.6 dB of gain margin. 30 rad/s: at 35 a gain of 2 at the lateral actuator from
+    /// states trained in turbulence without excitation grew a 24 rad/s oscillation of the
+    /// network's output into a roll limit cycle at 10 and 20 m/s; at 30 it holds up to 2.2.
+    /// Lower costs phase at the crossover (at 10 rad/s the roll phase margin was 35 deg).
     pub adaptive_bandwidth: f64,
 }
 
@@ -112,11 +114,11 @@ impl Default for Config {
     /// Defaults designed on the plant's linearization at 0, 10 and 20 m/s with the cyclic
     /// servo and 30 ms of delay (README, nnrfc.fmu, desired error dynamics): roll a = 3 rad/s,
     /// ζ = 0.4, ω = 0.8 √L_b1; pitch a = 3, ζ = 0.4, ω = √M_a1; reference a = 6, ζ = 0.9,
-    /// ω = 4 rad/s; learning rates roll 4, pitch 3.5 (pitch ε 0.55) and a 35 rad/s low-pass
-    /// on the adaptive output, sized with the broken-loop sweep through cosim
-    /// (`robustness-eval`): pitch Γ 4.5 left 43° of phase margin after the longitudinal
-    /// effectiveness fault and 6.3 dB of gain margin at hover; 3.0 missed the hub-stiffness
-    /// fault goal (0.51).
+    /// ω = 4 rad/s; learning rates roll 4, pitch 3.5 (pitch ε 0.55) and a 30 rad/s low-pass
+    /// on the adaptive output, sized with the broken-loop sweep through cosim and margins by
+    /// simulation (`robustness-eval`): pitch Γ 4.5 left 43° of phase margin after the
+    /// longitudinal effectiveness fault and 6.3 dB of gain margin at hover; 3.0 missed the
+    /// hub-stiffness fault goal (0.51).
     fn default() -> Self {
         Self {
             trim_speed: 0.0,
@@ -149,7 +151,7 @@ impl Default for Config {
             estimate_ratio: 3.0,
             estimate_floor: 0.45,
             rotor_ratio: 1.3,
-            adaptive_bandwidth: 35.0,
+            adaptive_bandwidth: 30.0,
             gain_rise_rate: 0.0,
         }
     }

@@ -204,7 +204,7 @@
       <Real unit="1" min="0" max="1e6" start="3.5"/>
     </ScalarVariable>
     <ScalarVariable name="adaptive_bandwidth" valueReference="123" description="bandwidth of the first-order low-pass between the adaptive element and the pseudo-control (0: none)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" min="0" max="1e3" start="35"/>
+      <Real unit="rad/s" min="0" max="1e3" start="30"/>
     </ScalarVariable>
     <ScalarVariable name="gain_rise_rate" valueReference="124" description="the fastest the loop gain may rise through a derivative in use falling in magnitude (logarithmic rate: ln 2 = doubling in one second; 0: no limit)" causality="parameter" variability="fixed">
       <Real unit="1/s" min="0" max="1e3" start="0"/>

@@ -82,8 +82,9 @@ def test_specifications_with_a_priori_derivatives(nnrfc_fmu):
 def test_the_learning_rate_keeps_a_margin_against_the_adaptive_loop_instability(nnrfc_fmu):
     # evaluation/python/adaptive_margin.py: the weight update closed in the sampled-data loop.
     # Flown after the hub fault at hover, the prediction holds to about 10%: roll cycles from
-    # Gamma = 7-8 (predicted 7.4), pitch from 8.5 (predicted 8.7). Margins now 1.84-2.99;
-    # 1.5 leaves room for a learning rate raised by half before the loop oscillates.
+    # Gamma = 7-8 (predicted 7.4 with the 35 rad/s low-pass then), pitch from 8.5 (predicted
+    # 8.7). Margins now 1.90-3.10 (the 30 rad/s low-pass); 1.5 leaves room for a learning
+    # rate raised by half before the loop oscillates.
     results = adaptive_margin.margins(str(HELI), str(nnrfc_fmu), [0.0, 10.0, 20.0])
     for r in results:
         assert r["learning_rate_margin"] >= 1.5, r

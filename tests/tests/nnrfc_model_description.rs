@@ -42,7 +42,7 @@ fn declared_dependencies_are_the_measured_ones() {
     let mut m = NnrfcFmu::instantiate(&info).expect("instantiate");
     // The declarations hold for every setting: with the low-pass on the adaptive output off,
     // the network's output (a function of the attitude, rates and flapping of both axes)
-    // feeds straight through to the cyclic; at the default 35 rad/s it enters only through
+    // feeds straight through to the cyclic; at the default 30 rad/s it enters only through
     // the filter's state, and some declared dependencies are then flat.
     let bandwidth = table
         .by_name("adaptive_bandwidth")

@@ -1,15 +1,18 @@
-//! The shipped controller's robustness in CI, at hover and 20 m/s (the full tables are
-//! `robustness-eval`): the specifications of the loop with the adaptive element in it by the
-//! broken-loop sweep through cosim; and the margins by simulation (gain 0.5 and 2 and a
-//! 100 ms delay at each actuator and both held, a gain of 4 lost, so the judge can tell; a
-//! gain of 2 held with the derivatives frozen at a priori, where no estimate makes up for
-//! it); and two trained states (after flights as users fly them) by the linear analysis.
+//! The shipped controller's robustness in CI, at hover and 20 m/s (the trained gains at 10 and
+//! 20 m/s; the full tables are `robustness-eval`): the specifications of the loop with the
+//! adaptive element in it by the broken-loop sweep through cosim; the margins by simulation
+//! (gain 0.5 and 2 and a 100 ms delay at each actuator and both held, a gain of 4 lost, so
+//! the judge can tell; a gain of 2 held with the derivatives frozen at a priori, where no
+//! estimate makes up for it); a gain of 2 at the lateral actuator held from states trained
+//! in turbulence without excitation; and two trained states (after flights as users fly
+//! them) by the linear analysis.
 
 use evaluation::cosim::run_master;
 use evaluation::loop_metrics::Axis;
 use evaluation::loop_sweep::{FREQUENCIES, loop_transfer, margins, scenario_with};
 use evaluation::parallel;
 use evaluation::robustness::linear::{self, LinearCase};
+use evaluation::robustness::trained_gains;
 use evaluation::sim_margins::{self, Actuator, Flown, Perturbation};
 use testbed_tests::workspace_root;
 
@@ -21,7 +24,7 @@ fn closed_loop_ssp() -> std::path::PathBuf {
 fn the_shipped_loop_meets_the_specifications_by_the_sweep_and_the_linear_analysis_agrees() {
     // The controller as users fly it (estimates and adaptation on, the estimator running),
     // one loop broken at a time at its actuator, at hover and 20 m/s: the measure that the
-    // simulations below confirm (a gain of 2 at the pitch actuator, 6.6 dB measured, holds).
+    // simulations below confirm (a gain of 2 at the pitch actuator, 6.8-7.1 dB measured, holds).
     let ssp = closed_loop_ssp();
     let dir = workspace_root().join("scenarios");
     let speeds = [0.0, 20.0];
@@ -67,9 +70,10 @@ fn the_shipped_loop_meets_the_specifications_by_the_sweep_and_the_linear_analysi
         // weights the sweep trains, the estimator, the sweep's fit). The gain margin is the
         // gain where the phase crosses -180 deg, and from 14 to 26 rad/s the roll loop's
         // phase stays within about 10 deg of it: the two may read it at different crossings
-        // (20 m/s roll: the sweep 9.5 dB at 24 rad/s, the linear analysis 11.5 dB at 16
-        // rad/s, where its gain at 24 rad/s is -12 dB). Measured 0.5-2.0 dB, 1.2-2.3 deg and
-        // 1-6% at these speeds and axes on the 23-point grid.
+        // (20 m/s roll with the earlier 35 rad/s low-pass: the sweep 9.5 dB at 24 rad/s, the
+        // linear analysis 11.5 dB at 16 rad/s, where its gain at 24 rad/s is -12 dB). Measured
+        // with the shipped 30 rad/s: 0.5-1.7 dB, 1.1-2.3 deg and 1-5% (with 35: 0.5-2.0 dB,
+        // 1.2-2.3 deg and 1-6%) at these speeds and axes on the 23-point grid.
         let (gm, pm, wc) = (
             m.gain_margin_db.expect("sweep GM"),
             m.phase_margin.expect("sweep PM"),
@@ -99,7 +103,7 @@ fn the_shipped_loop_holds_half_and_twice_the_gain_and_100_ms_at_every_actuator()
             }
         }
         // With the derivatives frozen at a priori the estimator cannot make up for a gain:
-        // what is left is the loop's own margin, the sweep's (roll 10 dB, pitch 6.3-6.8 dB).
+        // what is left is the loop's own margin, the sweep's (roll 10.7-10.9 dB, pitch 6.8-7.1 dB).
         let frozen = Flown::frozen_derivatives();
         for actuator in [Actuator::Lateral, Actuator::Longitudinal] {
             let o = sim_margins::fly(
@@ -129,6 +133,28 @@ fn the_shipped_loop_holds_half_and_twice_the_gain_and_100_ms_at_every_actuator()
         )
         .expect("run");
         assert!(!o.held, "{speed} m/s: k = 4 held: {o:?}");
+    }
+}
+
+#[test]
+fn a_doubled_lateral_control_power_is_held_from_states_trained_in_turbulence() {
+    // The weakest states of robustness-eval's trained_gains.md: 40 s of the noisy 10 deg case
+    // without the excitation (the network trained in turbulence, the estimator not `.ok` on
+    // B_lat), then heli.eff_lat steps to 2 and the loop flies 20 s more. With the adaptive
+    // output's low-pass at 35 rad/s this grew a 24 rad/s oscillation of the network's output
+    // into a 10-11 deg RMS roll limit cycle at 20 m/s with seeds 2011 and 2013 and at 10 m/s
+    // with 2011; at the shipped 30 rad/s it holds with all three. Each flight repeats bit for
+    // bit.
+    let ssp = closed_loop_ssp();
+    let jobs: Vec<(f64, u64)> = [10.0, 20.0]
+        .into_iter()
+        .flat_map(|speed| [2011, 2012, 2013].map(|seed| (speed, seed)))
+        .collect();
+    let outcomes = parallel::map(&jobs, |&(speed, seed)| {
+        trained_gains::fly_gain(&ssp, speed, false, 2.0, Some(seed)).expect("run")
+    });
+    for ((speed, seed), o) in jobs.iter().zip(&outcomes) {
+        assert!(o.held(), "{speed} m/s seed {seed}, k = 2: {o:?}");
     }
 }
 
