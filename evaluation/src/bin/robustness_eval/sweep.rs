@@ -174,6 +174,11 @@ fn trained_cases() -> Vec<(Case, bool)> {
             cases.push((attitude_case(v, 10.0, true), excitation));
         }
     }
+    // The noisy 5° states whose snapshots at 39 s miss a specification by the linear
+    // analysis (`linear.md`), swept so that the two measures meet in the same kind of state.
+    for (v, excitation) in [(0.0, false), (10.0, true), (20.0, true), (20.0, false)] {
+        cases.push((attitude_case(v, 5.0, true), excitation));
+    }
     cases
 }
 
