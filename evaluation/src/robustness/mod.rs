@@ -6,7 +6,7 @@
 pub mod bad_estimates;
 pub mod linear;
 pub mod model_error;
-pub mod trained_gains;
+pub mod trained_margins;
 
 use std::path::{Path, PathBuf};
 

@@ -1,7 +1,8 @@
-//! A gain at the lateral actuator from a state trained in turbulence: the shipped controller
-//! flies the noisy 10° case to its end (the network trained in turbulence, the estimates as
-//! the closed-loop data gave them), then the lateral cyclic's effectiveness steps to k and
-//! the loop flies on without manoeuvres or excitation; held or lost.
+//! A gain or a delay at the lateral actuator from a state trained in turbulence: the shipped
+//! controller flies a noisy case to its end (the network trained in turbulence, the
+//! estimates as the closed-loop data gave them), then the lateral cyclic's effectiveness
+//! steps to k, or its transport delay to τ, and the loop flies on without manoeuvres or
+//! excitation; held or lost.
 
 use std::path::Path;
 
@@ -17,7 +18,26 @@ pub const HELD_RMS_DEG: f64 = 0.5;
 /// The largest roll attitude for the loop to hold (°).
 pub const HELD_ATTITUDE_DEG: f64 = 30.0;
 
-/// One flight's outcome after the gain stepped.
+/// What steps at the lateral actuator when the case ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Step {
+    /// `heli.eff_lat` to this gain (1).
+    Gain(f64),
+    /// `heli.delay_lat` to this transport delay (s).
+    Delay(f64),
+}
+
+impl Step {
+    /// The plant input and its value.
+    fn fault(self) -> (&'static str, f64) {
+        match self {
+            Step::Gain(k) => ("heli.eff_lat", k),
+            Step::Delay(s) => ("heli.delay_lat", s),
+        }
+    }
+}
+
+/// One flight's outcome after the step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outcome {
     /// Roll RMS model-following error over the last half of [`AFTER`] (°; infinite if the
@@ -37,21 +57,23 @@ impl Outcome {
     }
 }
 
-/// Flies the noisy 10° case at `speed` (m/s) with the excitation on or off, then steps
-/// `heli.eff_lat` to `k` (1) and flies [`AFTER`] s more; `seed` replaces the case's
-/// turbulence and noise seed when given.
-pub fn fly_gain(
+/// Flies the noisy case of `degrees` (°) steps and doublets at `speed` (m/s) with the
+/// excitation on or off, then applies `step` at the lateral actuator and flies [`AFTER`] s
+/// more; `seed` replaces the case's turbulence and noise seed when given.
+pub fn fly_step(
     ssp: &Path,
     speed: f64,
+    degrees: f64,
     excitation: bool,
-    k: f64,
+    step: Step,
     seed: Option<u64>,
 ) -> Result<Outcome, EvalError> {
+    let (target, value) = step.fault();
     let extras = Extras {
         no_excitation: !excitation,
         stop: Some(DURATION + AFTER),
         toml: format!(
-            "\n[[fault]]\ntarget = \"heli.eff_lat\"\ntime = {DURATION:?}\nvalue = {k:?}\n"
+            "\n[[fault]]\ntarget = \"{target}\"\ntime = {DURATION:?}\nvalue = {value:?}\n"
         ),
         parameters: seed
             .map(|s| vec![("heli.seed".to_string(), s.to_string())])
@@ -60,7 +82,7 @@ pub fn fly_gain(
     };
     let flight = fly(
         ssp,
-        &attitude_case(speed, 10.0, true),
+        &attitude_case(speed, degrees, true),
         &VARIANTS[3],
         &extras,
         None,

@@ -1,5 +1,7 @@
-//! Gain margins by simulation from trained states (`evaluation::robustness::trained_gains`):
-//! every speed, with and without the excitation, each gain, over three turbulence seeds.
+//! Margins by simulation from trained states (`evaluation::robustness::trained_margins`):
+//! gains at the lateral actuator after the noisy 10° case, and transport delays there after
+//! the noisy 5° and 10° cases; every speed, with and without the excitation, over three
+//! turbulence seeds.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -7,49 +9,48 @@ use std::path::Path;
 use evaluation::EvalError;
 use evaluation::closed_loop_cases::{DURATION, SPEEDS};
 use evaluation::parallel;
-use evaluation::robustness::trained_gains::{
-    AFTER, HELD_ATTITUDE_DEG, HELD_RMS_DEG, Outcome, fly_gain,
+use evaluation::robustness::trained_margins::{
+    AFTER, HELD_ATTITUDE_DEG, HELD_RMS_DEG, Outcome, Step, fly_step,
 };
 use master::tabular::markdown_header;
 
 use super::write;
 
-/// The gains put at the lateral actuator when the case ends.
+/// The gains put at the lateral actuator when the 10° case ends.
 const GAINS: [f64; 10] = [0.5, 1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.2, 2.5, 3.0];
+/// The transport delays put at the lateral actuator (s).
+const DELAYS: [f64; 4] = [0.08, 0.1, 0.12, 0.15];
 /// The turbulence and noise seeds each state is trained with (the first is the cases' own).
 const SEEDS: [u64; 3] = [2011, 2012, 2013];
 
-/// Flies every trained state, gain and seed; writes `trained_gains.md`.
-pub fn study(ssp: &Path, out: &Path) -> Result<(), EvalError> {
-    let jobs: Vec<(f64, bool, f64, u64)> = SPEEDS
+/// One row of a table: the case's amplitude (°), speed (m/s) and excitation.
+type Row = (f64, f64, bool);
+
+/// Flies every row, step and seed; the outcomes in row, step, seed order.
+fn fly_all(ssp: &Path, rows: &[Row], steps: &[Step]) -> Result<Vec<Outcome>, EvalError> {
+    let jobs: Vec<(Row, Step, u64)> = rows
         .iter()
-        .flat_map(|&speed| [true, false].map(|excitation| (speed, excitation)))
-        .flat_map(|(speed, excitation)| GAINS.map(|k| (speed, excitation, k)))
-        .flat_map(|(speed, excitation, k)| SEEDS.map(|seed| (speed, excitation, k, seed)))
+        .flat_map(|&row| steps.iter().map(move |&step| (row, step)))
+        .flat_map(|(row, step)| SEEDS.map(|seed| (row, step, seed)))
         .collect();
-    let outcomes = parallel::map(&jobs, |&(speed, excitation, k, seed)| {
-        fly_gain(ssp, speed, excitation, k, Some(seed))
+    parallel::map(&jobs, |&((degrees, speed, excitation), step, seed)| {
+        fly_step(ssp, speed, degrees, excitation, step, Some(seed))
     })
     .into_iter()
-    .collect::<Result<Vec<Outcome>, _>>()?;
-    let mut md = format!(
-        "# Gains from trained states\n\nThe shipped controller flies the noisy 10° steps and doublets (W20 7.6 m/s, 5% noise) for {DURATION} s, with the square-wave excitation or without it, with each of the turbulence and noise seeds {SEEDS:?}; then `heli.eff_lat` steps to k and the loop flies {AFTER} s more, no manoeuvres, no excitation, the estimator and the adaptation running (so a k the estimator identifies is compensated). Held: the run completes, |φ| stays within {HELD_ATTITUDE_DEG}° and the roll RMS model-following error over the last {} s is at most {HELD_RMS_DEG}°. Each cell: held (with every seed) or **lost** (with how many), then the worst seed's RMS and peak |φ| (°). Goal (issue 11): k from 0.5 to 2 held. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only trained-gains`.\n\n",
-        AFTER / 2.0
-    );
-    let titles = ["speed", "excitation"].map(String::from).into_iter();
-    md.push_str(&markdown_header(
-        &titles
-            .chain(GAINS.map(|k| format!("k {k}")))
-            .collect::<Vec<_>>(),
-    ));
-    let per_row = GAINS.len() * SEEDS.len();
-    for (row, chunk) in outcomes.chunks(per_row).enumerate() {
-        let (speed, excitation, _, _) = jobs[row * per_row];
-        let _ = write!(
-            md,
-            "| {speed} | {} |",
-            if excitation { "on" } else { "off" }
-        );
+    .collect()
+}
+
+/// The markdown table of `outcomes` for `rows` × `columns`: held with every seed, or lost
+/// with how many, then the worst seed's RMS and peak |φ| (°).
+fn table(rows: &[Row], columns: &[String], outcomes: &[Outcome]) -> String {
+    let titles = ["case", "speed", "excitation"]
+        .map(String::from)
+        .into_iter();
+    let mut md = markdown_header(&titles.chain(columns.iter().cloned()).collect::<Vec<_>>());
+    let per_row = columns.len() * SEEDS.len();
+    for (&(degrees, speed, excitation), chunk) in rows.iter().zip(outcomes.chunks(per_row)) {
+        let on = if excitation { "on" } else { "off" };
+        let _ = write!(md, "| {degrees}° noisy | {speed} | {on} |");
         for seeds in chunk.chunks(SEEDS.len()) {
             let lost = seeds.iter().filter(|o| !o.held()).count();
             let worst = seeds.iter().fold((0.0f64, 0.0f64), |(r, p), o| {
@@ -63,7 +64,37 @@ pub fn study(ssp: &Path, out: &Path) -> Result<(), EvalError> {
             let _ = write!(md, " {verdict} {:.2} / {:.1} |", worst.0, worst.1);
         }
         md.push('\n');
-        eprintln!("robustness-eval: trained gains {speed} m/s excitation {excitation} done");
     }
+    md
+}
+
+/// Every (amplitude, speed, excitation) for the amplitudes given.
+fn rows(amplitudes: &[f64]) -> Vec<Row> {
+    amplitudes
+        .iter()
+        .flat_map(|&d| SPEEDS.iter().map(move |&v| (d, v)))
+        .flat_map(|(d, v)| [true, false].map(|e| (d, v, e)))
+        .collect()
+}
+
+/// Flies every trained state, step and seed; writes `trained_gains.md`.
+pub fn study(ssp: &Path, out: &Path) -> Result<(), EvalError> {
+    let gain_rows = rows(&[10.0]);
+    let gains = fly_all(ssp, &gain_rows, &GAINS.map(Step::Gain))?;
+    eprintln!("robustness-eval: trained gains done");
+    let delay_rows = rows(&[5.0, 10.0]);
+    let delays = fly_all(ssp, &delay_rows, &DELAYS.map(Step::Delay))?;
+    eprintln!("robustness-eval: trained delays done");
+    let mut md = format!(
+        "# Gains and delays from trained states\n\nThe shipped controller flies the noisy steps and doublets (W20 7.6 m/s, 5% noise) for {DURATION} s, with the square-wave excitation or without it, with each of the turbulence and noise seeds {SEEDS:?}; then `heli.eff_lat` steps to k, or `heli.delay_lat` to a transport delay, and the loop flies {AFTER} s more, no manoeuvres, no excitation, the estimator and the adaptation running (so a k the estimator identifies is compensated). Held: the run completes, |φ| stays within {HELD_ATTITUDE_DEG}° and the roll RMS model-following error over the last {} s is at most {HELD_RMS_DEG}°. Each cell: held (with every seed) or **lost** (with how many), then the worst seed's RMS and peak |φ| (°). Goals (issue 11): k from 0.5 to 2 held, and a delay of 100 ms. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only trained-gains`.\n\n## Gains at the lateral actuator\n\n",
+        AFTER / 2.0
+    );
+    md.push_str(&table(&gain_rows, &GAINS.map(|k| format!("k {k}")), &gains));
+    md.push_str("\n## Delays at the lateral actuator\n\n");
+    md.push_str(&table(
+        &delay_rows,
+        &DELAYS.map(|s| format!("{:.0} ms", s * 1000.0)),
+        &delays,
+    ));
     write(out, "trained_gains.md", &md)
 }
