@@ -64,6 +64,22 @@ pub enum Perturbation {
     Delay(f64),
 }
 
+impl Perturbation {
+    /// The plant inputs (`heli.eff_<axis>` or `heli.delay_<axis>`) that insert it at
+    /// `actuator`, each with its value.
+    pub fn plant_inputs(self, actuator: Actuator) -> Vec<(String, f64)> {
+        let (input, value) = match self {
+            Self::Gain(k) => ("eff", k),
+            Self::Delay(d) => ("delay", d),
+        };
+        actuator
+            .axes()
+            .iter()
+            .map(|axis| (format!("heli.{input}_{axis}"), value))
+            .collect()
+    }
+}
+
 /// The controller flown: `nnrfc` parameters beyond the speed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Flown {
@@ -116,15 +132,8 @@ pub fn scenario(speed: f64, flown: &Flown, actuator: Actuator, p: Perturbation) 
     for (k, v) in &flown.parameters {
         let _ = writeln!(s, "\"nnrfc.{k}\" = {v}");
     }
-    for axis in actuator.axes() {
-        match p {
-            Perturbation::Gain(k) => {
-                let _ = writeln!(s, "\"heli.eff_{axis}\" = {k:?}");
-            }
-            Perturbation::Delay(d) => {
-                let _ = writeln!(s, "\"heli.delay_{axis}\" = {d:?}");
-            }
-        }
+    for (input, value) in p.plant_inputs(actuator) {
+        let _ = writeln!(s, "\"{input}\" = {value:?}");
     }
     for (target, start) in [("phi_ref", 2.0), ("theta_ref", 7.0)] {
         let _ = writeln!(

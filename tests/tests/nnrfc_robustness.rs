@@ -12,7 +12,7 @@ use evaluation::loop_metrics::Axis;
 use evaluation::loop_sweep::{FREQUENCIES, loop_transfer, margins, scenario_with};
 use evaluation::parallel;
 use evaluation::robustness::linear::{self, LinearCase};
-use evaluation::robustness::trained_margins::{self, Step};
+use evaluation::robustness::trained_margins;
 use evaluation::sim_margins::{self, Actuator, Flown, Perturbation};
 use testbed_tests::workspace_root;
 
@@ -151,8 +151,15 @@ fn a_doubled_lateral_control_power_is_held_from_states_trained_in_turbulence() {
         .flat_map(|speed| [2011, 2012, 2013].map(|seed| (speed, seed)))
         .collect();
     let outcomes = parallel::map(&jobs, |&(speed, seed)| {
-        trained_margins::fly_step(&ssp, speed, 10.0, false, Step::Gain(2.0), Some(seed))
-            .expect("run")
+        trained_margins::fly_step(
+            &ssp,
+            speed,
+            10.0,
+            false,
+            Perturbation::Gain(2.0),
+            Some(seed),
+        )
+        .expect("run")
     });
     for ((speed, seed), o) in jobs.iter().zip(&outcomes) {
         assert!(o.held(), "{speed} m/s seed {seed}, k = 2: {o:?}");

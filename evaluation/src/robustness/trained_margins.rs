@@ -10,6 +10,7 @@ use crate::EvalError;
 use crate::closed_loop_cases::{DURATION, Extras, VARIANTS, attitude_case};
 use crate::loop_metrics::{Axis, rms_following_error};
 use crate::robustness::fly;
+use crate::sim_margins::{Actuator, Perturbation};
 
 /// How long the loop flies on after the gain steps (s).
 pub const AFTER: f64 = 20.0;
@@ -17,25 +18,6 @@ pub const AFTER: f64 = 20.0;
 pub const HELD_RMS_DEG: f64 = 0.5;
 /// The largest roll attitude for the loop to hold (°).
 pub const HELD_ATTITUDE_DEG: f64 = 30.0;
-
-/// What steps at the lateral actuator when the case ends.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Step {
-    /// `heli.eff_lat` to this gain (1).
-    Gain(f64),
-    /// `heli.delay_lat` to this transport delay (s).
-    Delay(f64),
-}
-
-impl Step {
-    /// The plant input and its value.
-    fn fault(self) -> (&'static str, f64) {
-        match self {
-            Step::Gain(k) => ("heli.eff_lat", k),
-            Step::Delay(s) => ("heli.delay_lat", s),
-        }
-    }
-}
 
 /// One flight's outcome after the step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,23 +40,28 @@ impl Outcome {
 }
 
 /// Flies the noisy case of `degrees` (°) steps and doublets at `speed` (m/s) with the
-/// excitation on or off, then applies `step` at the lateral actuator and flies [`AFTER`] s
-/// more; `seed` replaces the case's turbulence and noise seed when given.
+/// excitation on or off, then inserts `step` at the lateral actuator (a gain on its
+/// effectiveness or a transport delay) and flies [`AFTER`] s more; `seed` replaces the case's
+/// turbulence and noise seed when given.
 pub fn fly_step(
     ssp: &Path,
     speed: f64,
     degrees: f64,
     excitation: bool,
-    step: Step,
+    step: Perturbation,
     seed: Option<u64>,
 ) -> Result<Outcome, EvalError> {
-    let (target, value) = step.fault();
+    let toml = step
+        .plant_inputs(Actuator::Lateral)
+        .iter()
+        .map(|(target, value)| {
+            format!("\n[[fault]]\ntarget = \"{target}\"\ntime = {DURATION:?}\nvalue = {value:?}\n")
+        })
+        .collect();
     let extras = Extras {
         no_excitation: !excitation,
         stop: Some(DURATION + AFTER),
-        toml: format!(
-            "\n[[fault]]\ntarget = \"{target}\"\ntime = {DURATION:?}\nvalue = {value:?}\n"
-        ),
+        toml,
         parameters: seed
             .map(|s| vec![("heli.seed".to_string(), s.to_string())])
             .unwrap_or_default(),

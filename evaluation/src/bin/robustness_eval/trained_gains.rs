@@ -10,8 +10,9 @@ use evaluation::EvalError;
 use evaluation::closed_loop_cases::{DURATION, SPEEDS};
 use evaluation::parallel;
 use evaluation::robustness::trained_margins::{
-    AFTER, HELD_ATTITUDE_DEG, HELD_RMS_DEG, Outcome, Step, fly_step,
+    AFTER, HELD_ATTITUDE_DEG, HELD_RMS_DEG, Outcome, fly_step,
 };
+use evaluation::sim_margins::Perturbation;
 use master::tabular::markdown_header;
 
 use super::write;
@@ -27,8 +28,8 @@ const SEEDS: [u64; 3] = [2011, 2012, 2013];
 type Row = (f64, f64, bool);
 
 /// Flies every row, step and seed; the outcomes in row, step, seed order.
-fn fly_all(ssp: &Path, rows: &[Row], steps: &[Step]) -> Result<Vec<Outcome>, EvalError> {
-    let jobs: Vec<(Row, Step, u64)> = rows
+fn fly_all(ssp: &Path, rows: &[Row], steps: &[Perturbation]) -> Result<Vec<Outcome>, EvalError> {
+    let jobs: Vec<(Row, Perturbation, u64)> = rows
         .iter()
         .flat_map(|&row| steps.iter().map(move |&step| (row, step)))
         .flat_map(|(row, step)| SEEDS.map(|seed| (row, step, seed)))
@@ -80,10 +81,10 @@ fn rows(amplitudes: &[f64]) -> Vec<Row> {
 /// Flies every trained state, step and seed; writes `trained_gains.md`.
 pub fn study(ssp: &Path, out: &Path) -> Result<(), EvalError> {
     let gain_rows = rows(&[10.0]);
-    let gains = fly_all(ssp, &gain_rows, &GAINS.map(Step::Gain))?;
+    let gains = fly_all(ssp, &gain_rows, &GAINS.map(Perturbation::Gain))?;
     eprintln!("robustness-eval: trained gains done");
     let delay_rows = rows(&[5.0, 10.0]);
-    let delays = fly_all(ssp, &delay_rows, &DELAYS.map(Step::Delay))?;
+    let delays = fly_all(ssp, &delay_rows, &DELAYS.map(Perturbation::Delay))?;
     eprintln!("robustness-eval: trained delays done");
     let mut md = format!(
         "# Gains and delays from trained states\n\nThe shipped controller flies the noisy steps and doublets (W20 7.6 m/s, 5% noise) for {DURATION} s, with the square-wave excitation or without it, with each of the turbulence and noise seeds {SEEDS:?}; then `heli.eff_lat` steps to k, or `heli.delay_lat` to a transport delay, and the loop flies {AFTER} s more, no manoeuvres, no excitation, the estimator and the adaptation running (so a k the estimator identifies is compensated). Held: the run completes, |φ| stays within {HELD_ATTITUDE_DEG}° and the roll RMS model-following error over the last {} s is at most {HELD_RMS_DEG}°. Each cell: held (with every seed) or **lost** (with how many), then the worst seed's RMS and peak |φ| (°). Goals (issue 11): k from 0.5 to 2 held, and a delay of 100 ms. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only trained-gains`.\n\n## Gains at the lateral actuator\n\n",
