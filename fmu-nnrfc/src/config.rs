@@ -108,6 +108,15 @@ pub struct Config {
     /// network's output into a roll limit cycle at 10 and 20 m/s; at 30 it holds up to 2.2.
     /// Lower costs phase at the crossover (at 10 rad/s the roll phase margin was 35 deg).
     pub adaptive_bandwidth: f64,
+    /// An accepted estimate of a derivative the inversion divides by (L_b1, M_a1, A_lon,
+    /// B_lat) is moved by this many of its `.ci95` half-widths toward the larger magnitude,
+    /// where the loop gain falls (1; 0: the estimate itself). 0.5, about one standard
+    /// error: from states trained in turbulence without excitation, an estimate `.ok` for 2 s
+    /// at 0.75 of the truth (its interval not holding it) and kept made the roll loop lose a
+    /// 100 ms delay at 0 (and at 0.25); at 0.5 and 1 every trained state holds 120 ms, and 1
+    /// costs the fault recovery (Monte Carlo: 2 of 50 lateral flights past half of plain
+    /// DI's error, none at 0.5).
+    pub interval_shift: f64,
 }
 
 impl Default for Config {
@@ -153,6 +162,7 @@ impl Default for Config {
             rotor_ratio: 1.3,
             adaptive_bandwidth: 30.0,
             gain_rise_rate: 0.0,
+            interval_shift: 0.5,
         }
     }
 }
@@ -379,6 +389,14 @@ pub const SETTINGS: &[Field<Config>] = &[
         0.01..=1.0,
         "1",
         "an estimate is accepted only down to this fraction of its a priori value (the inversion divides by it: a low estimate raises the loop gain)"
+    ),
+    field!(
+        Config,
+        "interval_shift",
+        interval_shift,
+        0.0..=10.0,
+        "1",
+        "an accepted estimate of L_b1, M_a1, A_lon or B_lat is moved by this many of its ci95 half-widths toward the larger magnitude, the side where the loop gain falls (0.5: about one standard error; 1: the end of its 95% interval; 0: the estimate itself)"
     ),
 ];
 

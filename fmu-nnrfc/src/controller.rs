@@ -484,12 +484,12 @@ impl Controller {
         let cfg = &self.config;
         for (k, (g, e)) in self.gates.iter_mut().zip(estimates).enumerate() {
             let e = if cfg.use_estimates { *e } else { None };
-            let range = if FLAPPING_TERMS.contains(&k) {
-                (1.0 / cfg.rotor_ratio, cfg.rotor_ratio)
+            let (range, shift) = if FLAPPING_TERMS.contains(&k) {
+                ((1.0 / cfg.rotor_ratio, cfg.rotor_ratio), 0.0)
             } else {
-                (cfg.estimate_floor, cfg.estimate_ratio)
+                ((cfg.estimate_floor, cfg.estimate_ratio), cfg.interval_shift)
             };
-            g.update(e, range, cfg.estimate_tau, cfg.gain_rise_rate, h);
+            g.update(e, range, shift, cfg.estimate_tau, cfg.gain_rise_rate, h);
         }
         self.hedge = ev.outputs.hedge;
         self.last_commands = c;
@@ -568,7 +568,13 @@ mod tests {
         values[5] *= 0.5;
         values[3] *= 0.6;
         values[2] *= 0.8;
-        let estimates = values.map(|value| Some(Estimate { value, ok: true }));
+        let estimates = values.map(|value| {
+            Some(Estimate {
+                value,
+                ok: true,
+                ci95: 0.0,
+            })
+        });
         let trim = c.apriori().trim;
         let m = Measurements {
             phi: trim.phi,

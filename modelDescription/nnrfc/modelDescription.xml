@@ -134,6 +134,24 @@
     <ScalarVariable name="B_lat.ok" valueReference="35" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="L_b1.ci95" valueReference="40" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+      <Real unit="1/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_a1.ci95" valueReference="41" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+      <Real unit="1/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="A_a1.ci95" valueReference="42" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
+      <Real unit="1/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_b1.ci95" valueReference="43" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
+      <Real unit="1/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="A_lon.ci95" valueReference="44" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+      <Real unit="1/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="B_lat.ci95" valueReference="45" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+      <Real unit="1/s" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="trim_speed" valueReference="100" description="forward speed of the flight condition the a priori model is trimmed at" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0" max="25" start="0"/>
     </ScalarVariable>
@@ -211,6 +229,9 @@
     </ScalarVariable>
     <ScalarVariable name="estimate_floor" valueReference="125" description="an estimate is accepted only down to this fraction of its a priori value (the inversion divides by it: a low estimate raises the loop gain)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="1" start="0.45"/>
+    </ScalarVariable>
+    <ScalarVariable name="interval_shift" valueReference="126" description="an accepted estimate of L_b1, M_a1, A_lon or B_lat is moved by this many of its ci95 half-widths toward the larger magnitude, the side where the loop gain falls (0.5: about one standard error; 1: the end of its 95% interval; 0: the estimate itself)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="10" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="trim.phi" valueReference="150" description="roll angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
@@ -327,42 +348,35 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 8 10 11"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 9 12"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 8 10 11"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 9 12"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 8 10"/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6"/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
@@ -393,6 +407,13 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -1,6 +1,6 @@
 //! nnrfc.fmu through rust-fmi: its directional derivatives against finite differences of its
-//! own outputs, NaN measurements and estimates, a missing estimator, saturation held by the
-//! hedge, and settings refused.
+//! own outputs, NaN measurements and estimates, a missing estimator, the estimate's interval
+//! in use, saturation held by the hedge, and settings refused.
 
 use fmi::fmi2::Fmi2Error;
 use fmi::fmi2::import::Fmi2Import;
@@ -166,6 +166,52 @@ fn nan_measurements_hold_the_cyclic_and_nan_estimates_are_not_used() {
     }
     let expected = 0.5 * apriori + 0.5 * apriori * (-2.0f64 / 0.5).exp();
     assert!((real(&mut inst, vr["model.B_lat"]) - expected).abs() < 1e-9 * apriori);
+}
+
+#[test]
+fn an_accepted_estimate_is_moved_half_its_interval_toward_the_lower_loop_gain() {
+    // The estimator's .ci95 wired in as closed_loop.ssp wires it: at the default
+    // interval_shift of 0.5, an accepted B_lat of 0.75 of a priori with a half-width of 0.2
+    // is used as 0.85 (the loop gain raised by 18%, not by a third); the flapping term A_a1
+    // is used as estimated (held within rotor_ratio instead); a NaN half-width claiming to
+    // be valid is not taken.
+    let (import, vr) = import();
+    let mut inst = initialized(&import, &[(vr["estimate_tau"], 0.0)]);
+    let ins: Vec<u32> = INPUTS.iter().map(|n| vr[*n]).collect();
+    let x = trim_inputs(&mut inst, &vr);
+    inst.set_real(&ins, &x).expect("inputs");
+    let b_lat = real(&mut inst, vr["apriori.B_lat"]);
+    let a_a1 = real(&mut inst, vr["apriori.A_a1"]);
+    inst.set_real(
+        &[vr["B_lat"], vr["B_lat.ci95"], vr["A_a1"], vr["A_a1.ci95"]],
+        &[0.75 * b_lat, 0.2 * b_lat, 1.1 * a_a1, 0.2 * a_a1.abs()],
+    )
+    .expect("estimates");
+    inst.set_boolean(&[vr["B_lat.ok"], vr["A_a1.ok"]], &[1, 1])
+        .expect(".ok");
+    CoSimulation::do_step(&inst, 0.0, STEP, true).expect("step");
+    let used = real(&mut inst, vr["model.B_lat"]);
+    assert!(
+        (used - 0.85 * b_lat).abs() < 1e-9 * b_lat,
+        "{used} of {b_lat}"
+    );
+    let used = real(&mut inst, vr["model.A_a1"]);
+    assert!(
+        (used - 1.1 * a_a1).abs() < 1e-9 * a_a1.abs(),
+        "{used} of {a_a1}"
+    );
+    inst.set_real(&[vr["B_lat"], vr["B_lat.ci95"]], &[0.6 * b_lat, f64::NAN])
+        .expect("estimate");
+    CoSimulation::do_step(&inst, STEP, STEP, true).expect("step");
+    let used = real(&mut inst, vr["model.B_lat"]);
+    assert!(
+        (used - 0.85 * b_lat).abs() < 1e-9 * b_lat,
+        "{used} of {b_lat}"
+    );
+    let mut from = [1];
+    inst.get_boolean(&[vr["from_estimate.B_lat"]], &mut from)
+        .expect("flag");
+    assert_eq!(from[0], 0);
 }
 
 #[test]

@@ -3,9 +3,9 @@
 //! adaptive element in it by the broken-loop sweep through cosim; the margins by simulation
 //! (gain 0.5 and 2 and a 100 ms delay at each actuator and both held, a gain of 4 lost, so
 //! the judge can tell; a gain of 2 held with the derivatives frozen at a priori, where no
-//! estimate makes up for it); a gain of 2 at the lateral actuator held from states trained
-//! in turbulence without excitation; and two trained states (after flights as users fly
-//! them) by the linear analysis.
+//! estimate makes up for it); a gain of 2 and a 100 ms delay at the lateral actuator held
+//! from states trained in turbulence without excitation; and two trained states (after
+//! flights as users fly them) by the linear analysis.
 
 use evaluation::cosim::run_master;
 use evaluation::loop_metrics::Axis;
@@ -163,6 +163,26 @@ fn a_doubled_lateral_control_power_is_held_from_states_trained_in_turbulence() {
     });
     for ((speed, seed), o) in jobs.iter().zip(&outcomes) {
         assert!(o.held(), "{speed} m/s seed {seed}, k = 2: {o:?}");
+    }
+}
+
+#[test]
+fn a_100_ms_delay_is_held_from_states_trained_in_turbulence_without_excitation() {
+    // The delay goal from the states users reach: 40 s of the noisy 5 deg case at 20 m/s
+    // without the excitation, then 100 ms of transport delay at the lateral actuator and
+    // 20 s more. With seed 2011 the estimator was `.ok` on B_lat for about 2 s at 26.3
+    // (truth 35.1, its interval +-6.1 not holding it); taking the estimate itself raised
+    // the roll loop gain by a third for the rest of the flight and the delay was lost
+    // (0.85 deg RMS sustained oscillation). Moved half its interval toward the larger
+    // magnitude (29.3, interval_shift 0.5) the loop holds it with every seed.
+    let ssp = closed_loop_ssp();
+    let seeds = [2011, 2012, 2013];
+    let outcomes = parallel::map(&seeds, |&seed| {
+        trained_margins::fly_step(&ssp, 20.0, 5.0, false, Perturbation::Delay(0.1), Some(seed))
+            .expect("run")
+    });
+    for (seed, o) in seeds.iter().zip(&outcomes) {
+        assert!(o.held(), "seed {seed}, 100 ms: {o:?}");
     }
 }
 

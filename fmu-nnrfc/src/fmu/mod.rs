@@ -37,6 +37,9 @@ pub struct NnrfcFmu {
     inputs: Inputs,
     estimates: [f64; N_DERIVATIVES],
     estimate_ok: [bool; N_DERIVATIVES],
+    /// The estimates' `.ci95` half-widths (a state saved before they were inputs has none).
+    #[serde(default)]
+    estimate_ci95: [f64; N_DERIVATIVES],
     controller: Option<Controller>,
     /// Steps whose attitude command or excitation was NaN, infinite or implausible.
     replaced_commands: u64,
@@ -55,6 +58,7 @@ impl NnrfcFmu {
         match slot {
             Slot::Input(i) => INPUTS[i].real(&self.inputs).unwrap_or(0.0),
             Slot::Estimate(k) => self.estimates[k],
+            Slot::EstimateCi95(k) => self.estimate_ci95[k],
             Slot::Setting(i) => SETTINGS[i].real(&self.config).unwrap_or(0.0),
             Slot::Trim(i) => ctl.map_or(0.0, |c| {
                 let t = c.apriori().trim;
@@ -92,7 +96,7 @@ impl NnrfcFmu {
         let column = match VARIABLES.slot(VarType::Real, known) {
             Some(Slot::Input(i)) => Some(i),
             // Estimates enter the law through the state only.
-            Some(Slot::Estimate(_)) => None,
+            Some(Slot::Estimate(_) | Slot::EstimateCi95(_)) => None,
             _ => {
                 return Err(ModelError::Failed(format!(
                     "value reference {known} is not an input: directional derivatives are with respect to inputs"
@@ -157,6 +161,7 @@ impl Fmi2Model for NnrfcFmu {
             inputs: Inputs::default(),
             estimates: [0.0; N_DERIVATIVES],
             estimate_ok: [false; N_DERIVATIVES],
+            estimate_ci95: [0.0; N_DERIVATIVES],
             controller: None,
             replaced_commands: 0,
         })
@@ -194,6 +199,7 @@ impl Fmi2Model for NnrfcFmu {
                     INPUTS[i].set_real(&mut self.inputs, v);
                 }
                 Some(Slot::Estimate(k)) => self.estimates[k] = v,
+                Some(Slot::EstimateCi95(k)) => self.estimate_ci95[k] = v,
                 Some(Slot::Setting(i)) => {
                     SETTINGS[i].set_real(&mut self.config, v);
                 }
@@ -251,6 +257,7 @@ impl Fmi2Model for NnrfcFmu {
             Some(Estimate {
                 value: self.estimates[k],
                 ok: self.estimate_ok[k],
+                ci95: self.estimate_ci95[k],
             })
         });
         let controller = self

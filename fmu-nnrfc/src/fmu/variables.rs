@@ -10,7 +10,7 @@ use fmi2_export::{
 
 use crate::config::{Config, SETTINGS};
 use crate::controller::Inputs;
-use crate::derivatives::{N_DERIVATIVES, NAMES, UNITS};
+use crate::derivatives::{FLAPPING_TERMS, N_DERIVATIVES, NAMES, UNITS};
 
 /// Where a variable's value lives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,6 +21,8 @@ pub enum Slot {
     Estimate(usize),
     /// Its `.ok` flag.
     EstimateOk(usize),
+    /// Its `.ci95` half-width.
+    EstimateCi95(usize),
     /// A setting (index into [`SETTINGS`]).
     Setting(usize),
     /// The trim the controller works about: φ, θ, a1, b1.
@@ -174,6 +176,8 @@ pub mod vr {
     pub const ESTIMATE: u32 = 20;
     /// First `.ok` input.
     pub const ESTIMATE_OK: u32 = 30;
+    /// First `.ci95` input.
+    pub const ESTIMATE_CI95: u32 = 40;
     /// First setting.
     pub const PARAMS: u32 = 100;
     /// First trim value.
@@ -226,6 +230,25 @@ fn build() -> NnrfcVariables {
             .start(Start::Boolean(false))
             .describe("whether the estimate is valid (estimator.fmu's .ok)"),
             Slot::EstimateOk(k),
+        );
+    }
+    for (k, name) in NAMES.iter().enumerate() {
+        b.push(
+            VariableSpec::real(
+                static_name(format!("{name}.ci95")),
+                vr::ESTIMATE_CI95 + k as u32,
+                Input,
+                Discrete,
+            )
+            .start(Start::Real(0.0))
+            .unit(UNITS[k])
+            .describe(if FLAPPING_TERMS.contains(&k) {
+                "half-width of the estimate's 95% interval (estimator.fmu's .ci95): not used, this flapping term is held within rotor_ratio instead"
+            } else {
+                "half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude"
+            })
+            .non_finite_allowed(),
+            Slot::EstimateCi95(k),
         );
     }
     let defaults = Config::default();
