@@ -218,30 +218,29 @@ fn build() -> NnrfcVariables {
             Slot::Estimate(k),
         );
     }
-    for (k, name) in NAMES.iter().enumerate() {
+    // `<derivative><suffix>`, the k-th of the block at `first`: the estimate's companions.
+    let companion = |k: usize, suffix: &str, first: u32| {
+        VariableSpec::real(
+            static_name(format!("{}{suffix}", NAMES[k])),
+            first + k as u32,
+            Input,
+            Discrete,
+        )
+    };
+    for k in 0..NAMES.len() {
         b.push(
-            VariableSpec::real(
-                static_name(format!("{name}.ok")),
-                vr::ESTIMATE_OK + k as u32,
-                Input,
-                Discrete,
-            )
-            .of_type(VarType::Boolean)
-            .start(Start::Boolean(false))
-            .describe("whether the estimate is valid (estimator.fmu's .ok)"),
+            companion(k, ".ok", vr::ESTIMATE_OK)
+                .of_type(VarType::Boolean)
+                .start(Start::Boolean(false))
+                .describe("whether the estimate is valid (estimator.fmu's .ok)"),
             Slot::EstimateOk(k),
         );
     }
-    for (k, name) in NAMES.iter().enumerate() {
+    for (k, unit) in UNITS.iter().enumerate() {
         b.push(
-            VariableSpec::real(
-                static_name(format!("{name}.ci95")),
-                vr::ESTIMATE_CI95 + k as u32,
-                Input,
-                Discrete,
-            )
+            companion(k, ".ci95", vr::ESTIMATE_CI95)
             .start(Start::Real(0.0))
-            .unit(UNITS[k])
+            .unit(unit)
             .describe(if FLAPPING_TERMS.contains(&k) {
                 "half-width of the estimate's 95% interval (estimator.fmu's .ci95): not used, this flapping term is held within rotor_ratio instead"
             } else {
