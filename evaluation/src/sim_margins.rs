@@ -46,6 +46,15 @@ impl Actuator {
         }
     }
 
+    /// The attitude loops it drives: roll for the lateral cyclic, pitch for the longitudinal.
+    pub fn loops(self) -> &'static [Axis] {
+        match self {
+            Self::Lateral => &[Axis::Roll],
+            Self::Longitudinal => &[Axis::Pitch],
+            Self::Both => &[Axis::Roll, Axis::Pitch],
+        }
+    }
+
     fn axes(self) -> &'static [&'static str] {
         match self {
             Self::Lateral => &["lat"],

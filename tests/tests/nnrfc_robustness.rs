@@ -156,7 +156,10 @@ fn a_doubled_lateral_control_power_is_held_from_states_trained_in_turbulence() {
             speed,
             10.0,
             false,
-            Perturbation::Gain(2.0),
+            trained_margins::Step {
+                actuator: Actuator::Lateral,
+                perturbation: Perturbation::Gain(2.0),
+            },
             Some(seed),
         )
         .expect("run")
@@ -178,8 +181,11 @@ fn a_100_ms_delay_is_held_from_states_trained_in_turbulence_without_excitation()
     let ssp = closed_loop_ssp();
     let seeds = [2011, 2012, 2013];
     let outcomes = parallel::map(&seeds, |&seed| {
-        trained_margins::fly_step(&ssp, 20.0, 5.0, false, Perturbation::Delay(0.1), Some(seed))
-            .expect("run")
+        let step = trained_margins::Step {
+            actuator: Actuator::Lateral,
+            perturbation: Perturbation::Delay(0.1),
+        };
+        trained_margins::fly_step(&ssp, 20.0, 5.0, false, step, Some(seed)).expect("run")
     });
     for (seed, o) in seeds.iter().zip(&outcomes) {
         assert!(o.held(), "seed {seed}, 100 ms: {o:?}");

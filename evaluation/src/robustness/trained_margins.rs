@@ -1,8 +1,8 @@
-//! A gain or a delay at the lateral actuator from a state trained in turbulence: the shipped
+//! A gain or a delay at an actuator from a state trained in turbulence: the shipped
 //! controller flies a noisy case to its end (the network trained in turbulence, the
-//! estimates as the closed-loop data gave them), then the lateral cyclic's effectiveness
-//! steps to k, or its transport delay to τ, and the loop flies on without manoeuvres or
-//! excitation; held or lost.
+//! estimates as the closed-loop data gave them), then the cyclic's effectiveness steps to k,
+//! or its transport delay to τ, and the loop flies on without manoeuvres or excitation;
+//! held or lost, judged on the attitude loops that actuator drives.
 
 use std::path::Path;
 
@@ -14,18 +14,19 @@ use crate::sim_margins::{Actuator, Perturbation};
 
 /// How long the loop flies on after the gain steps (s).
 pub const AFTER: f64 = 20.0;
-/// The roll RMS error over the last half of [`AFTER`], at most this for the loop to hold (°).
+/// The RMS error of each judged loop over the last half of [`AFTER`], at most this for the
+/// loop to hold (°).
 pub const HELD_RMS_DEG: f64 = 0.5;
-/// The largest roll attitude for the loop to hold (°).
+/// The largest excursion from trim of each judged loop's attitude for the loop to hold (°).
 pub const HELD_ATTITUDE_DEG: f64 = 30.0;
 
 /// One flight's outcome after the step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outcome {
-    /// Roll RMS model-following error over the last half of [`AFTER`] (°; infinite if the
-    /// run ended early).
+    /// Largest RMS model-following error of the judged loops over the last half of
+    /// [`AFTER`] (°; infinite if the run ended early).
     pub rms_deg: f64,
-    /// Largest |φ| after the step (°).
+    /// Largest excursion of φ or θ from trim of the judged loops after the step (°).
     pub peak_deg: f64,
     /// Whether the run reached its stop time.
     pub completed: bool,
@@ -39,20 +40,29 @@ impl Outcome {
     }
 }
 
+/// Where and what a trained-state flight inserts when its case ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    /// The actuator it goes in (and the loops judged).
+    pub actuator: Actuator,
+    /// A gain on its effectiveness or a transport delay.
+    pub perturbation: Perturbation,
+}
+
 /// Flies the noisy case of `degrees` (°) steps and doublets at `speed` (m/s) with the
-/// excitation on or off, then inserts `step` at the lateral actuator (a gain on its
-/// effectiveness or a transport delay) and flies [`AFTER`] s more; `seed` replaces the case's
-/// turbulence and noise seed when given.
+/// excitation on or off, then inserts `step` and flies [`AFTER`] s more; `seed` replaces
+/// the case's turbulence and noise seed when given.
 pub fn fly_step(
     ssp: &Path,
     speed: f64,
     degrees: f64,
     excitation: bool,
-    step: Perturbation,
+    step: Step,
     seed: Option<u64>,
 ) -> Result<Outcome, EvalError> {
     let toml = step
-        .plant_inputs(Actuator::Lateral)
+        .perturbation
+        .plant_inputs(step.actuator)
         .iter()
         .map(|(target, value)| {
             format!("\n[[fault]]\ntarget = \"{target}\"\ntime = {DURATION:?}\nvalue = {value:?}\n")
@@ -75,16 +85,31 @@ pub fn fly_step(
         None,
     )?;
     let t = &flight.table;
-    let phi = t.column("heli.truth.phi")?;
-    let peak = t
-        .times
-        .iter()
-        .zip(&phi)
-        .filter(|(time, _)| **time >= DURATION)
-        .fold(0.0f64, |peak, (_, p)| peak.max(p.to_degrees().abs()));
     // The last half after the step, the final sample included.
     let (from, to) = (DURATION + AFTER / 2.0, DURATION + AFTER + 1e-6);
-    let rms = rms_following_error(t, Axis::Roll, from, to)?;
+    let (mut peak, mut rms) = (0.0f64, 0.0f64);
+    for &axis in step.actuator.loops() {
+        let (attitude, trim) = match axis {
+            Axis::Roll => ("heli.truth.phi", "nnrfc.trim.phi"),
+            Axis::Pitch => ("heli.truth.theta", "nnrfc.trim.theta"),
+        };
+        let (attitude, trim) = (t.column(attitude)?, t.column(trim)?);
+        peak = t
+            .times
+            .iter()
+            .zip(attitude.iter().zip(&trim))
+            .filter(|(time, _)| **time >= DURATION)
+            .fold(peak, |peak, (_, (a, t))| {
+                peak.max((a - t).to_degrees().abs())
+            });
+        // A run that ended early has no samples there: NaN, kept (max would drop it).
+        let r = rms_following_error(t, axis, from, to)?;
+        rms = if r.is_nan() || rms.is_nan() {
+            f64::NAN
+        } else {
+            rms.max(r)
+        };
+    }
     Ok(Outcome {
         rms_deg: if rms.is_nan() {
             f64::INFINITY

@@ -1,7 +1,7 @@
 //! Margins by simulation from trained states (`evaluation::robustness::trained_margins`):
-//! gains at the lateral actuator after the noisy 10° case, and transport delays there after
-//! the noisy 5° and 10° cases; every speed, with and without the excitation, over three
-//! turbulence seeds.
+//! gains at each cyclic actuator after the noisy 10° case, and transport delays there after
+//! the noisy 5° and 10° cases (the longitudinal actuator at fewer values); every speed, with
+//! and without the excitation, over three turbulence seeds.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -10,9 +10,9 @@ use evaluation::EvalError;
 use evaluation::closed_loop_cases::{DURATION, SPEEDS};
 use evaluation::parallel;
 use evaluation::robustness::trained_margins::{
-    AFTER, HELD_ATTITUDE_DEG, HELD_RMS_DEG, Outcome, fly_step,
+    AFTER, HELD_ATTITUDE_DEG, HELD_RMS_DEG, Outcome, Step, fly_step,
 };
-use evaluation::sim_margins::Perturbation;
+use evaluation::sim_margins::{Actuator, Perturbation};
 use master::tabular::markdown_header;
 
 use super::write;
@@ -21,17 +21,34 @@ use super::write;
 const GAINS: [f64; 10] = [0.5, 1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.2, 2.5, 3.0];
 /// The transport delays put at the lateral actuator (s).
 const DELAYS: [f64; 4] = [0.08, 0.1, 0.12, 0.15];
+/// The gains put at the longitudinal actuator: the goal's ends and beyond.
+const LON_GAINS: [f64; 4] = [0.5, 2.0, 2.5, 3.0];
+/// The transport delays put at the longitudinal actuator (s).
+const LON_DELAYS: [f64; 3] = [0.1, 0.12, 0.15];
 /// The turbulence and noise seeds each state is trained with (the first is the cases' own).
 const SEEDS: [u64; 3] = [2011, 2012, 2013];
 
 /// One row of a table: the case's amplitude (°), speed (m/s) and excitation.
 type Row = (f64, f64, bool);
 
-/// Flies every row, step and seed; the outcomes in row, step, seed order.
-fn fly_all(ssp: &Path, rows: &[Row], steps: &[Perturbation]) -> Result<Vec<Outcome>, EvalError> {
-    let jobs: Vec<(Row, Perturbation, u64)> = rows
+/// Flies every row, step and seed at `actuator`; the outcomes in row, step, seed order.
+fn fly_all(
+    ssp: &Path,
+    rows: &[Row],
+    actuator: Actuator,
+    steps: &[Perturbation],
+) -> Result<Vec<Outcome>, EvalError> {
+    let jobs: Vec<(Row, Step, u64)> = rows
         .iter()
-        .flat_map(|&row| steps.iter().map(move |&step| (row, step)))
+        .flat_map(|&row| {
+            steps.iter().map(move |&perturbation| {
+                let step = Step {
+                    actuator,
+                    perturbation,
+                };
+                (row, step)
+            })
+        })
         .flat_map(|(row, step)| SEEDS.map(|seed| (row, step, seed)))
         .collect();
     parallel::map(&jobs, |&((degrees, speed, excitation), step, seed)| {
@@ -42,7 +59,7 @@ fn fly_all(ssp: &Path, rows: &[Row], steps: &[Perturbation]) -> Result<Vec<Outco
 }
 
 /// The markdown table of `outcomes` for `rows` × `columns`: held with every seed, or lost
-/// with how many, then the worst seed's RMS and peak |φ| (°).
+/// with how many, then the worst seed's RMS and largest excursion from trim (°).
 fn table(rows: &[Row], columns: &[String], outcomes: &[Outcome]) -> String {
     let titles = ["case", "speed", "excitation"]
         .map(String::from)
@@ -81,21 +98,32 @@ fn rows(amplitudes: &[f64]) -> Vec<Row> {
 /// Flies every trained state, step and seed; writes `trained_gains.md`.
 pub fn study(ssp: &Path, out: &Path) -> Result<(), EvalError> {
     let gain_rows = rows(&[10.0]);
-    let gains = fly_all(ssp, &gain_rows, &GAINS.map(Perturbation::Gain))?;
-    eprintln!("robustness-eval: trained gains done");
     let delay_rows = rows(&[5.0, 10.0]);
-    let delays = fly_all(ssp, &delay_rows, &DELAYS.map(Perturbation::Delay))?;
-    eprintln!("robustness-eval: trained delays done");
     let mut md = format!(
-        "# Gains and delays from trained states\n\nThe shipped controller flies the noisy steps and doublets (W20 7.6 m/s, 5% noise) for {DURATION} s, with the square-wave excitation or without it, with each of the turbulence and noise seeds {SEEDS:?}; then `heli.eff_lat` steps to k, or `heli.delay_lat` to a transport delay, and the loop flies {AFTER} s more, no manoeuvres, no excitation, the estimator and the adaptation running (so a k the estimator identifies is compensated). Held: the run completes, |φ| stays within {HELD_ATTITUDE_DEG}° and the roll RMS model-following error over the last {} s is at most {HELD_RMS_DEG}°. Each cell: held (with every seed) or **lost** (with how many), then the worst seed's RMS and peak |φ| (°). Goals (issue 11): k from 0.5 to 2 held, and a delay of 100 ms. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only trained-gains`.\n\n## Gains at the lateral actuator\n\n",
+        "# Gains and delays from trained states\n\nThe shipped controller flies the noisy steps and doublets (W20 7.6 m/s, 5% noise) for {DURATION} s, with the square-wave excitation or without it, with each of the turbulence and noise seeds {SEEDS:?}; then the effectiveness of one cyclic (`heli.eff_lat` or `heli.eff_lon`) steps to k, or its transport delay (`heli.delay_lat`, `heli.delay_lon`) to a value, and the loop flies {AFTER} s more, no manoeuvres, no excitation, the estimator and the adaptation running (so a k the estimator identifies is compensated). Held: the run completes, and the attitude loop that cyclic drives (roll for the lateral, pitch for the longitudinal) stays within {HELD_ATTITUDE_DEG}° of trim with an RMS model-following error over the last {} s of at most {HELD_RMS_DEG}°. Each cell: held (with every seed) or **lost** (with how many), then the worst seed's RMS and largest excursion from trim (°). Goals (issue 11): k from 0.5 to 2 held, and a delay of 100 ms. Command: `cargo run --release -p evaluation --bin robustness-eval -- --only trained-gains`.\n",
         AFTER / 2.0
     );
-    md.push_str(&table(&gain_rows, &GAINS.map(|k| format!("k {k}")), &gains));
-    md.push_str("\n## Delays at the lateral actuator\n\n");
-    md.push_str(&table(
-        &delay_rows,
-        &DELAYS.map(|s| format!("{:.0} ms", s * 1000.0)),
-        &delays,
-    ));
+    let studies: [(Actuator, &[f64], &[f64]); 2] = [
+        (Actuator::Lateral, &GAINS, &DELAYS),
+        (Actuator::Longitudinal, &LON_GAINS, &LON_DELAYS),
+    ];
+    for (actuator, gains, delays) in studies {
+        let name = actuator.name();
+        let steps: Vec<Perturbation> = gains.iter().map(|&k| Perturbation::Gain(k)).collect();
+        let outcomes = fly_all(ssp, &gain_rows, actuator, &steps)?;
+        let columns: Vec<String> = gains.iter().map(|k| format!("k {k}")).collect();
+        let _ = write!(md, "\n## Gains at the {name} actuator\n\n");
+        md.push_str(&table(&gain_rows, &columns, &outcomes));
+        eprintln!("robustness-eval: trained gains at the {name} actuator done");
+        let steps: Vec<Perturbation> = delays.iter().map(|&d| Perturbation::Delay(d)).collect();
+        let outcomes = fly_all(ssp, &delay_rows, actuator, &steps)?;
+        let columns: Vec<String> = delays
+            .iter()
+            .map(|s| format!("{:.0} ms", s * 1000.0))
+            .collect();
+        let _ = write!(md, "\n## Delays at the {name} actuator\n\n");
+        md.push_str(&table(&delay_rows, &columns, &outcomes));
+        eprintln!("robustness-eval: trained delays at the {name} actuator done");
+    }
     write(out, "trained_gains.md", &md)
 }
