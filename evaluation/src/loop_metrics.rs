@@ -127,15 +127,21 @@ pub fn control_activity(t: &Table, axis: Axis, from: f64, to: f64) -> Result<f64
 pub fn largest_excursion(t: &Table) -> Result<f64, EvalError> {
     let mut largest: f64 = 0.0;
     for a in [Axis::Roll, Axis::Pitch] {
-        let (att, _, trim, _) = a.columns();
-        let (att, trim) = (t.column(att)?, t.column(trim)?);
-        largest = att
-            .iter()
-            .zip(&trim)
-            .map(|(x, y)| (x - y).abs())
-            .fold(largest, f64::max);
+        largest = largest.max(axis_excursion_from(t, a, f64::NEG_INFINITY)?);
     }
     Ok(largest)
+}
+
+/// Largest |attitude − trim| of `axis` from `from` (s) on (rad; 0 without samples there).
+pub fn axis_excursion_from(t: &Table, axis: Axis, from: f64) -> Result<f64, EvalError> {
+    let (att, _, trim, _) = axis.columns();
+    let (att, trim) = (t.column(att)?, t.column(trim)?);
+    Ok(t.times
+        .iter()
+        .zip(att.iter().zip(&trim))
+        .filter(|(time, _)| **time >= from)
+        .map(|(_, (x, y))| (x - y).abs())
+        .fold(0.0, f64::max))
 }
 
 fn rms(values: impl Iterator<Item = f64>) -> f64 {

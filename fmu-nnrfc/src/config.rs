@@ -105,8 +105,10 @@ pub struct Config {
     /// the rotor-fuselage mode (about 20 rad/s) and the broken-loop sweep of the roll loop
     /// gave 4.6 dB of gain margin. 30 rad/s: at 35 a gain of 2 at the lateral actuator from
     /// states trained in turbulence without excitation grew a 24 rad/s oscillation of the
-    /// network's output into a roll limit cycle at 10 and 20 m/s; at 30 it holds up to 2.2.
-    /// Lower costs phase at the crossover (at 10 rad/s the roll phase margin was 35 deg).
+    /// network's output into a roll limit cycle at 10 and 20 m/s, while estimates were taken
+    /// as they came (the cause was an undershooting B_lat kept in use: with
+    /// `interval_shift` 0.5 the 35 rad/s filter holds those gains too). Lower costs phase at
+    /// the crossover (at 10 rad/s the roll phase margin was 35 deg).
     pub adaptive_bandwidth: f64,
     /// An accepted estimate of a derivative the inversion divides by (L_b1, M_a1, A_lon,
     /// B_lat) is moved by this many of its `.ci95` half-widths toward the larger magnitude,

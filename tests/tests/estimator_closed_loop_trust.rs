@@ -4,9 +4,9 @@
 //! at its defaults. On the steps from 3 s on where a derivative is `.ok`, it is more than 40%
 //! off the derivative in effect on at most 2% of them (issue 12's goal), and in calm air its
 //! interval holds that derivative on at least 90%. In noisy air the full table reports
-//! coverage without asserting it: pooled over its flights with the excitation it is 92-100%
-//! in the last run (L_b1 93.8%; 89.9% with the controller's earlier 35 rad/s low-pass), and
-//! without the excitation B_lat and L_b1 are under the 90% goal (the README says so).
+//! coverage without asserting it: pooled over its flights with the excitation it is
+//! 91.3-100% in the last run (M_a1 91.3%), and without the excitation A_lon (84.0%) and
+//! B_lat (89.6%) are under the 90% goal (the README says so).
 
 use evaluation::closed_loop_cases::{Extras, VARIANTS, attitude_case};
 use evaluation::robustness::{OkTally, estimate_signals, fly, ok_steps};

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use crate::EvalError;
 use crate::closed_loop_cases::{DURATION, Extras, VARIANTS, attitude_case};
-use crate::loop_metrics::{Axis, rms_following_error};
+use crate::loop_metrics::{axis_excursion_from, rms_following_error};
 use crate::robustness::fly;
 use crate::sim_margins::{Actuator, Perturbation};
 
@@ -89,34 +89,14 @@ pub fn fly_step(
     let (from, to) = (DURATION + AFTER / 2.0, DURATION + AFTER + 1e-6);
     let (mut peak, mut rms) = (0.0f64, 0.0f64);
     for &axis in step.actuator.loops() {
-        let (attitude, trim) = match axis {
-            Axis::Roll => ("heli.truth.phi", "nnrfc.trim.phi"),
-            Axis::Pitch => ("heli.truth.theta", "nnrfc.trim.theta"),
-        };
-        let (attitude, trim) = (t.column(attitude)?, t.column(trim)?);
-        peak = t
-            .times
-            .iter()
-            .zip(attitude.iter().zip(&trim))
-            .filter(|(time, _)| **time >= DURATION)
-            .fold(peak, |peak, (_, (a, t))| {
-                peak.max((a - t).to_degrees().abs())
-            });
-        // A run that ended early has no samples there: NaN, kept (max would drop it).
+        peak = peak.max(axis_excursion_from(t, axis, DURATION)?);
+        // A run that ended early has no samples there (NaN): it did not hold.
         let r = rms_following_error(t, axis, from, to)?;
-        rms = if r.is_nan() || rms.is_nan() {
-            f64::NAN
-        } else {
-            rms.max(r)
-        };
+        rms = rms.max(if r.is_nan() { f64::INFINITY } else { r });
     }
     Ok(Outcome {
-        rms_deg: if rms.is_nan() {
-            f64::INFINITY
-        } else {
-            rms.to_degrees()
-        },
-        peak_deg: peak,
+        rms_deg: rms.to_degrees(),
+        peak_deg: peak.to_degrees(),
         completed: flight.metrics.completed,
     })
 }

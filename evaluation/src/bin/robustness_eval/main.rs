@@ -9,7 +9,7 @@
 //! - `sweep.md`: the broken-loop sine sweep;
 //! - `sweep_trained.md`: the same sweep from the states the flights leave the controller in;
 //! - `margins.md`: gain and time-delay margins by simulation (bisection);
-//! - `trained_gains.md`: gains and delays at the lateral actuator from states trained in
+//! - `trained_gains.md`: gains and delays at each cyclic actuator from states trained in
 //!   turbulence;
 //! - `bad_estimates.md`: estimator outputs replaced by 1/4, 4× and oscillating values;
 //! - `model_error.md`: the plant's inertias, hub stiffness, mass and flapping time constant
