@@ -10,6 +10,7 @@
 use fmu_estimator::signals::{DERIVATIVES, N_CHANNELS, N_DERIVATIVES, N_INPUTS};
 use fmu_estimator::{Config, DerivativeOutput, Estimator, Method, Mode};
 use xcell::plant::{Plant, PlantConfig};
+use xcell::sensors::NoiseScales;
 use xcell::yaw_gyro::YawGyro;
 use xcell::{Controls, Faults, Params};
 
@@ -166,6 +167,10 @@ pub struct FlightPlan {
     /// (true) or only the sensed accelerations they identify (false: a hypothesis of the
     /// reproduction, the states then noise-free).
     pub noisy_states: bool,
+    /// The additive part of the sensor noise as a multiple of the plant's (1; 0: the noise
+    /// multiplicative only, a hypothesis of the reproduction: the thesis gives "a mixture of
+    /// additive and multiplicative noise" without the shares).
+    pub additive_noise: f64,
 }
 
 impl FlightPlan {
@@ -180,6 +185,7 @@ impl FlightPlan {
             sensor_noise: NOISY_SENSOR_NOISE,
         },
         noisy_states: true,
+        additive_noise: 1.0,
     };
 
     /// The air of `case`: calm and noise-free, or this plan's noisy air.
@@ -216,7 +222,7 @@ pub fn simulate_planned(
     };
     fly_plant(
         SPEEDS[speed_index],
-        (plan.air(case), plan.noisy_states),
+        (plan.air(case), plan.noisy_states, plan.additive_noise),
         seed,
         flight.gyro,
         plan.steps,
@@ -235,7 +241,7 @@ pub fn simulate_schedule(
 ) -> Result<FlightData, EvalError> {
     fly_plant(
         speed,
-        (FlightPlan::EVALUATION.air(case), true),
+        (FlightPlan::EVALUATION.air(case), true, 1.0),
         seed,
         true,
         steps,
@@ -261,10 +267,11 @@ impl Air {
 }
 
 /// Flies the plant at `speed` (m/s) in `air` for `steps` steps with `controls(t)`, the
-/// networks' state inputs sensed with the noise when `noisy_states`, noise-free otherwise.
+/// networks' state inputs sensed with the noise when `noisy_states`, noise-free otherwise,
+/// the noise's additive part `additive_noise` times the plant's.
 fn fly_plant(
     speed: f64,
-    (air, noisy_states): (Air, bool),
+    (air, noisy_states, additive_noise): (Air, bool, f64),
     seed: u64,
     gyro_on: bool,
     steps: usize,
@@ -275,6 +282,7 @@ fn fly_plant(
         turbulence_w20: air.turbulence_w20,
         sensor_noise: air.sensor_noise,
         seed,
+        noise_scales: NoiseScales::default().scaled(additive_noise),
         ..PlantConfig::default()
     };
     let gyro = YawGyro {

@@ -82,6 +82,20 @@ impl Default for NoiseScales {
 }
 
 impl NoiseScales {
+    /// Every scale times `factor` (the additive noise made larger or smaller, the
+    /// multiplicative part unchanged).
+    pub fn scaled(&self, factor: f64) -> Self {
+        Self {
+            velocity: self.velocity * factor,
+            attitude: self.attitude * factor,
+            rate: self.rate * factor,
+            flapping: self.flapping * factor,
+            acceleration: self.acceleration * factor,
+            angular_acceleration: self.angular_acceleration * factor,
+            flapping_rate: self.flapping_rate * factor,
+        }
+    }
+
     /// The scale of each sensed signal.
     pub fn per_signal(&self) -> [f64; N_SENSED] {
         let s = self;

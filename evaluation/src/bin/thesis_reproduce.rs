@@ -11,6 +11,7 @@ use evaluation::EvalError;
 use evaluation::estimation::STEP;
 use evaluation::paths::workspace_root;
 use evaluation::reproduction::{Grid, csv, fly, markdown};
+use fmu_estimator::signals::DERIVATIVES;
 
 /// The study's grid with the thesis mode.
 #[derive(Parser)]
@@ -63,6 +64,16 @@ struct Options {
     /// Sensor noise of the noisy case (fraction of a typical excursion; default 0.05).
     #[arg(long)]
     sensor_noise: Option<f64>,
+    /// The additive part of the noisy case's sensor noise as a multiple of the plant's (1;
+    /// 0: multiplicative only; the thesis gives "a mixture of additive and multiplicative
+    /// noise" without the shares; to measure a hypothesis).
+    #[arg(long)]
+    additive_noise: Option<f64>,
+    /// Score derivative NAME against VALUE (SI) instead of the plant's reference, at every
+    /// speed flown (`X_a1=-9.81`; repeatable; to measure how far a count moves with the
+    /// reference).
+    #[arg(long, value_name = "NAME=VALUE")]
+    reference: Vec<String>,
     /// Start each window empty and score from the first full window, instead of full of
     /// trim samples from the first step as appendix C (to measure a hypothesis).
     #[arg(long)]
@@ -115,6 +126,8 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.pad_with_zeros = o.pad_with_zeros;
     grid.retime(o.start, o.unit_time, o.length)?;
     grid.set_air(o.w20, o.sensor_noise)?;
+    grid.set_additive_noise(o.additive_noise)?;
+    grid.set_references(&o.reference)?;
     grid.plan.noisy_states = !o.noise_on_outputs_only;
     grid.shipped = o.shipped;
     grid.appendix_c_rows = o.appendix_c_rows;
@@ -203,6 +216,18 @@ fn departures(grid: &Grid) -> String {
     }
     if !grid.plan.noisy_states {
         d.push("the sensor noise on the accelerations only".to_string());
+    }
+    for &(k, value) in &grid.references {
+        d.push(format!(
+            "{} scored against {value} instead of the plant's reference",
+            DERIVATIVES[k].name
+        ));
+    }
+    if grid.plan.additive_noise != 1.0 {
+        d.push(format!(
+            "the additive sensor noise {} times the plant's",
+            grid.plan.additive_noise
+        ));
     }
     if grid.padded && grid.pad_with_zeros {
         d.push("the window padded with zeros, not the trim sample".to_string());

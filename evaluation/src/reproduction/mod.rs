@@ -135,6 +135,10 @@ pub struct Grid {
     /// Read each derivative's series through appendix C's row bookkeeping ([`rows`])
     /// instead of by name (a hypothesis).
     pub appendix_c_rows: bool,
+    /// References scored against instead of the plant's, by derivative index, at every
+    /// speed flown (a hypothesis: how far a count moves with the reference the study may
+    /// have used).
+    pub references: Vec<(usize, f64)>,
 }
 
 impl Grid {
@@ -155,6 +159,7 @@ impl Grid {
             pad_with_zeros: false,
             shipped: false,
             appendix_c_rows: false,
+            references: Vec::new(),
         }
     }
 
@@ -255,6 +260,43 @@ impl Grid {
             turbulence_w20: w20,
             sensor_noise: noise,
         };
+        Ok(())
+    }
+
+    /// The noisy case's additive sensor noise as a multiple of the plant's (1 if not given);
+    /// a negative or non-finite value is an error.
+    pub fn set_additive_noise(&mut self, share: Option<f64>) -> Result<(), EvalError> {
+        let share = share.unwrap_or(1.0);
+        if !(share.is_finite() && share >= 0.0) {
+            return Err(EvalError::Model(format!(
+                "additive noise {share}: a multiple of the plant's, at least 0 and finite"
+            )));
+        }
+        self.plan.additive_noise = share;
+        Ok(())
+    }
+
+    /// Scores each `NAME=VALUE` derivative against VALUE (SI) instead of the plant's
+    /// reference; an unknown name, a malformed pair or a zero or non-finite value is an
+    /// error.
+    pub fn set_references(&mut self, pairs: &[String]) -> Result<(), EvalError> {
+        let mut references = Vec::with_capacity(pairs.len());
+        for pair in pairs {
+            let bad = |why: &str| {
+                EvalError::Model(format!(
+                    "reference {pair:?}: {why} (NAME=VALUE, NAME one of {})",
+                    DERIVATIVES.map(|d| d.name).join(", ")
+                ))
+            };
+            let (name, value) = pair.split_once('=').ok_or_else(|| bad("no '='"))?;
+            let k = derivative(name.trim()).ok_or_else(|| bad("unknown derivative"))?;
+            let value: f64 = value.trim().parse().map_err(|_| bad("not a number"))?;
+            if !(value.is_finite() && value != 0.0) {
+                return Err(bad("the value must be finite and not zero"));
+            }
+            references.push((k, value));
+        }
+        self.references = references;
         Ok(())
     }
 }
@@ -376,7 +418,7 @@ pub fn fly(grid: &Grid) -> Result<Vec<Count>, EvalError> {
     }
     let settings = settings(grid);
     let flown = crate::parallel::map(&jobs, |&(s, case, f)| -> Result<Vec<Count>, EvalError> {
-        let data = simulate_planned(s, case, f, grid.plan)?;
+        let data = simulate_scored(s, case, f, grid)?;
         let mut counts = Vec::new();
         for setting in &settings {
             counts.extend(count_flight(
@@ -395,6 +437,16 @@ pub fn fly(grid: &Grid) -> Result<Vec<Count>, EvalError> {
         all.extend(counts?);
     }
     Ok(all)
+}
+
+/// Flies flight `f` at speed index `s` in `case` as `grid` plans it, with the grid's
+/// references in place of the plant's where it gives them.
+fn simulate_scored(s: usize, case: Case, f: usize, grid: &Grid) -> Result<FlightData, EvalError> {
+    let mut data = simulate_planned(s, case, f, grid.plan)?;
+    for &(k, value) in &grid.references {
+        data.references[k] = value;
+    }
+    Ok(data)
 }
 
 /// The grid's settings in its order (method, then stack).
@@ -419,7 +471,7 @@ fn settings(grid: &Grid) -> Vec<Setting> {
 fn fly_rows(grid: &Grid, jobs: &[(usize, Case, usize)]) -> Result<Vec<Count>, EvalError> {
     let settings = settings(grid);
     let traced = crate::parallel::map(jobs, |&(s, case, f)| {
-        let data = simulate_planned(s, case, f, grid.plan)?;
+        let data = simulate_scored(s, case, f, grid)?;
         let channels = rows::traced_channels(FLIGHTS[f].name, SPEEDS[s]);
         let traces = settings
             .iter()
@@ -632,6 +684,34 @@ mod tests {
                 grid.plan.steps
             ),
             (3.8, 0.02, 600)
+        );
+        for share in [-0.5, f64::NAN, f64::INFINITY] {
+            let e = grid
+                .set_additive_noise(Some(share))
+                .expect_err("refused")
+                .to_string();
+            assert!(e.contains("at least 0 and finite"), "{e}");
+        }
+        assert_eq!(
+            grid.plan.additive_noise, 1.0,
+            "a refused share changes nothing"
+        );
+        grid.set_additive_noise(Some(0.0))
+            .expect("multiplicative noise only");
+        assert_eq!(grid.plan.additive_noise, 0.0);
+        for pair in ["X_a1", "Q=1", "X_a1=zero", "X_a1=0", "X_a1=inf"] {
+            let e = grid
+                .set_references(&[pair.to_string()])
+                .expect_err("refused")
+                .to_string();
+            assert!(e.contains("NAME=VALUE"), "{e}");
+        }
+        assert!(grid.references.is_empty(), "a refused pair changes nothing");
+        grid.set_references(&["X_a1=-9.81".to_string()])
+            .expect("the reference of a model without download");
+        assert_eq!(
+            grid.references,
+            vec![(derivative("X_a1").expect("known"), -9.81)]
         );
     }
 }
