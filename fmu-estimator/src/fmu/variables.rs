@@ -214,7 +214,7 @@ fn build() -> EstimatorVariables {
         b.push(
             output(static_name(format!("{}.ci95", d.name)), vr::CI95 + k as u32)
                 .unit(d.unit)
-                .describe("half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997; the correction measured for one channel per step in turn, so at most 8 steps old, and rescaled to the present window's white-residual variance every step) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it"),
+                .describe("half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997; the correction measured for one channel per step in turn, so at most 8 steps old, and rescaled to the present window's white-residual variance every step) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it. It does not include the bias that sensor noise on the regressors puts into the fit (errors in variables), so with noisy sensors in closed loop it can be too narrow: measured without an injected excitation it held the true A_lon on 84% of its .ok steps and B_lat on 90%, the estimates below the truth (at least 90% elsewhere)"),
             Slot::Ci95(k),
         );
     }
