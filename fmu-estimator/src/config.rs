@@ -60,6 +60,14 @@ pub struct Variant {
     /// ([`crate::schedule`]), instead of every due channel at once (appendix C): bounds
     /// the work of a step for real time.
     pub phased_training: bool,
+    /// Correct A_lon and B_lat for the errors-in-variables bias the flapping angles' sensor
+    /// noise puts into them (measured online, [`crate::sensor_noise`]): in closed loop a1
+    /// and b1 follow the cyclic, so the attenuation of A_a1 and B_b1 by that noise passes
+    /// into the control derivatives, which then undershoot. The correction is the window
+    /// fit's first-order one, taken while the estimate qualifies for `.ok` and held
+    /// otherwise; the interval is widened by half of it. Off in every mode (a setting).
+    #[serde(default)]
+    pub noise_correction: bool,
 }
 
 /// Relative energy below which an OLS candidate is collinear in modes 1-6: a candidate whose
@@ -92,6 +100,7 @@ impl Variant {
         variable_window: false,
         equation_error_estimates: false,
         phased_training: false,
+        noise_correction: false,
     };
 }
 

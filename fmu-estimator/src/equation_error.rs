@@ -58,6 +58,10 @@ pub struct Fit {
     /// others: 1 for a regressor independent of the rest, large when the window cannot
     /// separate it from them (closed-loop feedback, a state that follows another).
     pub inflation: [f64; N_INPUTS],
+    /// Each slope's first-order errors-in-variables correction for the regressor noise
+    /// given to [`EquationError::set_noise`]: (XᵀX)⁻¹ D θ̂, to be added to the slope (0
+    /// without noise).
+    pub noise_correction: [f64; N_INPUTS],
 }
 
 /// One channel's colour correction held between refreshes: per input the ratio of the
@@ -107,6 +111,9 @@ pub struct EquationError {
     /// Which regressors have z, and which their lag products, for the factored window.
     solved: [bool; MAX_REGRESSORS],
     computed: [bool; MAX_REGRESSORS],
+    /// The regressors' noise energy over the window, D = rows × each scaled column's noise
+    /// variance (zero unless [`EquationError::set_noise`] gave it).
+    noise: [f64; MAX_REGRESSORS],
 }
 
 impl EquationError {
@@ -130,6 +137,7 @@ impl EquationError {
             lag_products: vec![0.0; max_rows * MAX_REGRESSORS],
             solved: [false; MAX_REGRESSORS],
             computed: [false; MAX_REGRESSORS],
+            noise: [0.0; MAX_REGRESSORS],
         }
     }
 
@@ -205,7 +213,27 @@ impl EquationError {
             .fold((rows as u64) << 16, |key, w| key | (1 << w.unwrap_or(15)));
         self.solved = [false; MAX_REGRESSORS];
         self.computed = [false; MAX_REGRESSORS];
+        self.noise = [0.0; MAX_REGRESSORS];
         true
+    }
+
+    /// Gives the noise in the factored regressors: per input, the variance of its noise in
+    /// one row (in the input's units; 0 for an input taken as exact). Least squares on
+    /// noisy regressors is biased: E[XᵀX] = X₀ᵀX₀ + D while E[Xᵀy] = X₀ᵀX₀ θ, so to first
+    /// order θ̂ ≈ θ − (XᵀX)⁻¹ D θ and the fits then carry (XᵀX)⁻¹ D θ̂ as each slope's
+    /// correction (Söderström, "Errors-in-variables methods in system identification",
+    /// Automatica 43, 2007). Through the regressors' correlation the noise of one moves the
+    /// others' slopes too: in closed loop the cyclic follows the flapping.
+    pub fn set_noise(&mut self, noise: &[f64; N_INPUTS]) {
+        let rows = self.rows as f64;
+        for (d, (which, scale)) in self
+            .noise
+            .iter_mut()
+            .zip(self.which.iter().zip(&self.scale))
+            .take(self.p)
+        {
+            *d = which.map_or(0.0, |i| rows * noise[i] * scale * scale);
+        }
     }
 
     /// The regressor set of the last [`EquationError::factor`] (which inputs, whether an
@@ -286,6 +314,15 @@ impl EquationError {
             *v = dot(self.column(a, rows), y);
         }
         let theta = solve(&self.chol, &self.usable, p, &xty);
+        let mut d_theta = [0.0; MAX_REGRESSORS];
+        for (v, (d, t)) in d_theta
+            .iter_mut()
+            .zip(self.noise.iter().zip(&theta))
+            .take(p)
+        {
+            *v = d * t;
+        }
+        let correction = solve(&self.chol, &self.usable, p, &d_theta);
         Self::combine(&self.columns, rows, &theta[..p], &mut self.residuals);
         for (v, target) in self.residuals[..rows].iter_mut().zip(y) {
             *v = target - *v;
@@ -322,6 +359,7 @@ impl EquationError {
             residual_rms: (ss / rows as f64).sqrt(),
             contribution: [0.0; N_INPUTS],
             inflation: [f64::INFINITY; N_INPUTS],
+            noise_correction: [0.0; N_INPUTS],
         };
         let y_rms = (dot(y, y) / rows as f64).sqrt();
         for a in 0..p {
@@ -333,6 +371,7 @@ impl EquationError {
                 continue;
             }
             out.slope[input] = Some(theta[a] * self.scale[a]);
+            out.noise_correction[input] = correction[a] * self.scale[a];
             if !judged[input] {
                 continue;
             }
@@ -451,6 +490,55 @@ mod tests {
             }
         }
         x
+    }
+
+    /// y = 2 x₀ + x₁ with x₁ following x₀ (the cyclic following the flapping in closed
+    /// loop) and x₀ measured with noise: least squares attenuates the slope of x₀ and moves
+    /// x₁'s to make up for it; the first-order correction for the known noise takes both
+    /// most of the way back, and without noise there is none.
+    #[test]
+    fn the_noise_correction_undoes_most_of_the_errors_in_variables_bias() {
+        let rows = 400;
+        let sigma = 0.1;
+        let n = noise(7, rows);
+        let m = noise(11, rows);
+        let e = noise(13, rows);
+        let truth = |r: usize| (r as f64 * 0.07).sin();
+        let x = sample(rows, |r, i| match i {
+            0 => truth(r) + sigma * 3f64.sqrt() * n[r],
+            1 => 0.8 * truth(r) + 0.3 * m[r],
+            _ => 0.0,
+        });
+        let y: Vec<f64> = (0..rows)
+            .map(|r| 2.0 * truth(r) + (0.8 * truth(r) + 0.3 * m[r]) + 1e-3 * e[r])
+            .collect();
+        let mut ee = EquationError::new(rows);
+        let plain = ee.fit_window(&x, rows, &[0, 1], &y, false).expect("fit");
+        assert_eq!(
+            plain.noise_correction[0], 0.0,
+            "no noise given, no correction"
+        );
+        ee.factor(&x, rows, &[0, 1], false);
+        let mut variance = [0.0; N_INPUTS];
+        // Uniform on (−√3σ, √3σ): variance σ².
+        variance[0] = sigma * sigma;
+        ee.set_noise(&variance);
+        let fit = ee
+            .fit(&y, &[true; N_INPUTS], &mut Colour::default(), true)
+            .expect("fit");
+        let slope = |i: usize| fit.slope[i].expect("slope");
+        let before = [(slope(0) - 2.0).abs(), (slope(1) - 1.0).abs()];
+        let after = [
+            (slope(0) + fit.noise_correction[0] - 2.0).abs(),
+            (slope(1) + fit.noise_correction[1] - 1.0).abs(),
+        ];
+        assert!(before[0] > 0.1, "the noise biases the fit: {before:?}");
+        for i in 0..2 {
+            assert!(
+                after[i] < 0.5 * before[i],
+                "input {i}: {before:?} -> {after:?}"
+            );
+        }
     }
 
     impl EquationError {

@@ -14,6 +14,7 @@ use crate::extract::{Method, delta_values, modified_delta_values};
 use crate::prefilter::Prefilter;
 use crate::rbf::{Network, SQRT_LN2, Scaling, Trainer, Training, TrainingReport};
 use crate::schedule::{Job, Phase, Schedule};
+use crate::sensor_noise::{N_SENSED, NoiseMonitor, noise_gain};
 use crate::signals::{DERIVATIVES, N_CHANNELS, N_DERIVATIVES, N_INPUTS};
 use crate::statistics::{Estimate, mean_std, robust_mean};
 use crate::window::{SAMPLE_LEN, Window};
@@ -73,6 +74,19 @@ pub const MAX_INFLATION: f64 = 100.0;
 /// flights of `evaluation::trust`: the 90th percentile of that difference in ideal air
 /// is 2.5% over the judged derivatives at 0, 10 and 20 m/s.
 pub const MODEL_ALLOWANCE: f64 = 0.03;
+
+/// The derivatives [`crate::Variant::noise_correction`] corrects: the cyclic derivatives of
+/// the flapping channels. Correcting the flapping terms A_a1 and B_b1 as well made their
+/// intervals miss (B_b1 on 33-70% of its `.ok` steps, measured).
+pub const NOISE_CORRECTED: [&str; 2] = ["A_lon", "B_lat"];
+/// The inputs whose noise the correction counts: the flapping angles a1, b1.
+const NOISY_FLAPPING: [usize; 2] = [crate::signals::A1, crate::signals::B1];
+/// Share of a correction added to the interval: the correction is itself an estimate.
+pub const CORRECTION_UNCERTAINTY: f64 = 0.5;
+
+fn zero_derivatives() -> [f64; N_DERIVATIVES] {
+    [0.0; N_DERIVATIVES]
+}
 
 /// The spread over the window (standard deviation of the absolute values) below which an
 /// input has not moved, per input: velocities 0.05 m/s, rates 0.01 rad/s, attitude 0.002
@@ -136,6 +150,16 @@ pub struct Estimator {
     colour: [Colour; N_CHANNELS],
     /// The channel whose colour correction is measured next: one per step, in turn.
     colour_turn: usize,
+    /// With [`crate::Variant::noise_correction`]: each sensed input's noise, measured on its
+    /// raw samples over the window.
+    #[serde(default)]
+    noise: Option<NoiseMonitor>,
+    /// Each derivative's value as its network last gave it, and the noise correction in use
+    /// on it (0 without [`crate::Variant::noise_correction`]).
+    #[serde(default = "zero_derivatives")]
+    network_value: [f64; N_DERIVATIVES],
+    #[serde(default = "zero_derivatives")]
+    correction: [f64; N_DERIVATIVES],
     #[serde(skip, default = "Workspace::empty")]
     work: Workspace,
 }
@@ -235,6 +259,12 @@ impl Estimator {
             schedule: Schedule::new(config.window),
             colour: [Colour::default(); N_CHANNELS],
             colour_turn: 0,
+            noise: config
+                .variant
+                .noise_correction
+                .then(|| NoiseMonitor::new(config.window)),
+            network_value: [0.0; N_DERIVATIVES],
+            correction: [0.0; N_DERIVATIVES],
             work: Workspace::new(config.window),
             config,
         })
@@ -285,6 +315,23 @@ impl Estimator {
             ));
         }
         self.schedule.check(c.window)?;
+        match (&self.noise, c.variant.noise_correction) {
+            (Some(n), true) => n.check(c.window)?,
+            (None, false) => {}
+            _ => {
+                return Err(
+                    "sensor-noise state does not match the noise_correction setting".into(),
+                );
+            }
+        }
+        if !self
+            .network_value
+            .iter()
+            .chain(&self.correction)
+            .all(|v| v.is_finite())
+        {
+            return Err("non-finite network values or noise corrections".into());
+        }
         match (&self.prefilter, c.variant.prefilter_hz) {
             (Some(p), Some(_)) => p.check()?,
             (None, None) => {}
@@ -371,6 +418,9 @@ impl Estimator {
                 refused: true,
                 ..StepReport::default()
             };
+        }
+        if let Some(n) = &mut self.noise {
+            n.push(&inputs[..N_SENSED]);
         }
         let mut sample = [0.0; SAMPLE_LEN];
         sample[..N_INPUTS].copy_from_slice(inputs);
@@ -571,6 +621,21 @@ impl Estimator {
         let w = &mut self.work;
         let factored =
             !w.active.is_empty() && w.equation_error.factor(&w.x, w.rows, &w.active, intercept);
+        if let Some(monitor) = self.noise.as_mut().filter(|_| factored) {
+            // The flapping angles' raw noise as it reaches the training rows (the other
+            // inputs taken as exact: their correction was measured to cost more than it
+            // gives, see the README).
+            let gain = noise_gain(
+                self.prefilter.as_ref().and_then(Prefilter::coefficients),
+                !intercept,
+            );
+            let raw = monitor.variances();
+            let mut noise = [0.0; N_INPUTS];
+            for i in NOISY_FLAPPING {
+                noise[i] = raw[i] * gain;
+            }
+            w.equation_error.set_noise(&noise);
+        }
         // One channel's colour correction measured this step, in turn over the identified
         // channels (every channel's at least every N_CHANNELS steps); the others hold
         // theirs unless their regressors changed.
@@ -600,6 +665,7 @@ impl Estimator {
     /// Every derivative's interval and `.ok` on the present window.
     fn judge(&mut self, h: f64) {
         let peer = self.config.variant.equation_error_estimates;
+        let corrects = self.config.variant.noise_correction;
         for (k, spec) in DERIVATIVES.iter().enumerate() {
             let fit = self.work.fits[spec.channel].as_ref();
             let slope = fit.and_then(|f| f.slope[spec.input]);
@@ -610,18 +676,26 @@ impl Estimator {
                 self.qualified_for[k] = 0.0;
                 continue;
             };
-            let (se, q, share, inflation) =
-                fit.map_or((f64::INFINITY, f64::INFINITY, 0.0, f64::INFINITY), |f| {
+            let (se, q, share, inflation, noise_correction) = fit.map_or(
+                (f64::INFINITY, f64::INFINITY, 0.0, f64::INFINITY, 0.0),
+                |f| {
                     (
                         f.standard_error[spec.input],
                         f.quantile[spec.input],
                         f.contribution[spec.input],
                         f.inflation[spec.input],
+                        f.noise_correction[spec.input],
                     )
-                });
+                },
+            );
             if peer {
                 o.value = slope;
                 o.estimated = true;
+            }
+            let corrected = corrects && !peer && NOISE_CORRECTED.contains(&spec.name);
+            if corrected {
+                // Judged as the network gave it; corrected below.
+                o.value = self.network_value[k];
             }
             o.ci95 = q * se + (o.value - slope).abs() + MODEL_ALLOWANCE * o.value.abs();
             let excited = self.work.excitation[spec.input] >= EXCITED[spec.input];
@@ -638,6 +712,13 @@ impl Estimator {
                 0.0
             };
             o.ok = qualifies && self.qualified_for[k] >= OK_PERSISTENCE - 1e-9;
+            if corrected {
+                if qualifies && noise_correction.is_finite() {
+                    self.correction[k] = noise_correction;
+                }
+                o.value = self.network_value[k] + self.correction[k];
+                o.ci95 += CORRECTION_UNCERTAINTY * self.correction[k].abs();
+            }
         }
     }
 
@@ -860,6 +941,8 @@ impl Estimator {
                     ok: true,
                     estimated: true,
                 };
+                self.network_value[k] = value;
+                self.correction[k] = 0.0;
             }
         }
     }

@@ -14,6 +14,7 @@ pub mod ols;
 pub mod prefilter;
 pub mod rbf;
 pub mod schedule;
+pub mod sensor_noise;
 pub mod signals;
 pub mod statistics;
 pub mod window;

@@ -63,6 +63,12 @@ impl Prefilter {
         self.h = h;
     }
 
+    /// The section's coefficients (numerator b, denominator a₁ a₂ with a₀ = 1) once designed
+    /// by the first [`Prefilter::apply`].
+    pub fn coefficients(&self) -> Option<([f64; 3], [f64; 2])> {
+        (self.h > 0.0).then_some((self.b, self.a))
+    }
+
     /// Filters one sample in place; `h` is the sampling step (s).
     pub fn apply(&mut self, sample: &mut [f64; SAMPLE_LEN], h: f64) {
         if h != self.h {

@@ -69,6 +69,12 @@ pub const N_INPUTS: usize = INPUTS.len();
 /// Index of the yaw rate in [`INPUTS`].
 pub const R: usize = input("r");
 
+/// Index of the longitudinal flapping a1 in [`INPUTS`].
+pub const A1: usize = input("a1");
+
+/// Index of the lateral flapping b1 in [`INPUTS`].
+pub const B1: usize = input("b1");
+
 /// Index of the first control delta in [`INPUTS`].
 pub const FIRST_CONTROL: usize = 10;
 

@@ -286,6 +286,52 @@ fn same_data_same_bits_and_a_restored_state_continues_bit_for_bit() {
     assert_eq!(original.retrains(), restored.retrains());
 }
 
+/// With the noise correction on, its state (the sensed inputs' noise over the window, the
+/// network values and corrections in use) is part of the estimator's: a restored one goes on
+/// bit for bit, and a noise-free flight is left as it was.
+#[test]
+fn the_noise_correction_restores_bit_for_bit_and_leaves_noise_free_data_alone() {
+    let plain = config(without_servos(Mode::Adaptive), Method::ModifiedDelta, 60);
+    let cfg = Config {
+        variant: Variant {
+            noise_correction: true,
+            ..plain.variant
+        },
+        ..plain.clone()
+    };
+    let mut original = run(&cfg, 150);
+    let bytes = bincode::serialize(&original).expect("serialize");
+    let mut restored: Estimator = bincode::deserialize(&bytes).expect("deserialize");
+    restored.check_restored().expect("consistent");
+    for k in 150..220 {
+        let (x, y) = sample(k);
+        original.step(&x, &y, H);
+        restored.step(&x, &y, H);
+    }
+    for (x, y) in original.outputs().iter().zip(restored.outputs()) {
+        assert_eq!(x.value.to_bits(), y.value.to_bits());
+        assert_eq!(x.ci95.to_bits(), y.ci95.to_bits());
+    }
+    // These samples are noise-free and smooth: the third differences that measure the noise
+    // are the motion's own, and the correction moves no estimate by more than 1%.
+    let reference = run(&plain, 220);
+    for (k, (x, y)) in original
+        .outputs()
+        .iter()
+        .zip(reference.outputs())
+        .enumerate()
+    {
+        let tolerance = 0.01 * y.value.abs() + 1e-12;
+        assert!(
+            (x.value - y.value).abs() <= tolerance,
+            "{}: {} against {}",
+            DERIVATIVES[k].name,
+            x.value,
+            y.value
+        );
+    }
+}
+
 #[test]
 fn a_disabled_channel_is_never_trained() {
     let mut cfg = config(without_servos(Mode::Adaptive), Method::ModifiedDelta, 50);

@@ -168,4 +168,12 @@ fn rust_fmi_sees_a_missing_sample_held_and_settings_refused() {
     Common::setup_experiment(&mut bad, None, 0.0, None).expect("setup");
     Common::enter_initialization_mode(&mut bad).expect("enter");
     assert!(Common::exit_initialization_mode(&mut bad).is_err());
+    // The noise correction is not appendix C's either.
+    let mut bad = instance(&import);
+    bad.set_integer(&[vr["mode"]], &[0]).expect("mode");
+    bad.set_boolean(&[vr["noise_correction"]], &[1])
+        .expect("noise_correction");
+    Common::setup_experiment(&mut bad, None, 0.0, None).expect("setup");
+    Common::enter_initialization_mode(&mut bad).expect("enter");
+    assert!(Common::exit_initialization_mode(&mut bad).is_err());
 }

@@ -41,6 +41,8 @@ pub struct Settings {
     excitation_gate: f64,
     prefilter_hz: f64,
     gyro_model: bool,
+    #[serde(default)]
+    noise_correction: bool,
     channels: [bool; N_CHANNELS],
 }
 
@@ -59,6 +61,7 @@ impl Default for Settings {
             excitation_gate: crate::config::EXCITATION_GATE,
             prefilter_hz: crate::config::PREFILTER_HZ,
             gyro_model: false,
+            noise_correction: false,
             channels: [true; N_CHANNELS],
         }
     }
@@ -92,6 +95,16 @@ impl Settings {
                 ));
             }
             variant.gyro_model = true;
+        }
+        if self.noise_correction {
+            // Appendix C as the study ran it has no such correction.
+            if mode == crate::Mode::Thesis {
+                return Err(
+                    "noise_correction is a setting of the modes past the thesis (1 to 6), not thesis"
+                        .into(),
+                );
+            }
+            variant.noise_correction = true;
         }
         let config = Config {
             window: usize::try_from(self.window).unwrap_or(0),

@@ -41,7 +41,7 @@ pub enum Slot {
 
 /// The settings, each read and written through its field, in the order that gives their
 /// value references (append new ones at the end).
-pub const SETTINGS: [Field<Settings>; 11] = [
+pub const SETTINGS: [Field<Settings>; 12] = [
     field!(
         Settings,
         "mode",
@@ -123,6 +123,12 @@ pub const SETTINGS: [Field<Settings>; 11] = [
         "gyro_model",
         gyro_model,
         "modes past the thesis: model the heading-lock gyro between pedal and tail servo"
+    ),
+    field!(
+        Settings,
+        "noise_correction",
+        noise_correction,
+        "modes past the thesis: correct A_lon and B_lat for the bias the flapping angles' sensor noise puts into them (errors in variables: in closed loop it makes them undershoot), the correction measured online and taken while the estimate qualifies for .ok; their .ci95 then grows by half the correction. Off by default; with it, fly the controller at an interval_shift of 0.25 (the README's measurements)"
     ),
 ];
 
@@ -214,7 +220,7 @@ fn build() -> EstimatorVariables {
         b.push(
             output(static_name(format!("{}.ci95", d.name)), vr::CI95 + k as u32)
                 .unit(d.unit)
-                .describe("half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997; the correction measured for one channel per step in turn, so at most 8 steps old, and rescaled to the present window's white-residual variance every step) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it. It does not include the bias that sensor noise on the regressors puts into the fit (errors in variables), so with noisy sensors in closed loop it can be too narrow: measured without an injected excitation it held the true A_lon on 84% of its .ok steps and B_lat on 90%, the estimates below the truth (at least 90% elsewhere)"),
+                .describe("half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997; the correction measured for one channel per step in turn, so at most 8 steps old, and rescaled to the present window's white-residual variance every step) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it. It does not include the bias that sensor noise on the regressors puts into the fit (errors in variables), so with noisy sensors in closed loop it can be too narrow: measured without an injected excitation it held the true A_lon on 84% of its .ok steps and B_lat on 90%, the estimates below the truth (at least 90% elsewhere); the setting noise_correction corrects A_lon and B_lat for it"),
             Slot::Ci95(k),
         );
     }
