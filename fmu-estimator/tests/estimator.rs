@@ -272,9 +272,17 @@ fn same_data_same_bits_and_a_restored_state_continues_bit_for_bit() {
         assert_eq!(x.value.to_bits(), y.value.to_bits());
         assert_eq!(x.ci95.to_bits(), y.ci95.to_bits());
     }
-    let mut original = run(&cfg, 150);
+    let original = restored_goes_on_bit_for_bit(&cfg);
+    assert!(original.retrains() > 0);
+}
+
+/// Runs `cfg` 150 samples, saves and restores the estimator, flies both 70 more and checks
+/// that they agree bit for bit (values, intervals, trainings); the original.
+fn restored_goes_on_bit_for_bit(cfg: &Config) -> Estimator {
+    let mut original = run(cfg, 150);
     let bytes = bincode::serialize(&original).expect("serialize");
     let mut restored: Estimator = bincode::deserialize(&bytes).expect("deserialize");
+    restored.check_restored().expect("consistent");
     for k in 150..220 {
         let (x, y) = sample(k);
         original.step(&x, &y, H);
@@ -282,8 +290,10 @@ fn same_data_same_bits_and_a_restored_state_continues_bit_for_bit() {
     }
     for (x, y) in original.outputs().iter().zip(restored.outputs()) {
         assert_eq!(x.value.to_bits(), y.value.to_bits());
+        assert_eq!(x.ci95.to_bits(), y.ci95.to_bits());
     }
     assert_eq!(original.retrains(), restored.retrains());
+    original
 }
 
 /// With the noise correction on, its state (the sensed inputs' noise over the window, the
@@ -299,19 +309,7 @@ fn the_noise_correction_restores_bit_for_bit_and_leaves_noise_free_data_alone() 
         },
         ..plain.clone()
     };
-    let mut original = run(&cfg, 150);
-    let bytes = bincode::serialize(&original).expect("serialize");
-    let mut restored: Estimator = bincode::deserialize(&bytes).expect("deserialize");
-    restored.check_restored().expect("consistent");
-    for k in 150..220 {
-        let (x, y) = sample(k);
-        original.step(&x, &y, H);
-        restored.step(&x, &y, H);
-    }
-    for (x, y) in original.outputs().iter().zip(restored.outputs()) {
-        assert_eq!(x.value.to_bits(), y.value.to_bits());
-        assert_eq!(x.ci95.to_bits(), y.ci95.to_bits());
-    }
+    let original = restored_goes_on_bit_for_bit(&cfg);
     // These samples are noise-free and smooth: the third differences that measure the noise
     // are the motion's own, and the correction moves no estimate by more than 1%.
     let reference = run(&plain, 220);

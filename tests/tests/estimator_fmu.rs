@@ -160,20 +160,17 @@ fn rust_fmi_sees_a_missing_sample_held_and_settings_refused() {
         bad.set_integer(&[vr["window"]], &[5]),
         Err(Fmi2Error::Error)
     ));
-    // Contradictory: refused when initialization ends, with the reason logged.
-    let mut bad = instance(&import);
-    bad.set_integer(&[vr["mode"]], &[0]).expect("mode");
-    bad.set_boolean(&[vr["gyro_model"]], &[1])
-        .expect("gyro_model");
-    Common::setup_experiment(&mut bad, None, 0.0, None).expect("setup");
-    Common::enter_initialization_mode(&mut bad).expect("enter");
-    assert!(Common::exit_initialization_mode(&mut bad).is_err());
-    // The noise correction is not appendix C's either.
-    let mut bad = instance(&import);
-    bad.set_integer(&[vr["mode"]], &[0]).expect("mode");
-    bad.set_boolean(&[vr["noise_correction"]], &[1])
-        .expect("noise_correction");
-    Common::setup_experiment(&mut bad, None, 0.0, None).expect("setup");
-    Common::enter_initialization_mode(&mut bad).expect("enter");
-    assert!(Common::exit_initialization_mode(&mut bad).is_err());
+    // Contradictory (settings of the modes past appendix C in the thesis mode): refused when
+    // initialization ends, with the reason logged.
+    for setting in ["gyro_model", "noise_correction"] {
+        let mut bad = instance(&import);
+        bad.set_integer(&[vr["mode"]], &[0]).expect("mode");
+        bad.set_boolean(&[vr[setting]], &[1]).expect(setting);
+        Common::setup_experiment(&mut bad, None, 0.0, None).expect("setup");
+        Common::enter_initialization_mode(&mut bad).expect("enter");
+        assert!(
+            Common::exit_initialization_mode(&mut bad).is_err(),
+            "{setting} in the thesis mode"
+        );
+    }
 }
