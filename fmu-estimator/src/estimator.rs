@@ -14,7 +14,7 @@ use crate::extract::{Method, delta_values, modified_delta_values};
 use crate::prefilter::Prefilter;
 use crate::rbf::{Network, SQRT_LN2, Scaling, Trainer, Training, TrainingReport};
 use crate::schedule::{Job, Phase, Schedule};
-use crate::sensor_noise::{N_SENSED, NoiseMonitor, noise_gain};
+use crate::sensor_noise::{N_SENSED, NoiseMonitor};
 use crate::signals::{DERIVATIVES, N_CHANNELS, N_DERIVATIVES, N_INPUTS};
 use crate::statistics::{Estimate, mean_std, robust_mean};
 use crate::window::{SAMPLE_LEN, Window};
@@ -189,6 +189,8 @@ struct Workspace {
     loaded_snapshot: Option<u64>,
     /// Which channels got a new network this step.
     trained_now: [bool; N_CHANNELS],
+    /// The noise gain of prefilter and difference, and the step it was computed for.
+    noise_gain: Option<(f64, f64)>,
 }
 
 impl Workspace {
@@ -208,6 +210,7 @@ impl Workspace {
             excitation: [0.0; N_INPUTS],
             loaded_snapshot: None,
             trained_now: [false; N_CHANNELS],
+            noise_gain: None,
         }
     }
 
@@ -460,7 +463,7 @@ impl Estimator {
             (true, false) => self.train_every_due_channel(),
             (true, true) => self.train_one_phase(),
         }
-        self.fit_equation_error();
+        self.fit_equation_error(h);
         self.judge(h);
         StepReport {
             trained: self.work.trained_now,
@@ -604,7 +607,7 @@ impl Estimator {
 
     /// The equation-error fit of every identified channel on the present window, and the
     /// spread of each input's absolute values over it.
-    fn fit_equation_error(&mut self) {
+    fn fit_equation_error(&mut self, h: f64) {
         let n = self.span.min(self.window.len());
         let first = self.window.len() - n;
         for i in 0..N_INPUTS {
@@ -621,18 +624,27 @@ impl Estimator {
         let w = &mut self.work;
         let factored =
             !w.active.is_empty() && w.equation_error.factor(&w.x, w.rows, &w.active, intercept);
-        if let Some(monitor) = self.noise.as_mut().filter(|_| factored) {
+        if let Some(monitor) = self.noise.as_ref().filter(|_| factored) {
             // The flapping angles' raw noise as it reaches the training rows (the other
             // inputs taken as exact: their correction was measured to cost more than it
-            // gives, see the README).
-            let gain = noise_gain(
-                self.prefilter.as_ref().and_then(Prefilter::coefficients),
-                !intercept,
-            );
-            let raw = monitor.variances();
+            // gives, see the README). The chain's gain changes only with the step.
+            let gain = match w.noise_gain {
+                Some((step, gain)) if step == h => gain,
+                _ => {
+                    // Unfiltered: white noise, and twice its variance in differences.
+                    let plain = if intercept { 1.0 } else { 2.0 };
+                    let gain = self
+                        .prefilter
+                        .as_ref()
+                        .and_then(|f| f.noise_gain(!intercept))
+                        .unwrap_or(plain);
+                    w.noise_gain = Some((h, gain));
+                    gain
+                }
+            };
             let mut noise = [0.0; N_INPUTS];
             for i in NOISY_FLAPPING {
-                noise[i] = raw[i] * gain;
+                noise[i] = monitor.variance(i) * gain;
             }
             w.equation_error.set_noise(&noise);
         }

@@ -9,6 +9,10 @@
 
 use crate::window::SAMPLE_LEN;
 
+/// Samples of the impulse response summed for [`Prefilter::noise_gain`] (the 4 Hz filter at
+/// 50 Hz has decayed below 1e-12 of its peak by then).
+const IMPULSE_SAMPLES: usize = 600;
+
 /// A Butterworth low-pass per signal.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Prefilter {
@@ -63,10 +67,29 @@ impl Prefilter {
         self.h = h;
     }
 
-    /// The section's coefficients (numerator b, denominator a₁ a₂ with a₀ = 1) once designed
-    /// by the first [`Prefilter::apply`].
-    pub fn coefficients(&self) -> Option<([f64; 3], [f64; 2])> {
-        (self.h > 0.0).then_some((self.b, self.a))
+    /// One step of the section (b, a) from states `z`: the output for input `x`.
+    fn section(b: &[f64; 3], a: &[f64; 2], z: &mut [f64; 2], x: f64) -> f64 {
+        let y = b[0] * x + z[0];
+        z[0] = b[1] * x - a[0] * y + z[1];
+        z[1] = b[2] * x - a[1] * y;
+        y
+    }
+
+    /// The variance of unit white noise after this filter and, when `differenced`, the
+    /// difference between samples: the energy of that chain's impulse response (`None`
+    /// before the first [`Prefilter::apply`] designed the filter).
+    pub fn noise_gain(&self, differenced: bool) -> Option<f64> {
+        if self.h <= 0.0 {
+            return None;
+        }
+        let (mut z, mut before, mut energy) = ([0.0; 2], 0.0, 0.0);
+        for k in 0..IMPULSE_SAMPLES {
+            let y = Self::section(&self.b, &self.a, &mut z, if k == 0 { 1.0 } else { 0.0 });
+            let e = if differenced { y - before } else { y };
+            energy += e * e;
+            before = y;
+        }
+        Some(energy)
     }
 
     /// Filters one sample in place; `h` is the sampling step (s).
@@ -85,10 +108,7 @@ impl Prefilter {
             return;
         }
         for (z, x) in self.z.iter_mut().zip(sample.iter_mut()) {
-            let y = self.b[0] * *x + z[0];
-            z[0] = self.b[1] * *x - self.a[0] * y + z[1];
-            z[1] = self.b[2] * *x - self.a[1] * y;
-            *x = y;
+            *x = Self::section(&self.b, &self.a, z, *x);
         }
     }
 }
@@ -121,5 +141,23 @@ mod tests {
             }
         }
         assert!(peak < 0.1, "{peak}");
+    }
+
+    #[test]
+    fn the_noise_gain_is_known_only_once_designed_and_bracketed_by_the_plain_cases() {
+        let mut f = Prefilter::new(4.0);
+        assert_eq!(f.noise_gain(false), None, "not designed yet");
+        f.apply(&mut [0.0; SAMPLE_LEN], 0.02);
+        let absolute = f.noise_gain(false).expect("designed");
+        let differenced = f.noise_gain(true).expect("designed");
+        // A low-pass passes less than all of white noise, its differences less still.
+        assert!(0.0 < differenced && differenced < absolute && absolute < 1.0);
+        // A pass-through section is the unfiltered case: 1, and 2 for differences.
+        let mut through = Prefilter::new(4.0);
+        through.apply(&mut [0.0; SAMPLE_LEN], 0.02);
+        through.b = [1.0, 0.0, 0.0];
+        through.a = [0.0, 0.0];
+        assert_eq!(through.noise_gain(false), Some(1.0));
+        assert_eq!(through.noise_gain(true), Some(2.0));
     }
 }

@@ -12,7 +12,7 @@
 //!
 //! The regressors are the samples after the prefilter, and in the MDM their differences, so
 //! the noise reaching them is the raw variance times the energy of that chain's impulse
-//! response ([`noise_gain`]).
+//! response ([`crate::prefilter::Prefilter::noise_gain`]).
 //!
 //! The estimate is only as good as the window is long: the third differences of successive
 //! samples overlap, and over the estimator's default window of 100 samples the variance of
@@ -20,6 +20,7 @@
 //! over 500). That scatter goes straight into the correction; a longer memory for the noise
 //! level (it changes slowly) is the obvious improvement, not yet measured.
 
+use crate::config::MAX_WINDOW;
 use crate::signals::FIRST_CONTROL;
 
 /// Sensed inputs (the states before the first control delta).
@@ -28,9 +29,6 @@ pub const N_SENSED: usize = FIRST_CONTROL;
 const NORMAL_MEDIAN_ABS: f64 = 0.674_489_750_196_081_7;
 /// Variance of the third difference of unit white noise (1 + 9 + 9 + 1).
 const THIRD_DIFFERENCE_GAIN: f64 = 20.0;
-/// Samples of the impulse response summed for [`noise_gain`] (the 4 Hz prefilter at 50 Hz
-/// has decayed below 1e-12 of its peak by then).
-const IMPULSE_SAMPLES: usize = 600;
 
 /// The third differences of each sensed input over the window.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -45,9 +43,6 @@ pub struct NoiseMonitor {
     /// Rows filled and the next row written.
     filled: usize,
     next: usize,
-    /// Sorting buffer (not state).
-    #[serde(skip)]
-    scratch: Vec<f64>,
 }
 
 impl NoiseMonitor {
@@ -60,7 +55,6 @@ impl NoiseMonitor {
             capacity: capacity.max(1),
             filled: 0,
             next: 0,
-            scratch: Vec::with_capacity(capacity.max(1)),
         }
     }
 
@@ -82,23 +76,20 @@ impl NoiseMonitor {
         }
     }
 
-    /// The raw noise variance of each sensed input over the window (0 before any
+    /// The raw noise variance of sensed input `input` over the window (0 before any
     /// difference).
-    pub fn variances(&mut self) -> [f64; N_SENSED] {
-        let mut out = [0.0; N_SENSED];
-        if self.filled == 0 {
-            return out;
+    pub fn variance(&self, input: usize) -> f64 {
+        let n = self.filled.min(MAX_WINDOW);
+        if n == 0 || input >= N_SENSED {
+            return 0.0;
         }
-        for (i, v) in out.iter_mut().enumerate() {
-            self.scratch.clear();
-            self.scratch
-                .extend((0..self.filled).map(|r| self.magnitudes[r * N_SENSED + i]));
-            let mid = self.scratch.len() / 2;
-            let (_, median, _) = self.scratch.select_nth_unstable_by(mid, f64::total_cmp);
-            let sigma = *median / NORMAL_MEDIAN_ABS;
-            *v = sigma * sigma / THIRD_DIFFERENCE_GAIN;
+        let mut magnitudes = [0.0; MAX_WINDOW];
+        for (m, r) in magnitudes.iter_mut().zip(0..n) {
+            *m = self.magnitudes[r * N_SENSED + input];
         }
-        out
+        let (_, median, _) = magnitudes[..n].select_nth_unstable_by(n / 2, f64::total_cmp);
+        let sigma = *median / NORMAL_MEDIAN_ABS;
+        sigma * sigma / THIRD_DIFFERENCE_GAIN
     }
 
     /// Whether a monitor read back from a serialized state is sized for `capacity` samples
@@ -125,25 +116,6 @@ impl NoiseMonitor {
     }
 }
 
-/// The variance of unit white noise after the biquad low-pass `b`, `a` (direct form, a₀ = 1;
-/// `None`: no filter) and, when `differenced`, the difference between samples.
-pub fn noise_gain(filter: Option<([f64; 3], [f64; 2])>, differenced: bool) -> f64 {
-    let Some((b, a)) = filter else {
-        return if differenced { 2.0 } else { 1.0 };
-    };
-    let (mut z0, mut z1, mut before, mut energy) = (0.0, 0.0, 0.0, 0.0);
-    for k in 0..IMPULSE_SAMPLES {
-        let x = if k == 0 { 1.0 } else { 0.0 };
-        let y = b[0] * x + z0;
-        z0 = b[1] * x - a[0] * y + z1;
-        z1 = b[2] * x - a[1] * y;
-        let e = if differenced { y - before } else { y };
-        energy += e * e;
-        before = y;
-    }
-    energy
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -166,21 +138,13 @@ mod tests {
             raw.iter_mut().for_each(|x| *x += sigma * rng.sample());
             noisy.push(&raw);
         }
-        for v in noisy.variances() {
-            let ratio = v / (sigma * sigma);
+        for i in 0..N_SENSED {
+            let ratio = noisy.variance(i) / (sigma * sigma);
             assert!((0.75..1.35).contains(&ratio), "{ratio}");
         }
-        for v in smooth.variances() {
+        for i in 0..N_SENSED {
+            let v = smooth.variance(i);
             assert!(v < 0.01 * sigma * sigma, "{v}");
         }
-    }
-
-    #[test]
-    fn gains_of_the_chain_bracket_the_plain_cases() {
-        assert_eq!(noise_gain(None, false), 1.0);
-        assert_eq!(noise_gain(None, true), 2.0);
-        // A pass-through biquad is the plain case.
-        let identity = ([1.0, 0.0, 0.0], [0.0, 0.0]);
-        assert!((noise_gain(Some(identity), true) - 2.0).abs() < 1e-12);
     }
 }
