@@ -2,23 +2,30 @@
 //! regressors: what the errors-in-variables correction of the window's least-squares fit
 //! is computed from ([`crate::equation_error`], [`crate::Variant::noise_correction`]).
 //!
-//! The third difference of a sampled signal, x_k − 3x_{k−1} + 3x_{k−2} − x_{k−3}, is h³ times
-//! its third derivative for the flight's own motion (small at 50 Hz: the rotor's fastest
-//! mode, 1/τ_e = 8.35 rad/s, gives about 1% of a sensor's noise) and for white noise of
-//! variance σ² has variance 20σ². Its median absolute value over the window, over 0.6745
-//! (the normal's quartile), is therefore a robust estimate of σ√20 that the edges of a
-//! manoeuvre (a few samples of a 3211's pulse) do not move. The commanded control deltas
-//! are known exactly and have no noise.
+//! The fifth difference of a sampled signal, Σ (−1)^j C(5, j) x_{k−j}, is h⁵ times its fifth
+//! derivative for the flight's own motion and for white noise of variance σ² has variance
+//! C(10, 5) σ² = 252σ². Its median absolute value over the window, over 0.6745 (the normal's
+//! quartile), is therefore a robust estimate of σ√252 that the edges of a manoeuvre (a few
+//! samples of a 3211's pulse) do not move. Fifth, not third, differences: the closed loop's
+//! injected square wave (31 and 39 rad/s) puts a response into the flapping angles that the
+//! third difference read as noise where there was none (calm air, 20 m/s: σ 1.3e-4 rad on
+//! b1, a fifth of the 5% sensors' 6.6e-4), which the correction then took out of B_lat (the
+//! estimate in use ended 6-13% high); the fifth difference attenuates a 6 Hz component 12
+//! times more relative to white noise and read 3.7e-5 there, and the same flight's noise
+//! within the estimate's scatter in turbulence (measured on the recorded b1 and a1 of
+//! closed-loop-eval's 5° case at 20 m/s with the excitation, seed 2011, calm and noisy). The commanded control deltas are known
+//! exactly and have no noise.
 //!
 //! The regressors are the samples after the prefilter, and in the MDM their differences, so
 //! the noise reaching them is the raw variance times the energy of that chain's impulse
 //! response ([`crate::prefilter::Prefilter::noise_gain`]).
 //!
-//! The estimate is only as good as the window is long: the third differences of successive
-//! samples overlap, and over the estimator's default window of 100 samples the variance of
-//! unit white noise came out between 0.62 and 2.13 on ten independent signals (0.87-1.28
-//! over 500). That scatter goes straight into the correction; a longer memory for the noise
-//! level (it changes slowly) is the obvious improvement, not yet measured.
+//! The estimate is only as good as the window is long: the differences of successive samples
+//! overlap, and over the estimator's default window of 100 samples the variance of unit
+//! white noise came out between 0.64 and 1.46 on ten independent signals (0.81-1.30 over
+//! 500; the third differences' 0.57-1.55 and 0.75-1.21 on draws of the same kind). That
+//! scatter goes straight into the correction; a longer memory for the noise level (it
+//! changes slowly) is the obvious improvement, not yet measured.
 
 use crate::config::MAX_WINDOW;
 use crate::signals::FIRST_CONTROL;
@@ -27,17 +34,21 @@ use crate::signals::FIRST_CONTROL;
 pub const N_SENSED: usize = FIRST_CONTROL;
 /// Normal quartile: the median of |z| for z standard normal.
 const NORMAL_MEDIAN_ABS: f64 = 0.674_489_750_196_081_7;
-/// Variance of the third difference of unit white noise (1 + 9 + 9 + 1).
-const THIRD_DIFFERENCE_GAIN: f64 = 20.0;
+/// Order of the differences the noise is measured on.
+const ORDER: usize = 5;
+/// The fifth difference's coefficients, newest sample first.
+const COEFFICIENTS: [f64; ORDER + 1] = [1.0, -5.0, 10.0, -10.0, 5.0, -1.0];
+/// Variance of the fifth difference of unit white noise (the squared coefficients' sum).
+const DIFFERENCE_GAIN: f64 = 252.0;
 
-/// The third differences of each sensed input over the window.
+/// The fifth differences of each sensed input over the window.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NoiseMonitor {
-    /// The last three raw samples of each sensed input (newest first).
-    last: [[f64; 3]; N_SENSED],
-    /// Raw samples seen (the first three give no difference).
+    /// The last `ORDER` raw samples of each sensed input (newest first).
+    last: [[f64; ORDER]; N_SENSED],
+    /// Raw samples seen (the first `ORDER` give no difference).
     seen: u64,
-    /// |third difference| per sample, ring of `capacity` rows of `N_SENSED`.
+    /// |fifth difference| per sample, ring of `capacity` rows of `N_SENSED`.
     magnitudes: Vec<f64>,
     capacity: usize,
     /// Rows filled and the next row written.
@@ -49,7 +60,7 @@ impl NoiseMonitor {
     /// A monitor over the last `capacity` samples.
     pub fn new(capacity: usize) -> Self {
         Self {
-            last: [[0.0; 3]; N_SENSED],
+            last: [[0.0; ORDER]; N_SENSED],
             seen: 0,
             magnitudes: vec![0.0; capacity.max(1) * N_SENSED],
             capacity: capacity.max(1),
@@ -60,14 +71,19 @@ impl NoiseMonitor {
 
     /// Takes the raw (unfiltered) sensed inputs of one sample.
     pub fn push(&mut self, raw: &[f64]) {
-        let ready = self.seen >= 3;
+        let ready = self.seen >= ORDER as u64;
         let row = self.next;
         for (i, (&x, last)) in raw.iter().zip(&mut self.last).enumerate() {
             if ready {
-                let d3 = x - 3.0 * last[0] + 3.0 * last[1] - last[2];
-                self.magnitudes[row * N_SENSED + i] = d3.abs();
+                let older: f64 = COEFFICIENTS[1..]
+                    .iter()
+                    .zip(last.iter())
+                    .map(|(c, v)| c * v)
+                    .sum();
+                self.magnitudes[row * N_SENSED + i] = (x + older).abs();
             }
-            *last = [x, last[0], last[1]];
+            last.rotate_right(1);
+            last[0] = x;
         }
         self.seen += 1;
         if ready {
@@ -89,7 +105,7 @@ impl NoiseMonitor {
         }
         let (_, median, _) = magnitudes[..n].select_nth_unstable_by(n / 2, f64::total_cmp);
         let sigma = *median / NORMAL_MEDIAN_ABS;
-        sigma * sigma / THIRD_DIFFERENCE_GAIN
+        sigma * sigma / DIFFERENCE_GAIN
     }
 
     /// Whether a monitor read back from a serialized state is sized for `capacity` samples
