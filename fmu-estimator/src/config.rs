@@ -64,8 +64,9 @@ pub struct Variant {
     /// noise puts into them (measured online, [`crate::sensor_noise`]): in closed loop a1
     /// and b1 follow the cyclic, so the attenuation of A_a1 and B_b1 by that noise passes
     /// into the control derivatives, which then undershoot. The correction is the window
-    /// fit's first-order one, taken while the estimate qualifies for `.ok` and held
-    /// otherwise; the interval is widened by half of it. Off in every mode (a setting).
+    /// fit's first-order one, taken while the estimate qualifies for `.ok` and, between,
+    /// the narrowest qualifying window's held; the interval is widened by half of it. Off in
+    /// every mode (a setting: as a default it lost Monte Carlo fault flights, README).
     #[serde(default)]
     pub noise_correction: bool,
 }

@@ -88,6 +88,10 @@ fn zero_derivatives() -> [f64; N_DERIVATIVES] {
     [0.0; N_DERIVATIVES]
 }
 
+fn unmeasured_widths() -> [f64; N_DERIVATIVES] {
+    [f64::INFINITY; N_DERIVATIVES]
+}
+
 /// The spread over the window (standard deviation of the absolute values) below which an
 /// input has not moved, per input: velocities 0.05 m/s, rates 0.01 rad/s, attitude 0.002
 /// rad, flapping and cyclic 2.5e-4 rad, collective, pedal and throttle 1e-3 (a 3211 of the
@@ -154,12 +158,16 @@ pub struct Estimator {
     /// raw samples over the window.
     #[serde(default)]
     noise: Option<NoiseMonitor>,
-    /// Each derivative's value as its network last gave it, and the noise correction in use
-    /// on it (0 without [`crate::Variant::noise_correction`]).
+    /// Each derivative's value as its network last gave it, and the noise correction held
+    /// on it between qualifying steps (0 without [`crate::Variant::noise_correction`]).
     #[serde(default = "zero_derivatives")]
     network_value: [f64; N_DERIVATIVES],
     #[serde(default = "zero_derivatives")]
     correction: [f64; N_DERIVATIVES],
+    /// The relative uncorrected interval (`.ci95` / |value|) of the window the held
+    /// correction came from: the narrowest qualifying one since the network (∞: none yet).
+    #[serde(default = "unmeasured_widths")]
+    correction_width: [f64; N_DERIVATIVES],
     #[serde(skip, default = "Workspace::empty")]
     work: Workspace,
 }
@@ -268,6 +276,7 @@ impl Estimator {
                 .then(|| NoiseMonitor::new(config.window)),
             network_value: [0.0; N_DERIVATIVES],
             correction: [0.0; N_DERIVATIVES],
+            correction_width: unmeasured_widths(),
             work: Workspace::new(config.window),
             config,
         })
@@ -334,6 +343,9 @@ impl Estimator {
             .all(|v| v.is_finite())
         {
             return Err("non-finite network values or noise corrections".into());
+        }
+        if self.correction_width.iter().any(|w| w.is_nan() || *w < 0.0) {
+            return Err("negative or NaN noise-correction widths".into());
         }
         match (&self.prefilter, c.variant.prefilter_hz) {
             (Some(p), Some(_)) => p.check()?,
@@ -725,11 +737,21 @@ impl Estimator {
             };
             o.ok = qualifies && self.qualified_for[k] >= OK_PERSISTENCE - 1e-9;
             if corrected {
-                if qualifies && noise_correction.is_finite() {
-                    self.correction[k] = noise_correction;
-                }
-                o.value = self.network_value[k] + self.correction[k];
-                o.ci95 += CORRECTION_UNCERTAINTY * self.correction[k].abs();
+                // A qualifying window's own correction is used on it; between them, the one
+                // of the narrowest qualifying window since the network, not the last (the
+                // one a manoeuvre was leaving, whose correction is the largest).
+                let applied = if qualifies && noise_correction.is_finite() {
+                    let width = o.ci95 / o.value.abs();
+                    if width <= self.correction_width[k] {
+                        self.correction[k] = noise_correction;
+                        self.correction_width[k] = width;
+                    }
+                    noise_correction
+                } else {
+                    self.correction[k]
+                };
+                o.value = self.network_value[k] + applied;
+                o.ci95 += CORRECTION_UNCERTAINTY * applied.abs();
             }
         }
     }
@@ -955,6 +977,7 @@ impl Estimator {
                 };
                 self.network_value[k] = value;
                 self.correction[k] = 0.0;
+                self.correction_width[k] = f64::INFINITY;
             }
         }
     }

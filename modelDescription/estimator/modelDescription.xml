@@ -166,7 +166,7 @@
     <ScalarVariable name="gyro_model" valueReference="110" description="modes past the thesis: model the heading-lock gyro between pedal and tail servo" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_correction" valueReference="111" description="modes past the thesis: correct A_lon and B_lat for the bias the flapping angles' sensor noise puts into them (errors in variables: in closed loop it makes them undershoot), the correction measured online and taken while the estimate qualifies for .ok; their .ci95 then grows by half the correction. Off by default; with it, fly the controller at an interval_shift of 0.25 (the README's measurements)" causality="parameter" variability="fixed">
+    <ScalarVariable name="noise_correction" valueReference="111" description="modes past the thesis: correct A_lon and B_lat for the bias the flapping angles' sensor noise puts into them (errors in variables: in closed loop it makes them undershoot), the noise measured online on the window, the correction taken while the estimate qualifies for .ok and, between, the one of the narrowest window that qualified since the network was trained; their .ci95 then grows by half the correction. Off by default: flown as the default with the controller at an interval_shift of 0.25 it met the closed-loop interval goal but lost Monte Carlo fault flights (README)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="enable.ax" valueReference="120" description="whether this channel is identified" causality="parameter" variability="fixed">

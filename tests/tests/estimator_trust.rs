@@ -46,3 +46,42 @@ fn the_shipped_default_means_what_its_interval_and_ok_say() {
         }
     }
 }
+
+#[test]
+fn the_noise_correction_holds_its_estimates_with_the_narrowest_windows_correction() {
+    // With noise_correction on (a setting, off by default), A_lon and B_lat are corrected
+    // for the flapping angles' sensor noise; once their manoeuvre has left the window they
+    // are held with the correction of the narrowest window that qualified, not of the last
+    // (the window the manoeuvre was leaving, whose correction is the largest: B_lat was then
+    // held 6% off in noisy air at 10 and 20 m/s, within 5% on 1.4% and 2.3% of the scored
+    // steps). On the noisy flights CI flies they stay within 5% on at least 90% of them
+    // (measured 98.9-100%; A_lon at 10 m/s, not flown here, is held 7% high, as its `.ok`
+    // claims were), and their intervals keep the goals.
+    let mut corrected = fmu_estimator::fmu::default_config().expect("the FMU's defaults");
+    corrected.variant.noise_correction = true;
+    let conditions = [(0.0, 0), (20.0, 2)];
+    let judged = evaluation::parallel::map(&conditions, |&(speed, condition)| {
+        let data = fly(speed, Case::Noisy, condition).expect("the flight");
+        (speed, judge_all(&data, &corrected).expect("the replay"))
+    });
+    for (speed, judgements) in judged {
+        for (name, judgement) in judgements {
+            if !fmu_estimator::estimator::NOISE_CORRECTED.contains(&name) {
+                continue;
+            }
+            let at = format!("{speed} m/s noisy {name}");
+            let j = judgement.unwrap_or_else(|| panic!("{at}: not scored"));
+            assert!(j.within_5 >= 90.0, "{at}: {:.1}% within 5%", j.within_5);
+            assert!(
+                j.coverage.is_none_or(|c| c >= 90.0),
+                "{at}: {:?}",
+                j.coverage
+            );
+            assert!(
+                j.false_ok.is_none_or(|f| f <= 2.0),
+                "{at}: {:?}",
+                j.false_ok
+            );
+        }
+    }
+}

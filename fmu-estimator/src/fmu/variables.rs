@@ -128,7 +128,7 @@ pub const SETTINGS: [Field<Settings>; 12] = [
         Settings,
         "noise_correction",
         noise_correction,
-        "modes past the thesis: correct A_lon and B_lat for the bias the flapping angles' sensor noise puts into them (errors in variables: in closed loop it makes them undershoot), the correction measured online and taken while the estimate qualifies for .ok; their .ci95 then grows by half the correction. Off by default; with it, fly the controller at an interval_shift of 0.25 (the README's measurements)"
+        "modes past the thesis: correct A_lon and B_lat for the bias the flapping angles' sensor noise puts into them (errors in variables: in closed loop it makes them undershoot), the noise measured online on the window, the correction taken while the estimate qualifies for .ok and, between, the one of the narrowest window that qualified since the network was trained; their .ci95 then grows by half the correction. Off by default: flown as the default with the controller at an interval_shift of 0.25 it met the closed-loop interval goal but lost Monte Carlo fault flights (README)"
     ),
 ];
 
