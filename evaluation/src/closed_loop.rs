@@ -153,7 +153,7 @@ pub fn fly(run: &Run) -> Result<Trace, EvalError> {
                     .map(|i| Estimate {
                         value: outs[i].value,
                         ok: outs[i].ok,
-                        ci95: outs[i].ci95,
+                        ci95: outs[i].ci95_fit,
                     })
             });
         }

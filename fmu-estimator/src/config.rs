@@ -69,6 +69,15 @@ pub struct Variant {
     /// every mode (a setting: as a default it lost Monte Carlo fault flights, README).
     #[serde(default)]
     pub noise_correction: bool,
+    /// Widen every published interval by the errors-in-variables bias the flapping angles'
+    /// sensor noise puts into the estimate (the window fit's first-order bias, whole; the
+    /// noise measured online as for [`Self::noise_correction`]), without moving the
+    /// estimates: intervals that left it out held the true A_lon on 84% of its `.ok` steps
+    /// in noisy closed loop without excitation. `.ok` and the fit's own interval
+    /// (`ci95_fit`, what nnrfc.fmu's gate moves estimates by) stay without it, so the
+    /// closed loop flies as before. On in modes 1-5.
+    #[serde(default)]
+    pub eiv_allowance: bool,
 }
 
 /// Relative energy below which an OLS candidate is collinear in modes 1-6: a candidate whose
@@ -102,7 +111,13 @@ impl Variant {
         equation_error_estimates: false,
         phased_training: false,
         noise_correction: false,
+        eiv_allowance: false,
     };
+
+    /// Whether the sensed inputs' noise is measured (for the correction or the allowance).
+    pub fn measures_noise(&self) -> bool {
+        self.noise_correction || self.eiv_allowance
+    }
 }
 
 /// The estimator's modes: the thesis algorithm, and the steps past it each adds to the one
@@ -113,7 +128,8 @@ pub enum Mode {
     Thesis,
     /// Inputs standardized over the window; the DM on absolute values; a collinearity floor;
     /// signal-sized thresholds; zero-corrected MDM; estimates updated only while their input
-    /// is excited (60% of the largest spread seen); trainings phased over steps.
+    /// is excited (60% of the largest spread seen); trainings phased over steps; intervals
+    /// widened by the flapping angles' errors-in-variables bias ([`Variant::eiv_allowance`]).
     Scaled,
     /// Scaled, with the inputs themselves as OLS candidates beside the Gaussians (a linear
     /// tail: the network then needs neurons only for what is not linear).
@@ -183,6 +199,7 @@ impl Mode {
             relative_min_step: Some(RELATIVE_MIN_STEP),
             excitation_gate: Some(EXCITATION_GATE),
             phased_training: true,
+            eiv_allowance: true,
             ..Variant::THESIS
         };
         let linear = Variant {
@@ -215,6 +232,7 @@ impl Mode {
             },
             Self::EquationError => Variant {
                 equation_error_estimates: true,
+                eiv_allowance: false,
                 ..filtered
             },
         }

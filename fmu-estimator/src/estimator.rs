@@ -33,15 +33,21 @@ const MIN_SPAN: usize = 10;
 pub struct DerivativeOutput {
     /// Estimate (SI).
     pub value: f64,
-    /// Half-width of the 95% interval on the true derivative: the equation-error fit's
-    /// coloured-residual standard error on the present window times Student's t at its
-    /// effective degrees of freedom, plus the distance of `value` from that fit
-    /// ([`crate::equation_error`]); infinite without a fit.
+    /// Half-width of the 95% interval on the true derivative: [`Self::ci95_fit`] plus, with
+    /// [`crate::Variant::eiv_allowance`], the errors-in-variables bias the flapping angles'
+    /// noise puts into the estimate (on a derivative [`crate::Variant::noise_correction`]
+    /// corrects, half the correction instead); infinite without a fit.
     pub ci95: f64,
+    /// The fit's own half-width: the equation-error fit's coloured-residual standard error
+    /// on the present window times Student's t at its effective degrees of freedom, plus
+    /// the distance of `value` from that fit and the model-structure allowance
+    /// ([`crate::equation_error`]); what `.ok` is judged on.
+    #[serde(default)]
+    pub ci95_fit: f64,
     /// Whether `value` can be trusted now: an estimate exists, the newest sample was
     /// usable, the derivative's input moved in the window (its spread at least
-    /// [`EXCITED`] of a typical manoeuvre's) and the interval is at most [`OK_FRACTION`]
-    /// of the value.
+    /// [`EXCITED`] of a typical manoeuvre's) and [`Self::ci95_fit`] is at most
+    /// [`OK_FRACTION`] of the value.
     pub ok: bool,
     /// Whether an estimate was ever made.
     pub estimated: bool,
@@ -154,8 +160,8 @@ pub struct Estimator {
     colour: [Colour; N_CHANNELS],
     /// The channel whose colour correction is measured next: one per step, in turn.
     colour_turn: usize,
-    /// With [`crate::Variant::noise_correction`]: each sensed input's noise, measured on its
-    /// raw samples over the window.
+    /// With [`crate::Variant::noise_correction`] or [`crate::Variant::eiv_allowance`]: each
+    /// sensed input's noise, measured on its raw samples over the window.
     #[serde(default)]
     noise: Option<NoiseMonitor>,
     /// Each derivative's value as its network last gave it, and the noise correction held
@@ -272,7 +278,7 @@ impl Estimator {
             colour_turn: 0,
             noise: config
                 .variant
-                .noise_correction
+                .measures_noise()
                 .then(|| NoiseMonitor::new(config.window)),
             network_value: [0.0; N_DERIVATIVES],
             correction: [0.0; N_DERIVATIVES],
@@ -327,12 +333,12 @@ impl Estimator {
             ));
         }
         self.schedule.check(c.window)?;
-        match (&self.noise, c.variant.noise_correction) {
+        match (&self.noise, c.variant.measures_noise()) {
             (Some(n), true) => n.check(c.window)?,
             (None, false) => {}
             _ => {
                 return Err(
-                    "sensor-noise state does not match the noise_correction setting".into(),
+                    "sensor-noise state does not match the noise_correction and eiv_allowance settings".into(),
                 );
             }
         }
@@ -690,12 +696,14 @@ impl Estimator {
     fn judge(&mut self, h: f64) {
         let peer = self.config.variant.equation_error_estimates;
         let corrects = self.config.variant.noise_correction;
+        let allows = self.config.variant.eiv_allowance;
         for (k, spec) in DERIVATIVES.iter().enumerate() {
             let fit = self.work.fits[spec.channel].as_ref();
             let slope = fit.and_then(|f| f.slope[spec.input]);
             let o = &mut self.outputs[k];
             let Some(slope) = slope.filter(|s| s.is_finite()) else {
                 o.ci95 = f64::INFINITY;
+                o.ci95_fit = f64::INFINITY;
                 o.ok = false;
                 self.qualified_for[k] = 0.0;
                 continue;
@@ -722,6 +730,7 @@ impl Estimator {
                 o.value = self.network_value[k];
             }
             o.ci95 = q * se + (o.value - slope).abs() + MODEL_ALLOWANCE * o.value.abs();
+            o.ci95_fit = o.ci95;
             let excited = self.work.excitation[spec.input] >= EXCITED[spec.input];
             let qualifies = o.ok
                 && o.estimated
@@ -752,6 +761,14 @@ impl Estimator {
                 };
                 o.value = self.network_value[k] + applied;
                 o.ci95 += CORRECTION_UNCERTAINTY * applied.abs();
+            } else if allows && !peer {
+                // The estimate as it is; its interval also holds the bias the flapping
+                // angles' noise may have put into it (the fit's first-order bias, whole).
+                if noise_correction.is_finite() {
+                    o.ci95 += noise_correction.abs();
+                } else {
+                    o.ci95 = f64::INFINITY;
+                }
             }
         }
     }
@@ -972,6 +989,7 @@ impl Estimator {
                 self.outputs[k] = DerivativeOutput {
                     value,
                     ci95,
+                    ci95_fit: ci95,
                     ok: true,
                     estimated: true,
                 };

@@ -111,7 +111,7 @@ pub struct Config {
     /// the crossover (at 10 rad/s the roll phase margin was 35 deg).
     pub adaptive_bandwidth: f64,
     /// An accepted estimate of a derivative the inversion divides by (L_b1, M_a1, A_lon,
-    /// B_lat) is moved by this many of its `.ci95` half-widths toward the larger magnitude,
+    /// B_lat) is moved by this many of its `.ci95_fit` half-widths toward the larger magnitude,
     /// where the loop gain falls (1; 0: the estimate itself). 0.5, about one standard
     /// error: from states trained in turbulence without excitation, an estimate `.ok` for 2 s
     /// at 0.75 of the truth (its interval not holding it) and kept made the roll loop lose a
@@ -398,7 +398,7 @@ pub const SETTINGS: &[Field<Config>] = &[
         interval_shift,
         0.0..=10.0,
         "1",
-        "an accepted estimate of L_b1, M_a1, A_lon or B_lat is moved by this many of its ci95 half-widths toward the larger magnitude, the side where the loop gain falls (0.5: about one standard error; 1: the end of its 95% interval; 0: the estimate itself)"
+        "an accepted estimate of L_b1, M_a1, A_lon or B_lat is moved by this many of its ci95_fit half-widths (the estimator's fit interval, before the errors-in-variables allowance of its .ci95) toward the larger magnitude, the side where the loop gain falls (0.5: about one standard error; 1: the end of its 95% interval; 0: the estimate itself)"
     ),
 ];
 

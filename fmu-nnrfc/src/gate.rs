@@ -17,7 +17,8 @@ pub struct Estimate {
     pub value: f64,
     /// The estimator's `.ok`.
     pub ok: bool,
-    /// The estimator's `.ci95`: half-width of its 95% interval (SI; 0 when not connected).
+    /// The estimator's `.ci95_fit`: half-width of its fit's 95% interval, before the
+    /// errors-in-variables allowance (SI; 0 when not connected).
     pub ci95: f64,
 }
 

@@ -134,22 +134,22 @@
     <ScalarVariable name="B_lat.ok" valueReference="35" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="L_b1.ci95" valueReference="40" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+    <ScalarVariable name="L_b1.ci95_fit" valueReference="40" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
       <Real unit="1/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="M_a1.ci95" valueReference="41" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+    <ScalarVariable name="M_a1.ci95_fit" valueReference="41" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
       <Real unit="1/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="A_a1.ci95" valueReference="42" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
+    <ScalarVariable name="A_a1.ci95_fit" valueReference="42" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="B_b1.ci95" valueReference="43" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
+    <ScalarVariable name="B_b1.ci95_fit" valueReference="43" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="A_lon.ci95" valueReference="44" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+    <ScalarVariable name="A_lon.ci95_fit" valueReference="44" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="B_lat.ci95" valueReference="45" description="half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+    <ScalarVariable name="B_lat.ci95_fit" valueReference="45" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="trim_speed" valueReference="100" description="forward speed of the flight condition the a priori model is trimmed at" causality="parameter" variability="fixed">
@@ -230,7 +230,7 @@
     <ScalarVariable name="estimate_floor" valueReference="125" description="an estimate is accepted only down to this fraction of its a priori value (the inversion divides by it: a low estimate raises the loop gain)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.01" max="1" start="0.45"/>
     </ScalarVariable>
-    <ScalarVariable name="interval_shift" valueReference="126" description="an accepted estimate of L_b1, M_a1, A_lon or B_lat is moved by this many of its ci95 half-widths toward the larger magnitude, the side where the loop gain falls (0.5: about one standard error; 1: the end of its 95% interval; 0: the estimate itself)" causality="parameter" variability="fixed">
+    <ScalarVariable name="interval_shift" valueReference="126" description="an accepted estimate of L_b1, M_a1, A_lon or B_lat is moved by this many of its ci95_fit half-widths (the estimator's fit interval, before the errors-in-variables allowance of its .ci95) toward the larger magnitude, the side where the loop gain falls (0.5: about one standard error; 1: the end of its 95% interval; 0: the estimate itself)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="10" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="trim.phi" valueReference="150" description="roll angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">

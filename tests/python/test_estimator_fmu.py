@@ -80,7 +80,10 @@ def test_fmpy_flies_heli_then_the_estimator_finds_its_lateral_flapping_derivativ
         output_interval=STEP,
         step_size=STEP,
         input=feed,
-        output=["B_lat", "B_b1", "L_b1", "B_lat.ok", "B_lat.ci95", "samples", "retrains"],
+        output=[
+            "B_lat", "B_b1", "L_b1", "B_lat.ok", "B_lat.ci95", "B_lat.ci95_fit", "samples",
+            "retrains",
+        ],
     )
     last = estimates[-1]
     assert last["samples"] == 100 and last["retrains"] > 0
@@ -92,11 +95,14 @@ def test_fmpy_flies_heli_then_the_estimator_finds_its_lateral_flapping_derivativ
     for name in ["B_lat", "B_b1", "L_b1"]:
         reference = plant[f"ref.{name}"][0]
         assert abs(last[name] - reference) < 0.05 * abs(reference), (name, last[name], reference)
-    # The interval is finite and within a quarter of the value wherever the estimate is
-    # `.ok`; infinite (as its description says) once the window cannot identify it.
+    # The fit's interval is finite and within a quarter of the value wherever the estimate
+    # is `.ok` (what `.ok` is judged on); the published interval holds it and the
+    # errors-in-variables allowance besides; both are infinite (as their descriptions say)
+    # once the window cannot identify it.
     ok = estimates["B_lat.ok"]
-    assert np.all(estimates["B_lat.ci95"][ok] <= 0.25 * np.abs(estimates["B_lat"][ok]))
-    assert np.isinf(last["B_lat.ci95"])
+    assert np.all(estimates["B_lat.ci95_fit"][ok] <= 0.25 * np.abs(estimates["B_lat"][ok]))
+    assert np.all(estimates["B_lat.ci95"][ok] >= estimates["B_lat.ci95_fit"][ok])
+    assert np.isinf(last["B_lat.ci95"]) and np.isinf(last["B_lat.ci95_fit"])
 
 
 def test_settings_out_of_range_fail_before_the_run(estimator_fmu):

@@ -183,7 +183,12 @@ fn an_accepted_estimate_is_moved_half_its_interval_toward_the_lower_loop_gain() 
     let b_lat = real(&mut inst, vr["apriori.B_lat"]);
     let a_a1 = real(&mut inst, vr["apriori.A_a1"]);
     inst.set_real(
-        &[vr["B_lat"], vr["B_lat.ci95"], vr["A_a1"], vr["A_a1.ci95"]],
+        &[
+            vr["B_lat"],
+            vr["B_lat.ci95_fit"],
+            vr["A_a1"],
+            vr["A_a1.ci95_fit"],
+        ],
         &[0.75 * b_lat, 0.2 * b_lat, 1.1 * a_a1, 0.2 * a_a1.abs()],
     )
     .expect("estimates");
@@ -200,8 +205,11 @@ fn an_accepted_estimate_is_moved_half_its_interval_toward_the_lower_loop_gain() 
         (used - 1.1 * a_a1).abs() < 1e-9 * a_a1.abs(),
         "{used} of {a_a1}"
     );
-    inst.set_real(&[vr["B_lat"], vr["B_lat.ci95"]], &[0.6 * b_lat, f64::NAN])
-        .expect("estimate");
+    inst.set_real(
+        &[vr["B_lat"], vr["B_lat.ci95_fit"]],
+        &[0.6 * b_lat, f64::NAN],
+    )
+    .expect("estimate");
     CoSimulation::do_step(&inst, STEP, STEP, true).expect("step");
     let used = real(&mut inst, vr["model.B_lat"]);
     assert!(

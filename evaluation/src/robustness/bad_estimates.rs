@@ -71,7 +71,7 @@ pub fn case(speed: f64, derivative: &str, axis: Axis, corruption: Corruption) ->
 }
 
 /// The scenario TOML that corrupts `derivative` (true value `truth`) from [`FAULT_TIME`],
-/// claiming `.ok` and no interval (`.ci95` 0, so the gate does not move it).
+/// claiming `.ok` and no interval (`.ci95_fit` 0, so the gate does not move it).
 pub fn signals(derivative: &str, truth: f64, corruption: Corruption) -> String {
     let mut s = String::new();
     let base = match corruption {
@@ -80,7 +80,7 @@ pub fn signals(derivative: &str, truth: f64, corruption: Corruption) -> String {
     };
     let _ = writeln!(
         s,
-        "\n[[signal]]\ntarget = \"nnrfc.{derivative}\"\nkind = \"step\"\nstart = {FAULT_TIME:?}\nvalue = {base:?}\n\n[[signal]]\ntarget = \"nnrfc.{derivative}.ok\"\nkind = \"step\"\nstart = {FAULT_TIME:?}\nvalue = 1.0\n\n[[signal]]\ntarget = \"nnrfc.{derivative}.ci95\"\nkind = \"step\"\nstart = {FAULT_TIME:?}\nvalue = 0.0"
+        "\n[[signal]]\ntarget = \"nnrfc.{derivative}\"\nkind = \"step\"\nstart = {FAULT_TIME:?}\nvalue = {base:?}\n\n[[signal]]\ntarget = \"nnrfc.{derivative}.ok\"\nkind = \"step\"\nstart = {FAULT_TIME:?}\nvalue = 1.0\n\n[[signal]]\ntarget = \"nnrfc.{derivative}.ci95_fit\"\nkind = \"step\"\nstart = {FAULT_TIME:?}\nvalue = 0.0"
     );
     if let Corruption::Oscillating {
         amplitude,
@@ -163,7 +163,7 @@ mod tests {
             "{text}"
         );
         assert!(text.contains("target = \"nnrfc.B_lat.ok\""), "{text}");
-        assert!(text.contains("target = \"nnrfc.B_lat.ci95\""), "{text}");
+        assert!(text.contains("target = \"nnrfc.B_lat.ci95_fit\""), "{text}");
         assert!(
             text.contains(
                 "mode = \"add\"\nstart = 20.0\namplitude = 17.5\nduration = 1.0\nperiod = 2.0"

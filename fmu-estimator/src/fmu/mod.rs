@@ -148,6 +148,7 @@ impl EstimatorFmu {
             Slot::Setting(i) => SETTINGS[i].real(s).unwrap_or(0.0),
             Slot::Value(k) => out(k).map_or(0.0, |o| o.value),
             Slot::Ci95(k) => out(k).map_or(0.0, |o| o.ci95),
+            Slot::Ci95Fit(k) => out(k).map_or(0.0, |o| o.ci95_fit),
             _ => 0.0,
         }
     }

@@ -27,6 +27,8 @@ pub enum Slot {
     Value(usize),
     /// Its 95% confidence half-width.
     Ci95(usize),
+    /// The fit's own half-width, without the errors-in-variables allowance.
+    Ci95Fit(usize),
     /// Whether it is an estimate.
     Ok(usize),
     /// Neurons of a channel's network.
@@ -150,6 +152,8 @@ pub mod vr {
     pub const NET_SIZE: u32 = 500;
     /// Memory, trainings, samples.
     pub const HEALTH: u32 = 510;
+    /// First fit-only half-width.
+    pub const CI95_FIT: u32 = 600;
 }
 
 /// The table and the slot of each variable.
@@ -220,15 +224,23 @@ fn build() -> EstimatorVariables {
         b.push(
             output(static_name(format!("{}.ci95", d.name)), vr::CI95 + k as u32)
                 .unit(d.unit)
-                .describe("half-width of a 95% interval on the true derivative, on the present window: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997; the correction measured for one channel per step in turn, so at most 8 steps old, and rescaled to the present window's white-residual variance every step) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it. It does not include the bias that sensor noise on the regressors puts into the fit (errors in variables), so with noisy sensors in closed loop it can be too narrow: measured without an injected excitation it held the true A_lon on 84% of its .ok steps and B_lat on 90%, the estimates below the truth (at least 90% elsewhere); the setting noise_correction corrects A_lon and B_lat for it"),
+                .describe("half-width of a 95% interval on the true derivative, on the present window: .ci95_fit plus, in modes 1 to 5, the bias the flapping angles' sensor noise puts into the estimate (errors in variables: the window fit's first-order bias, the noise measured online from the raw samples' fifth differences; in noisy closed loop it makes the control derivatives undershoot); infinite when the window cannot identify it. Measured in closed loop (every closed-loop-eval case with and without the injected excitation, calm and noisy) it held the derivative in effect on at least 92.5% of the .ok steps of each judged derivative in every kind of flight (A_lon 92.7% and B_lat 92.5% in noisy air without the excitation; 84% and 90% without the allowance), and on every .ok step of the open-loop trust flights. It can be wider than the quarter of the value .ok allows: .ok is judged on .ci95_fit. With noise_correction on, A_lon's and B_lat's values are corrected instead and their interval grows by half the correction"),
             Slot::Ci95(k),
+        );
+    }
+    for (k, d) in DERIVATIVES.iter().enumerate() {
+        b.push(
+            output(static_name(format!("{}.ci95_fit", d.name)), vr::CI95_FIT + k as u32)
+                .unit(d.unit)
+                .describe("half-width of the window fit's own 95% interval: the equation-error least-squares standard error corrected for coloured residuals (Morelli and Klein 1997; the correction measured for one channel per step in turn, so at most 8 steps old, and rescaled to the present window's white-residual variance every step) times Student's t at its effective degrees of freedom, plus the estimate's distance from that fit, plus 3% of the estimate for model structure; infinite when the window cannot identify it. It leaves out the errors-in-variables allowance .ci95 adds (in noisy closed loop without excitation it held the true A_lon on only 84% of the .ok steps); it is what .ok is judged on and what nnrfc.fmu's gate moves an accepted estimate by (closed_loop.ssp wires it)"),
+            Slot::Ci95Fit(k),
         );
     }
     for (k, d) in DERIVATIVES.iter().enumerate() {
         b.push(
             output(static_name(format!("{}.ok", d.name)), vr::OK + k as u32)
                 .of_type(VarType::Boolean)
-                .describe("the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok"),
+                .describe("the estimate can be trusted now: for the last 0.5 s the window held informative data for it (its input moved: spread at least a tenth of a typical manoeuvre's; its regressor's variance inflation at most 100; it explains at least 5% of its channel), its interval before the errors-in-variables allowance (.ci95_fit) was at most 25% of the value, and the newest sample was usable; a derivative whose input has not moved is never ok"),
             Slot::Ok(k),
         );
     }

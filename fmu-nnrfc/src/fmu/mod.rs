@@ -37,7 +37,8 @@ pub struct NnrfcFmu {
     inputs: Inputs,
     estimates: [f64; N_DERIVATIVES],
     estimate_ok: [bool; N_DERIVATIVES],
-    /// The estimates' `.ci95` half-widths (a state saved before they were inputs has none).
+    /// The estimates' `.ci95_fit` half-widths (a state saved before they were inputs has
+    /// none).
     #[serde(default)]
     estimate_ci95: [f64; N_DERIVATIVES],
     controller: Option<Controller>,

@@ -21,7 +21,7 @@ pub enum Slot {
     Estimate(usize),
     /// Its `.ok` flag.
     EstimateOk(usize),
-    /// Its `.ci95` half-width.
+    /// Its `.ci95_fit` half-width.
     EstimateCi95(usize),
     /// A setting (index into [`SETTINGS`]).
     Setting(usize),
@@ -176,7 +176,7 @@ pub mod vr {
     pub const ESTIMATE: u32 = 20;
     /// First `.ok` input.
     pub const ESTIMATE_OK: u32 = 30;
-    /// First `.ci95` input.
+    /// First `.ci95_fit` input.
     pub const ESTIMATE_CI95: u32 = 40;
     /// First setting.
     pub const PARAMS: u32 = 100;
@@ -238,13 +238,13 @@ fn build() -> NnrfcVariables {
     }
     for (k, unit) in UNITS.iter().enumerate() {
         b.push(
-            companion(k, ".ci95", vr::ESTIMATE_CI95)
+            companion(k, ".ci95_fit", vr::ESTIMATE_CI95)
             .start(Start::Real(0.0))
             .unit(unit)
             .describe(if FLAPPING_TERMS.contains(&k) {
-                "half-width of the estimate's 95% interval (estimator.fmu's .ci95): not used, this flapping term is held within rotor_ratio instead"
+                "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead"
             } else {
-                "half-width of the estimate's 95% interval (estimator.fmu's .ci95; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude"
+                "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude"
             })
             .non_finite_allowed(),
             Slot::EstimateCi95(k),
