@@ -1,6 +1,7 @@
 //! How noisy each sensed input is, measured online, and how much of that noise reaches the
-//! regressors: what the errors-in-variables correction of the window's least-squares fit
-//! is computed from ([`crate::equation_error`], [`crate::Variant::noise_correction`]).
+//! regressors: what the errors-in-variables bias of the window's least-squares fit is
+//! computed from ([`crate::equation_error`]), for the intervals' allowance
+//! ([`crate::Variant::eiv_allowance`]) and the correction ([`crate::Variant::noise_correction`]).
 //!
 //! The fifth difference of a sampled signal, Σ (−1)^j C(5, j) x_{k−j}, is h⁵ times its fifth
 //! derivative for the flight's own motion and for white noise of variance σ² has variance
