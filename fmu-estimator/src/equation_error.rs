@@ -219,7 +219,7 @@ impl EquationError {
 
     /// Gives the noise in the factored regressors: per input, the variance of its noise in
     /// one row (in the input's units; 0 for an input taken as exact). Least squares on
-    /// noisy regressors is biased: E[XᵀX] = X₀ᵀX₀ + D while E[Xᵀy] = X₀ᵀX₀ θ, so to first
+    /// noisy regressors is biased: E\[XᵀX\] = X₀ᵀX₀ + D while E\[Xᵀy\] = X₀ᵀX₀ θ, so to first
     /// order θ̂ ≈ θ − (XᵀX)⁻¹ D θ and the fits then carry (XᵀX)⁻¹ D θ̂ as each slope's
     /// correction (Söderström, "Errors-in-variables methods in system identification",
     /// Automatica 43, 2007). Through the regressors' correlation the noise of one moves the

@@ -3,7 +3,7 @@
 //!
 //! The candidates p_j are orthogonalized one selection at a time by modified Gram-Schmidt
 //! against the regressors already chosen; the next regressor is the candidate with the
-//! largest error reduction ratio [err]_j = (w_j'd)^2 / (w_j'w_j d'd) (thesis 4.54). Columns
+//! largest error reduction ratio \[err\]_j = (w_j'd)^2 / (w_j'w_j d'd) (thesis 4.54). Columns
 //! that must be in the model (the bias, say) are taken first whatever their ratio. A
 //! candidate whose orthogonal remainder falls below `collinearity` of its own energy lies in
 //! the span of the chosen ones: it is dropped, never divided by. Selection ends when the
