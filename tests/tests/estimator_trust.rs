@@ -7,14 +7,27 @@
 //! there and passes the interval goals; it must be `.ok` somewhere in the ideal flights.
 
 use evaluation::estimation::Case;
-use evaluation::trust::{fly, judge_all};
+use evaluation::trust::{Judgement, fly, judge_all};
+
+/// The conditions CI flies: (speed m/s, condition index of estimator-trust's seeds).
+const CONDITIONS: [(f64, u64); 2] = [(0.0, 0), (20.0, 2)];
+
+/// Issue 12's interval goals on a derivative's `.ok` steps, where it had any: its interval
+/// holds the plant's reference on at least 90% of them, and it is more than 40% off on at
+/// most 2%.
+fn assert_interval_goals(at: &str, j: &Judgement) {
+    if let Some(coverage) = j.coverage {
+        assert!(coverage >= 90.0, "{at}: coverage {coverage:.1}%");
+    }
+    if let Some(false_ok) = j.false_ok {
+        assert!(false_ok <= 2.0, "{at}: false .ok on {false_ok:.1}%");
+    }
+}
 
 #[test]
 fn the_shipped_default_means_what_its_interval_and_ok_say() {
     let shipped = fmu_estimator::fmu::default_config().expect("the FMU's defaults");
-    // (speed m/s, condition index of estimator-trust's seeds)
-    let conditions = [(0.0, 0), (20.0, 2)];
-    let cases: Vec<(f64, u64, Case)> = conditions
+    let cases: Vec<(f64, u64, Case)> = CONDITIONS
         .iter()
         .flat_map(|&(speed, c)| [Case::Ideal, Case::Noisy].map(|case| (speed, c, case)))
         .collect();
@@ -37,12 +50,7 @@ fn the_shipped_default_means_what_its_interval_and_ok_say() {
                     assert!(j.within_40 >= 60.0, "{at}: {:.1}% within 40%", j.within_40)
                 }
             }
-            if let Some(coverage) = j.coverage {
-                assert!(coverage >= 90.0, "{at}: coverage {coverage:.1}%");
-            }
-            if let Some(false_ok) = j.false_ok {
-                assert!(false_ok <= 2.0, "{at}: false .ok on {false_ok:.1}%");
-            }
+            assert_interval_goals(&at, &j);
         }
     }
 }
@@ -59,8 +67,7 @@ fn the_noise_correction_holds_its_estimates_with_the_narrowest_windows_correctio
     // claims were), and their intervals keep the goals.
     let mut corrected = fmu_estimator::fmu::default_config().expect("the FMU's defaults");
     corrected.variant.noise_correction = true;
-    let conditions = [(0.0, 0), (20.0, 2)];
-    let judged = evaluation::parallel::map(&conditions, |&(speed, condition)| {
+    let judged = evaluation::parallel::map(&CONDITIONS, |&(speed, condition)| {
         let data = fly(speed, Case::Noisy, condition).expect("the flight");
         (speed, judge_all(&data, &corrected).expect("the replay"))
     });
@@ -72,16 +79,7 @@ fn the_noise_correction_holds_its_estimates_with_the_narrowest_windows_correctio
             let at = format!("{speed} m/s noisy {name}");
             let j = judgement.unwrap_or_else(|| panic!("{at}: not scored"));
             assert!(j.within_5 >= 90.0, "{at}: {:.1}% within 5%", j.within_5);
-            assert!(
-                j.coverage.is_none_or(|c| c >= 90.0),
-                "{at}: {:?}",
-                j.coverage
-            );
-            assert!(
-                j.false_ok.is_none_or(|f| f <= 2.0),
-                "{at}: {:?}",
-                j.false_ok
-            );
+            assert_interval_goals(&at, &j);
         }
     }
 }
