@@ -62,6 +62,8 @@ pub struct OlsWorkspace {
     max_columns: usize,
     /// Orthogonalized candidates, column-major (column j at j * rows).
     q: Vec<f64>,
+    /// A copy of the regressor last chosen (its orthogonalized column).
+    w: Vec<f64>,
     /// ||q_j||^2 now, and of the original candidate.
     energy: Vec<f64>,
     energy0: Vec<f64>,
@@ -89,6 +91,7 @@ impl OlsWorkspace {
             max_rows,
             max_columns,
             q: vec![0.0; max_rows * max_columns],
+            w: vec![0.0; max_rows],
             energy: vec![0.0; max_columns],
             energy0: vec![0.0; max_columns],
             qd: vec![0.0; max_columns],
@@ -110,6 +113,7 @@ impl OlsWorkspace {
     /// Memory the buffers hold (bytes).
     pub fn memory_bytes(&self) -> usize {
         8 * (self.q.capacity()
+            + self.w.capacity()
             + self.energy.capacity()
             + self.energy0.capacity()
             + self.qd.capacity()
@@ -189,29 +193,37 @@ impl OlsWorkspace {
         let mut best = (0, f64::INFINITY);
         for f in 0..forced {
             if self.chosen.len() < limit && self.alive[f] {
-                self.take(f, rows, columns, d, stop.collinearity, &mut residual);
+                self.choose(f, &mut residual);
+                if self.chosen.len() < limit {
+                    self.orthogonalize(f, rows, columns, d, stop.collinearity);
+                }
             }
         }
         if let Some(h) = holdout {
             best = (self.chosen.len(), self.holdout_mse(h));
         }
-        loop {
-            let go_on = match holdout {
-                None => residual / rows as f64 > stop.goal,
-                Some(h) => self.chosen.len() < best.0 + h.patience.max(1),
-            };
-            if !go_on || self.chosen.len() >= limit {
-                break;
-            }
+        let go_on = |chosen: usize, residual: f64, best: (usize, f64)| {
+            chosen < limit
+                && match holdout {
+                    None => residual / rows as f64 > stop.goal,
+                    Some(h) => chosen < best.0 + h.patience.max(1),
+                }
+        };
+        while go_on(self.chosen.len(), residual, best) {
             let Some(j) = self.best_candidate(columns, dd) else {
                 break;
             };
-            self.take(j, rows, columns, d, stop.collinearity, &mut residual);
+            self.choose(j, &mut residual);
             if let Some(h) = holdout {
                 let e = self.holdout_mse(h);
                 if e < best.1 {
                     best = (self.chosen.len(), e);
                 }
+            }
+            // The candidates are orthogonalized against the new regressor only if another
+            // is to be chosen (the last selection's update would go unread).
+            if go_on(self.chosen.len(), residual, best) {
+                self.orthogonalize(j, rows, columns, d, stop.collinearity);
             }
         }
         self.last_holdout = best.1;
@@ -250,17 +262,8 @@ impl OlsWorkspace {
         best
     }
 
-    /// Chooses candidate `j` and orthogonalizes every alive candidate against it.
-    fn take(
-        &mut self,
-        j: usize,
-        rows: usize,
-        columns: usize,
-        d: &[f64],
-        collinearity: f64,
-        residual: &mut f64,
-    ) {
-        let k = self.chosen.len();
+    /// Chooses candidate `j`: its weight in the orthogonal basis and the residual after it.
+    fn choose(&mut self, j: usize, residual: &mut f64) {
         let h = self.energy[j];
         let gk = self.qd[j] / h;
         *residual -= gk * gk * h;
@@ -268,36 +271,99 @@ impl OlsWorkspace {
         self.alive[j] = false;
         self.chosen.push(j);
         self.g.push(gk);
+    }
+
+    /// Orthogonalizes every alive candidate against `j`, the candidate chosen last.
+    fn orthogonalize(
+        &mut self,
+        j: usize,
+        rows: usize,
+        columns: usize,
+        d: &[f64],
+        collinearity: f64,
+    ) {
+        let k = self.chosen.len() - 1;
+        let h = self.energy[j];
         let wd = self.qd[j];
-        let (before, rest) = self.q.split_at_mut(j * rows);
-        let (w, after) = rest.split_at_mut(rows);
-        for i in 0..columns {
-            if !self.alive[i] {
-                continue;
-            }
-            let column = if i < j {
-                &mut before[i * rows..(i + 1) * rows]
-            } else {
-                let start = (i - j - 1) * rows;
-                &mut after[start..start + rows]
-            };
-            let a = dot(w, column) / h;
-            self.alpha_by_candidate[k * self.max_columns + i] = a;
-            axpy(-a, w, column);
+        let Self {
+            q,
+            w,
+            energy,
+            energy0,
+            qd,
+            alive,
+            alpha_by_candidate,
+            max_columns,
+            ..
+        } = self;
+        // The chosen column is copied out so that the others can be updated in place. Each
+        // column's update reads only w and itself, so updating four at a time (w loaded once
+        // for four columns) gives exactly the numbers of one at a time.
+        let w = &mut w[..rows];
+        w.copy_from_slice(&q[j * rows..(j + 1) * rows]);
+        let w = &*w;
+        let alpha = &mut alpha_by_candidate[k * *max_columns..k * *max_columns + columns];
+        let mut others = q[..columns * rows]
+            .chunks_exact_mut(rows)
+            .zip(alive.iter_mut())
+            .enumerate()
+            .filter(|(_, (_, alive))| **alive)
+            .map(|(i, (column, alive))| Candidate { i, column, alive });
+        let mut update = |c: Candidate<'_>, a: f64| {
+            let i = c.i;
+            alpha[i] = a;
             // |q - a w|^2 = |q|^2 - a^2 h and (q - a w)'d = q'd - a w'd, since w'q = a h;
             // recomputed from the column when most of its energy went (the subtraction
             // would then lose the digits the collinearity test needs).
-            let mut e = self.energy[i] - a * a * h;
-            if e < 1e-3 * self.energy[i] {
-                e = dot(column, column);
-                self.qd[i] = dot(column, d);
+            let mut e = energy[i] - a * a * h;
+            if e < 1e-3 * energy[i] {
+                e = dot(c.column, c.column);
+                qd[i] = dot(c.column, d);
             } else {
-                self.qd[i] -= a * wd;
+                qd[i] -= a * wd;
             }
-            self.energy[i] = e;
+            energy[i] = e;
             // A NaN energy ends the candidate too.
-            let significant = e > collinearity * self.energy0[i];
-            self.alive[i] = significant;
+            *c.alive = e > collinearity * energy0[i];
+        };
+        loop {
+            match std::array::from_fn(|_| others.next()) {
+                [Some(c0), Some(c1), Some(c2), Some(c3)] => {
+                    let mut group = [c0, c1, c2, c3];
+                    let a = dot4(
+                        w,
+                        [
+                            group[0].column,
+                            group[1].column,
+                            group[2].column,
+                            group[3].column,
+                        ],
+                    )
+                    .map(|p| p / h);
+                    let [g0, g1, g2, g3] = &mut group;
+                    axpy4(
+                        a,
+                        w,
+                        [
+                            &mut *g0.column,
+                            &mut *g1.column,
+                            &mut *g2.column,
+                            &mut *g3.column,
+                        ],
+                    );
+                    for (c, a) in group.into_iter().zip(a) {
+                        update(c, a);
+                    }
+                }
+                rest => {
+                    for c in rest.into_iter().flatten() {
+                        let a = dot(w, c.column) / h;
+                        axpy(-a, w, c.column);
+                        update(c, a);
+                    }
+                    break;
+                }
+            }
         }
     }
 
@@ -348,9 +414,87 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
 }
 
+/// An alive candidate during an update: its index, its orthogonalized column and its flag.
+struct Candidate<'a> {
+    i: usize,
+    column: &'a mut [f64],
+    alive: &'a mut bool,
+}
+
+/// [`dot`] of `w` with each of four columns, each summed exactly as [`dot`] sums it.
+fn dot4(w: &[f64], columns: [&[f64]; 4]) -> [f64; 4] {
+    let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
+    let quads = n / 4;
+    let mut lanes = [[0.0; 4]; 4];
+    for m in 0..quads {
+        let wq = &w[4 * m..4 * m + 4];
+        for (lane, column) in lanes.iter_mut().zip(&columns) {
+            let cq = &column[4 * m..4 * m + 4];
+            for l in 0..4 {
+                lane[l] += wq[l] * cq[l];
+            }
+        }
+    }
+    std::array::from_fn(|k| {
+        let tail: f64 = w[4 * quads..n]
+            .iter()
+            .zip(&columns[k][4 * quads..n])
+            .map(|(x, y)| x * y)
+            .sum();
+        let l = &lanes[k];
+        (l[0] + l[1]) + (l[2] + l[3]) + tail
+    })
+}
+
+/// y_k -= a_k w for four columns y_k, each exactly as [`axpy`] with −a_k.
+fn axpy4(a: [f64; 4], w: &[f64], columns: [&mut [f64]; 4]) {
+    let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
+    let a = a.map(|a| -a);
+    let [c0, c1, c2, c3] = columns;
+    let (c0, c1, c2, c3) = (&mut c0[..n], &mut c1[..n], &mut c2[..n], &mut c3[..n]);
+    for (r, &wr) in w[..n].iter().enumerate() {
+        c0[r] += a[0] * wr;
+        c1[r] += a[1] * wr;
+        c2[r] += a[2] * wr;
+        c3[r] += a[3] * wr;
+    }
+}
+
 /// y += a x.
 fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
     for (yi, xi) in y.iter_mut().zip(x) {
         *yi += a * xi;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Four columns updated together carry exactly the bits of four updated one at a time,
+    /// whatever the length's remainder after the four lanes.
+    #[test]
+    fn four_columns_at_a_time_give_the_bits_of_one_at_a_time() {
+        for n in [1, 3, 4, 149, 150] {
+            let value = |k: usize, c: usize| ((k * 31 + c * 7 + 1) as f64 * 0.377).sin() * 1e3;
+            let w: Vec<f64> = (0..n).map(|k| value(k, 9)).collect();
+            let mut columns: Vec<Vec<f64>> = (0..4)
+                .map(|c| (0..n).map(|k| value(k, c)).collect())
+                .collect();
+            let mut single = columns.clone();
+            let [c0, c1, c2, c3] = &mut columns[..] else {
+                panic!("four columns");
+            };
+            let a = dot4(&w, [c0, c1, c2, c3]);
+            axpy4(a, &w, [c0, c1, c2, c3]);
+            for (c, column) in single.iter_mut().enumerate() {
+                let one = dot(&w, column);
+                assert_eq!(one.to_bits(), a[c].to_bits(), "dot, n {n}, column {c}");
+                axpy(-one, &w, column);
+            }
+            for (together, alone) in columns.iter().flatten().zip(single.iter().flatten()) {
+                assert_eq!(together.to_bits(), alone.to_bits(), "axpy, n {n}");
+            }
+        }
     }
 }
