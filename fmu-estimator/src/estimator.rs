@@ -628,15 +628,18 @@ impl Estimator {
     fn fit_equation_error(&mut self, h: f64) {
         let n = self.span.min(self.window.len());
         let first = self.window.len() - n;
-        for i in 0..N_INPUTS {
-            let (mut s, mut ss) = (0.0, 0.0);
-            for k in first..first + n {
-                let v = self.window.sample(k)[i];
-                s += v;
-                ss += v * v;
+        // Sample by sample (each input's sums in the same order as input by input).
+        let (mut s, mut ss) = ([0.0; N_INPUTS], [0.0; N_INPUTS]);
+        for k in first..first + n {
+            let sample = &self.window.sample(k)[..N_INPUTS];
+            for ((s, ss), &v) in s.iter_mut().zip(&mut ss).zip(sample) {
+                *s += v;
+                *ss += v * v;
             }
+        }
+        for ((e, s), ss) in self.work.excitation.iter_mut().zip(s).zip(ss) {
             let mean = s / n as f64;
-            self.work.excitation[i] = (ss / n as f64 - mean * mean).max(0.0).sqrt();
+            *e = (ss / n as f64 - mean * mean).max(0.0).sqrt();
         }
         let intercept = !self.differenced();
         let w = &mut self.work;

@@ -182,10 +182,10 @@ impl OlsWorkspace {
         for j in 0..columns {
             let column = &mut self.q[j * rows..(j + 1) * rows];
             column.copy_from_slice(&candidates[j * rows..(j + 1) * rows]);
-            let e = dot(column, column);
+            let (e, cd) = dot_pair(column, d);
             self.energy[j] = e;
             self.energy0[j] = e;
-            self.qd[j] = dot(column, d);
+            self.qd[j] = cd;
             self.alive[j] = e > 0.0 && e.is_finite();
         }
         let limit = stop.max_regressors.min(columns).min(rows);
@@ -317,8 +317,7 @@ impl OlsWorkspace {
             // would then lose the digits the collinearity test needs).
             let mut e = energy[i] - a * a * h;
             if e < 1e-3 * energy[i] {
-                e = dot(c.column, c.column);
-                qd[i] = dot(c.column, d);
+                (e, qd[i]) = dot_pair(c.column, d);
             } else {
                 qd[i] -= a * wd;
             }
@@ -414,6 +413,27 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
 }
 
+/// (x'x, x'd) in one pass, each summed exactly as [`dot`] sums it.
+fn dot_pair(x: &[f64], d: &[f64]) -> (f64, f64) {
+    let n = x.len().min(d.len());
+    let (x, d) = (&x[..n], &d[..n]);
+    let (mut xx, mut xd) = ([0.0; 4], [0.0; 4]);
+    for (xq, dq) in x.chunks_exact(4).zip(d.chunks_exact(4)) {
+        for l in 0..4 {
+            xx[l] += xq[l] * xq[l];
+            xd[l] += xq[l] * dq[l];
+        }
+    }
+    let quads = 4 * (n / 4);
+    let (xt, dt) = (&x[quads..], &d[quads..]);
+    let xx_tail: f64 = xt.iter().map(|v| v * v).sum();
+    let xd_tail: f64 = xt.iter().zip(dt).map(|(a, b)| a * b).sum();
+    (
+        (xx[0] + xx[1]) + (xx[2] + xx[3]) + xx_tail,
+        (xd[0] + xd[1]) + (xd[2] + xd[3]) + xd_tail,
+    )
+}
+
 /// An alive candidate during an update: its index, its orthogonalized column and its flag.
 struct Candidate<'a> {
     i: usize,
@@ -492,6 +512,9 @@ mod tests {
                 assert_eq!(one.to_bits(), a[c].to_bits(), "dot, n {n}, column {c}");
                 axpy(-one, &w, column);
             }
+            let (xx, xd) = dot_pair(&columns[0], &w);
+            assert_eq!(xx.to_bits(), dot(&columns[0], &columns[0]).to_bits());
+            assert_eq!(xd.to_bits(), dot(&columns[0], &w).to_bits());
             for (together, alone) in columns.iter().flatten().zip(single.iter().flatten()) {
                 assert_eq!(together.to_bits(), alone.to_bits(), "axpy, n {n}");
             }

@@ -79,16 +79,23 @@ impl Network {
     /// ignored).
     pub fn eval(&self, x: &[f64]) -> f64 {
         let n = self.inputs.len();
+        // The scaled inputs once, not once per neuron (a network reads at most every input
+        // of the full vector, so x's length bounds them).
+        let mut scaled = [0.0; crate::signals::N_INPUTS];
+        let scaled = &mut scaled[..n.min(crate::signals::N_INPUTS)];
+        for (i, (s, &idx)) in scaled.iter_mut().zip(&self.inputs).enumerate() {
+            *s = self.scaled(i, x[idx]);
+        }
         let mut y = self.bias;
-        for (i, &idx) in self.inputs.iter().enumerate() {
-            y += self.linear[i] * self.scaled(i, x[idx]);
+        for (l, s) in self.linear.iter().zip(&*scaled) {
+            y += l * s;
         }
         let b2 = self.b * self.b;
         for (k, w) in self.weights.iter().enumerate() {
             let c = &self.centres[k * n..(k + 1) * n];
             let mut r2 = 0.0;
-            for (i, &idx) in self.inputs.iter().enumerate() {
-                let e = self.scaled(i, x[idx]) - c[i];
+            for (s, ci) in scaled.iter().zip(c) {
+                let e = s - ci;
                 r2 += e * e;
             }
             y += w * (-b2 * r2).exp();
@@ -471,6 +478,14 @@ impl Trainer {
             for (c, &centre) in fit_rows.iter().enumerate() {
                 let col = (1 + self.tail + c) * m;
                 for (k, &r) in rows.iter().enumerate() {
+                    if first && k < c {
+                        // The fit matrix is symmetric (its rows are its centres): sample k
+                        // at centre c is sample c at centre k, already computed.
+                        for (fit, _) in matrices.iter_mut().take(spreads.len()) {
+                            fit[col + k] = fit[(1 + self.tail + k) * m + c];
+                        }
+                        continue;
+                    }
                     let mut g = self.gaussian(r, centre, b2);
                     for si in (0..=widest).rev() {
                         let (fit, check) = &mut matrices[si];
