@@ -27,7 +27,7 @@
 //! standard errors, not wrong confident ones: the Cholesky factorization reports a pivot
 //! that vanishes against its column, and that coefficient's error is infinite.
 
-use crate::ols::dot;
+use crate::ols::{dot, lag_products};
 use crate::signals::N_INPUTS;
 
 /// Most regressors: every input and an intercept.
@@ -263,9 +263,7 @@ impl EquationError {
             Self::combine(&self.columns, rows, &self.z[a][..p], &mut self.weights);
             let w = &self.weights[..rows];
             let out = &mut self.lag_products[a * self.max_rows..a * self.max_rows + rows];
-            for (l, v) in out.iter_mut().enumerate() {
-                *v = dot(&w[..rows - l], &w[l..]);
-            }
+            lag_products(w, out);
             self.computed[a] = true;
         }
     }
@@ -344,13 +342,10 @@ impl EquationError {
         let measure =
             |input: Option<usize>| input.is_some_and(|i| judged[i] && colour.ratio[i] == 0.0);
         let all_lags = (0..p).any(|a| self.usable[a] && measure(self.which[a]));
-        for l in 0..=if all_lags { lags } else { 0 } {
-            let s = dot(&residuals[..rows - l], &residuals[l..]);
-            self.autocorrelation[l] = if l == 0 {
-                s / dof as f64
-            } else {
-                s / rows as f64
-            };
+        let measured = &mut self.autocorrelation[..=if all_lags { lags } else { 0 }];
+        lag_products(residuals, measured);
+        for (l, r) in measured.iter_mut().enumerate() {
+            *r /= if l == 0 { dof as f64 } else { rows as f64 };
         }
         let mut out = Fit {
             slope: [None; N_INPUTS],

@@ -64,6 +64,8 @@ pub struct OlsWorkspace {
     q: Vec<f64>,
     /// A copy of the regressor last chosen (its orthogonalized column).
     w: Vec<f64>,
+    /// The model's values at the held-out samples.
+    fitted: Vec<f64>,
     /// ||q_j||^2 now, and of the original candidate.
     energy: Vec<f64>,
     energy0: Vec<f64>,
@@ -92,6 +94,7 @@ impl OlsWorkspace {
             max_columns,
             q: vec![0.0; max_rows * max_columns],
             w: vec![0.0; max_rows],
+            fitted: vec![0.0; max_rows],
             energy: vec![0.0; max_columns],
             energy0: vec![0.0; max_columns],
             qd: vec![0.0; max_columns],
@@ -114,6 +117,7 @@ impl OlsWorkspace {
     pub fn memory_bytes(&self) -> usize {
         8 * (self.q.capacity()
             + self.w.capacity()
+            + self.fitted.capacity()
             + self.energy.capacity()
             + self.energy0.capacity()
             + self.qd.capacity()
@@ -172,7 +176,10 @@ impl OlsWorkspace {
             return None;
         }
         if let Some(h) = holdout
-            && (h.candidates.len() < h.rows * columns || h.d.len() < h.rows || h.rows == 0)
+            && (h.candidates.len() < h.rows * columns
+                || h.d.len() < h.rows
+                || h.rows == 0
+                || h.rows > self.max_rows)
         {
             return None;
         }
@@ -369,16 +376,29 @@ impl OlsWorkspace {
     /// Mean square error at the held-out samples of the model chosen so far.
     fn holdout_mse(&mut self, h: &HoldOut<'_>) -> f64 {
         self.back_substitute();
-        let mut sse = 0.0;
-        for r in 0..h.rows {
-            let mut y = 0.0;
-            for (m, &j) in self.chosen.iter().enumerate() {
-                y += self.theta[m] * h.candidates[j * h.rows + r];
+        let Self {
+            fitted,
+            chosen,
+            theta,
+            ..
+        } = self;
+        // Column by column (contiguous), each sample's sum in the same order as sample by
+        // sample; the buffer holds as many samples as a selection may have.
+        let rows = h.rows.min(fitted.len());
+        let fitted = &mut fitted[..rows];
+        fitted.fill(0.0);
+        for (&t, &j) in theta.iter().zip(chosen.iter()) {
+            let column = &h.candidates[j * h.rows..j * h.rows + rows];
+            for (y, &p) in fitted.iter_mut().zip(column) {
+                *y += t * p;
             }
-            let e = y - h.d[r];
+        }
+        let mut sse = 0.0;
+        for (y, &target) in fitted.iter().zip(h.d) {
+            let e = y - target;
             sse += e * e;
         }
-        sse / h.rows as f64
+        sse / rows as f64
     }
 
     /// θ = A^{-1} g, A unit upper triangular with A_{i k} = α_{i, chosen[k]} for i < k.
@@ -411,6 +431,48 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     }
     let tail: f64 = ar.iter().zip(br).map(|(x, y)| x * y).sum();
     (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
+}
+
+/// `out[l]` = [`dot`]`(&x[..n - l], &x[l..])` for every lag `l < out.len()` (`n` the length
+/// of `x`, lags beyond it left alone): a series' lag products, four lags at a time sharing
+/// the loads of `x`, each summed exactly as [`dot`] sums it.
+pub fn lag_products(x: &[f64], out: &mut [f64]) {
+    let n = x.len();
+    let lags = out.len().min(n);
+    let mut l0 = 0;
+    while l0 + 4 <= lags {
+        let len = |j: usize| n - l0 - j;
+        let shared = len(3) / 4;
+        let mut lanes = [[0.0; 4]; 4];
+        for m in 0..shared {
+            let xq = &x[4 * m..4 * m + 4];
+            for (j, lane) in lanes.iter_mut().enumerate() {
+                let yq = &x[l0 + j + 4 * m..l0 + j + 4 * m + 4];
+                for i in 0..4 {
+                    lane[i] += xq[i] * yq[i];
+                }
+            }
+        }
+        for (j, lane) in lanes.iter_mut().enumerate() {
+            let quads = len(j) / 4;
+            for m in shared..quads {
+                let (xq, yq) = (&x[4 * m..4 * m + 4], &x[l0 + j + 4 * m..l0 + j + 4 * m + 4]);
+                for i in 0..4 {
+                    lane[i] += xq[i] * yq[i];
+                }
+            }
+            let tail: f64 = x[4 * quads..len(j)]
+                .iter()
+                .zip(&x[l0 + j + 4 * quads..])
+                .map(|(a, b)| a * b)
+                .sum();
+            out[l0 + j] = (lane[0] + lane[1]) + (lane[2] + lane[3]) + tail;
+        }
+        l0 += 4;
+    }
+    for (l, o) in out.iter_mut().enumerate().take(lags).skip(l0) {
+        *o = dot(&x[..n - l], &x[l..]);
+    }
 }
 
 /// (x'x, x'd) in one pass, each summed exactly as [`dot`] sums it.
@@ -511,6 +573,15 @@ mod tests {
                 let one = dot(&w, column);
                 assert_eq!(one.to_bits(), a[c].to_bits(), "dot, n {n}, column {c}");
                 axpy(-one, &w, column);
+            }
+            let mut lagged = vec![0.0; n + 2];
+            lag_products(&w, &mut lagged);
+            for (l, v) in lagged.iter().enumerate().take(n) {
+                assert_eq!(
+                    v.to_bits(),
+                    dot(&w[..n - l], &w[l..]).to_bits(),
+                    "lag {l}, n {n}"
+                );
             }
             let (xx, xd) = dot_pair(&columns[0], &w);
             assert_eq!(xx.to_bits(), dot(&columns[0], &columns[0]).to_bits());
