@@ -503,29 +503,45 @@ struct Candidate<'a> {
     alive: &'a mut bool,
 }
 
-/// [`dot`] of `w` with each of four columns, each summed exactly as [`dot`] sums it.
+/// [`dot`] of `w` with each of four columns, each summed exactly as [`dot`] sums it (one
+/// accumulator array per column, so that each column's four lanes stay in registers of
+/// their own).
 fn dot4(w: &[f64], columns: [&[f64]; 4]) -> [f64; 4] {
     let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
-    let quads = n / 4;
-    let mut lanes = [[0.0; 4]; 4];
-    for m in 0..quads {
-        let wq = &w[4 * m..4 * m + 4];
-        for (lane, column) in lanes.iter_mut().zip(&columns) {
-            let cq = &column[4 * m..4 * m + 4];
-            for l in 0..4 {
-                lane[l] += wq[l] * cq[l];
-            }
+    let [c0, c1, c2, c3] = columns.map(|c| &c[..n]);
+    let w = &w[..n];
+    let (mut a0, mut a1, mut a2, mut a3) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+    let quads = w
+        .chunks_exact(4)
+        .zip(c0.chunks_exact(4))
+        .zip(c1.chunks_exact(4))
+        .zip(c2.chunks_exact(4))
+        .zip(c3.chunks_exact(4));
+    for ((((wq, q0), q1), q2), q3) in quads {
+        for l in 0..4 {
+            a0[l] += wq[l] * q0[l];
+        }
+        for l in 0..4 {
+            a1[l] += wq[l] * q1[l];
+        }
+        for l in 0..4 {
+            a2[l] += wq[l] * q2[l];
+        }
+        for l in 0..4 {
+            a3[l] += wq[l] * q3[l];
         }
     }
-    std::array::from_fn(|k| {
-        let tail: f64 = w[4 * quads..n]
-            .iter()
-            .zip(&columns[k][4 * quads..n])
-            .map(|(x, y)| x * y)
-            .sum();
-        let l = &lanes[k];
-        (l[0] + l[1]) + (l[2] + l[3]) + tail
-    })
+    let rest = 4 * (n / 4);
+    let finish = |lanes: [f64; 4], c: &[f64]| {
+        let tail: f64 = w[rest..].iter().zip(&c[rest..]).map(|(x, y)| x * y).sum();
+        (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
+    };
+    [
+        finish(a0, c0),
+        finish(a1, c1),
+        finish(a2, c2),
+        finish(a3, c3),
+    ]
 }
 
 /// y_k -= a_k w for four columns y_k, each exactly as [`axpy`] with −a_k.
