@@ -8,7 +8,8 @@
 //!    (`fmu_estimator::fmu::default_config`, what users fly: adaptive MDM, window 100), the
 //!    same at window 150, then every mode, DM and MDM, at window 150; the wall time of each
 //!    `step` (median, 99th percentile, worst, mean) and the real-time factor 20 ms / mean on
-//!    one core.
+//!    one core; then the shipped mean at window 150 in means of the equation-error peer (DM)
+//!    of the same run, the figure that does not move with the machine's speed.
 //! 2. The selection of 20 regressors from the 150 x 166 candidate matrix of
 //!    `evaluation::estimation::frols_problem`: this crate's OLS against
 //!    `FROLS.error_reduction_ratio` (sysidentpy 0.9.0, numpy), medians of repeated runs.
@@ -164,6 +165,31 @@ fn bench() -> Result<(), EvalError> {
             }));
         }
     }
+    // The figure that does not move with the machine: the shipped mean in means of the
+    // equation-error peer (DM), the same flight and window, the same run.
+    let mean_of = |case: &str, mode: &str, method: &str| {
+        steps
+            .iter()
+            .find(|s| s["case"] == case && s["mode"] == mode && s["method"] == method)
+            .and_then(|s| s["mean_us"].as_f64())
+    };
+    let mut in_peer_means = serde_json::Map::new();
+    for case in ["ideal", "noisy"] {
+        if let (Some(shipped), Some(peer)) = (
+            mean_of(case, "shipped", "w 150"),
+            mean_of(case, "equation_error", "DM"),
+        ) {
+            println!(
+                "   {case:6} shipped at window 150: {:.1} peer means (the equation-error DM's)",
+                shipped / peer
+            );
+            in_peer_means.insert(case.into(), serde_json::json!(shipped / peer));
+        }
+    }
+    report.insert(
+        "shipped_w150_in_peer_means".into(),
+        serde_json::Value::Object(in_peer_means),
+    );
     report.insert("step".into(), serde_json::Value::Array(steps));
 
     let (matrix, rows, columns, target) = frols_problem()?;
