@@ -216,7 +216,8 @@ impl OlsWorkspace {
                     Some(h) => chosen < best.0 + h.patience.max(1),
                 }
         };
-        while go_on(self.chosen.len(), residual, best) {
+        let mut more = go_on(self.chosen.len(), residual, best);
+        while more {
             let Some(j) = self.best_candidate(columns, dd) else {
                 break;
             };
@@ -229,7 +230,8 @@ impl OlsWorkspace {
             }
             // The candidates are orthogonalized against the new regressor only if another
             // is to be chosen (the last selection's update would go unread).
-            if go_on(self.chosen.len(), residual, best) {
+            more = go_on(self.chosen.len(), residual, best);
+            if more {
                 self.orthogonalize(j, rows, columns, d, stop.collinearity);
             }
         }
@@ -430,6 +432,12 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
         }
     }
     let tail: f64 = ar.iter().zip(br).map(|(x, y)| x * y).sum();
+    lane_sum(lanes, tail)
+}
+
+/// The four lanes of a sum and its tail, added in the one order every sum of this module
+/// uses: the kernels below give [`dot`]'s bits only because they all add this way.
+fn lane_sum(lanes: [f64; 4], tail: f64) -> f64 {
     (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
 }
 
@@ -466,7 +474,7 @@ pub fn lag_products(x: &[f64], out: &mut [f64]) {
                 .zip(&x[l0 + j + 4 * quads..])
                 .map(|(a, b)| a * b)
                 .sum();
-            out[l0 + j] = (lane[0] + lane[1]) + (lane[2] + lane[3]) + tail;
+            out[l0 + j] = lane_sum(*lane, tail);
         }
         l0 += 4;
     }
@@ -490,10 +498,7 @@ fn dot_pair(x: &[f64], d: &[f64]) -> (f64, f64) {
     let (xt, dt) = (&x[quads..], &d[quads..]);
     let xx_tail: f64 = xt.iter().map(|v| v * v).sum();
     let xd_tail: f64 = xt.iter().zip(dt).map(|(a, b)| a * b).sum();
-    (
-        (xx[0] + xx[1]) + (xx[2] + xx[3]) + xx_tail,
-        (xd[0] + xd[1]) + (xd[2] + xd[3]) + xd_tail,
-    )
+    (lane_sum(xx, xx_tail), lane_sum(xd, xd_tail))
 }
 
 /// An alive candidate during an update: its index, its orthogonalized column and its flag.
@@ -534,7 +539,7 @@ fn dot4(w: &[f64], columns: [&[f64]; 4]) -> [f64; 4] {
     let rest = 4 * (n / 4);
     let finish = |lanes: [f64; 4], c: &[f64]| {
         let tail: f64 = w[rest..].iter().zip(&c[rest..]).map(|(x, y)| x * y).sum();
-        (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
+        lane_sum(lanes, tail)
     };
     [
         finish(a0, c0),
