@@ -1,7 +1,7 @@
 //! The OLS forward selection against a dense least-squares solution, exact recovery of a
 //! sparse model, and collinear candidates.
 
-use fmu_estimator::ols::{OlsWorkspace, Stop};
+use fmu_estimator::ols::{HoldOut, OlsWorkspace, Stop};
 use nalgebra::{DMatrix, DVector};
 
 /// A deterministic pseudo-random sequence in [-1, 1).
@@ -158,5 +158,21 @@ fn unusable_problems_are_refused() {
         ws.select(&p, 10, 3, 1, &[f64::NAN; 10], STOP, None)
             .is_none(),
         "NaN target"
+    );
+    let d: Vec<f64> = (0..10).map(|k| k as f64).collect();
+    let wide = vec![1.0; 33];
+    let held = |rows: usize| HoldOut {
+        candidates: &wide,
+        rows,
+        d: &wide,
+        patience: 2,
+    };
+    assert!(
+        ws.select(&p, 10, 3, 1, &d, STOP, Some(&held(11))).is_none(),
+        "a hold-out with more samples than the workspace holds"
+    );
+    assert!(
+        ws.select(&p, 10, 3, 1, &d, STOP, Some(&held(0))).is_none(),
+        "an empty hold-out"
     );
 }
