@@ -604,9 +604,9 @@ fn wide(n: usize) -> String {
     s
 }
 
-/// The best of three parse times (s): the least disturbed by other work on the machine.
+/// The best of seven parse times (s): the least disturbed by other work on the machine.
 fn parse_time(text: &str) -> f64 {
-    (0..3)
+    (0..7)
         .map(|_| {
             let t = Instant::now();
             ssd::parse(text, "wide.ssd", Path::new(".")).expect("parses");
@@ -629,5 +629,7 @@ fn parse_time_is_linear_in_the_size_of_the_ssd() {
         tl
     );
     // Ten times the text: linear is about 10 times the time, quadratic about 100 times.
-    assert!(tl < 30.0 * ts.max(1e-4), "{ts} s -> {tl} s");
+    // Measured 12 times beside a two-worker campaign and 31 times (best of three) with four
+    // jobs on the two cores, so the bound sits between that and quadratic.
+    assert!(tl < 50.0 * ts.max(1e-4), "{ts} s -> {tl} s");
 }
