@@ -119,6 +119,23 @@ pub struct Config {
     /// costs the fault recovery (Monte Carlo: 2 of 50 lateral flights past half of plain
     /// DI's error, none at 0.5).
     pub interval_shift: f64,
+    /// An estimate of L_b1, M_a1, A_lon or B_lat that is not `.ok` (its interval wider than
+    /// a quarter of the value, say) keeps the value in use within the estimate ± this many
+    /// `.ci95_fit` half-widths: a value in use outside moves to the nearer edge, if that edge
+    /// is within the acceptance range (0, off: an estimate that is not `.ok` is ignored; 1:
+    /// its 95% interval). Off because it costs margins: flown at 1 it met the lateral and
+    /// longitudinal fault goals in all 450 Monte Carlo flights of nine seeds each (441 and
+    /// 448 off), the halved B_lat no longer waiting 20-30 s for `.ok`, but in noisy closed
+    /// loop without excitation the estimate undershoots B_lat (errors in variables, which the
+    /// fit interval leaves out) and the value in use follows it down: a 100 ms lateral delay
+    /// was lost from four of the twelve states trained in turbulence (README, nnrfc.fmu,
+    /// "Derivatives").
+    pub bound_shift: f64,
+    /// ... only if its `.ci95_fit` half-width is at most this fraction of its value (1):
+    /// 0.5, twice the quarter `.ok` allows. Without it, in the loop that a 100 ms actuator
+    /// delay makes oscillate (no excitation), estimates of B_lat of 17 ± 16 and 8 ± 19
+    /// bounded it down to the acceptance floor and the roll loop cycled at 4.6 deg RMS.
+    pub bound_width: f64,
 }
 
 impl Default for Config {
@@ -165,6 +182,8 @@ impl Default for Config {
             adaptive_bandwidth: 30.0,
             gain_rise_rate: 0.0,
             interval_shift: 0.5,
+            bound_shift: 0.0,
+            bound_width: 0.5,
         }
     }
 }
@@ -399,6 +418,22 @@ pub const SETTINGS: &[Field<Config>] = &[
         0.0..=10.0,
         "1",
         "an accepted estimate of L_b1, M_a1, A_lon or B_lat is moved by this many of its ci95_fit half-widths (the estimator's fit interval, before the errors-in-variables allowance of its .ci95) toward the larger magnitude, the side where the loop gain falls (0.5: about one standard error; 1: the end of its 95% interval; 0: the estimate itself)"
+    ),
+    field!(
+        Config,
+        "bound_shift",
+        bound_shift,
+        0.0..=10.0,
+        "1",
+        "an estimate of L_b1, M_a1, A_lon or B_lat that is not .ok, of the a priori sign, with a ci95_fit reported (> 0) and at most bound_width of its value, keeps the value in use within the estimate plus or minus this many ci95_fit half-widths: a value in use outside moves to the nearer edge if that edge is within the acceptance range (estimate_floor to estimate_ratio of a priori) (0, the default: estimates that are not .ok are ignored; 1: its 95% interval; off because the fit interval leaves out the errors-in-variables bias and from states trained in turbulence the 100 ms delay margin was lost, README)"
+    ),
+    field!(
+        Config,
+        "bound_width",
+        bound_width,
+        0.0..=10.0,
+        "1",
+        "an estimate that is not .ok bounds the value in use (bound_shift) only if its ci95_fit half-width is at most this fraction of its value (0.5: twice the quarter estimator.fmu's .ok allows)"
     ),
 ];
 

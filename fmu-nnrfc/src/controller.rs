@@ -13,7 +13,7 @@ use crate::apriori::{AprioriError, AprioriModel};
 use crate::axis::{AxisCommand, AxisModel, AxisState, invert, state_gains};
 use crate::config::{Config, ConfigError};
 use crate::derivatives::{AttitudeDerivatives, FLAPPING_TERMS, N_DERIVATIVES};
-use crate::gate::{Estimate, Gate, Verdict};
+use crate::gate::{Acceptance, Estimate, Gate, Verdict};
 use crate::reference_model::ReferenceModel;
 
 /// The sensed states the controller reads (absolute, as heli.fmu outputs them).
@@ -271,11 +271,13 @@ impl Controller {
         AttitudeDerivatives::from_array(self.gates.each_ref().map(Gate::value))
     }
 
-    /// Whether each derivative's latest estimate was taken (in [`crate::derivatives::NAMES`] order).
+    /// Whether each derivative's latest estimate moved the value in use: taken (`.ok` and
+    /// plausible) or, not `.ok`, its interval ruling that value out (in
+    /// [`crate::derivatives::NAMES`] order).
     pub fn accepted(&self) -> [bool; N_DERIVATIVES] {
         self.gates
             .each_ref()
-            .map(|g| g.verdict() == Verdict::Accepted)
+            .map(|g| matches!(g.verdict(), Verdict::Accepted | Verdict::Bounded))
     }
 
     /// The network's own output at the present measurements, before any low-pass
@@ -484,12 +486,17 @@ impl Controller {
         let cfg = &self.config;
         for (k, (g, e)) in self.gates.iter_mut().zip(estimates).enumerate() {
             let e = if cfg.use_estimates { *e } else { None };
-            let (range, shift) = if FLAPPING_TERMS.contains(&k) {
-                ((1.0 / cfg.rotor_ratio, cfg.rotor_ratio), 0.0)
+            let rule = if FLAPPING_TERMS.contains(&k) {
+                Acceptance::within((1.0 / cfg.rotor_ratio, cfg.rotor_ratio))
             } else {
-                ((cfg.estimate_floor, cfg.estimate_ratio), cfg.interval_shift)
+                Acceptance {
+                    range: (cfg.estimate_floor, cfg.estimate_ratio),
+                    interval_shift: cfg.interval_shift,
+                    bound_shift: cfg.bound_shift,
+                    bound_width: cfg.bound_width,
+                }
             };
-            g.update(e, range, shift, cfg.estimate_tau, cfg.gain_rise_rate, h);
+            g.update(e, &rule, cfg.estimate_tau, cfg.gain_rise_rate, h);
         }
         self.hedge = ev.outputs.hedge;
         self.last_commands = c;

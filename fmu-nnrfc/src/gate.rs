@@ -6,7 +6,11 @@
 //! estimate that undershoots for a second must not raise it faster than the margins allow.
 //! An accepted estimate may be moved by a multiple of its 95% half-width toward the larger
 //! magnitude, the side on which the inversion's loop gain falls: an estimate whose interval
-//! holds the aircraft's value then raises the loop gain at most by chance.
+//! holds the aircraft's value then raises the loop gain at most by chance. An estimate that
+//! is not `.ok` is not taken, but where asked its interval still counts as evidence against
+//! the value in use: when that value lies outside the interval (a derivative that has just
+//! changed, whose interval is still too wide for `.ok`), the value moves to the interval's
+//! nearer edge.
 
 use serde::{Deserialize, Serialize};
 
@@ -31,10 +35,39 @@ pub enum Verdict {
     Disabled,
     /// `.ok` is false.
     NotOk,
+    /// `.ok` is false, but the interval rules out the value in use, which moved to the
+    /// interval's nearer edge.
+    Bounded,
     /// NaN or infinite.
     NotFinite,
     /// The opposite sign of the a priori value, or beyond the ratio.
     Implausible,
+}
+
+/// What the gate takes from an estimate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Acceptance {
+    /// An estimate is taken between `range.0` and `range.1` times the a priori value.
+    pub range: (f64, f64),
+    /// A taken estimate is moved this many half-widths (`ci95`) toward the larger magnitude.
+    pub interval_shift: f64,
+    /// An estimate that is not `.ok` keeps the value in use within itself ± this many
+    /// half-widths (0: never) ...
+    pub bound_shift: f64,
+    /// ... if its half-width is at most this fraction of its value.
+    pub bound_width: f64,
+}
+
+impl Acceptance {
+    /// Within `range`, the estimate itself, nothing from estimates that are not `.ok`.
+    pub fn within(range: (f64, f64)) -> Self {
+        Self {
+            range,
+            interval_shift: 0.0,
+            bound_shift: 0.0,
+            bound_width: 0.0,
+        }
+    }
 }
 
 /// The value in use for one derivative.
@@ -69,23 +102,56 @@ impl Gate {
 
     /// Judges `estimate` and moves the value toward the target over `h` seconds with time
     /// constant `tau` (s), its magnitude falling at most at `fall_rate` (1/s, a logarithmic
-    /// rate: ln 2 halves it in no less than a second; 0 or infinite: no limit); an estimate
-    /// is accepted between `range.0` and `range.1` times the a priori value, and its target
-    /// is the estimate moved `interval_shift` half-widths (`ci95`) toward the larger
-    /// magnitude, kept within the range.
+    /// rate: ln 2 halves it in no less than a second; 0 or infinite: no limit). A `.ok`
+    /// estimate within the acceptance range is taken, its target the estimate moved
+    /// `interval_shift` half-widths (`ci95`) toward the larger magnitude, kept within the
+    /// range. An estimate of the a priori sign that is not `.ok` but reports an interval no
+    /// wider than `bound_width` of its value, with the target outside the estimate ±
+    /// `bound_shift` half-widths, moves the target to that band's nearer edge if the edge is
+    /// in the range.
     pub fn update(
         &mut self,
         estimate: Option<Estimate>,
-        range: (f64, f64),
-        interval_shift: f64,
+        rule: &Acceptance,
         tau: f64,
         fall_rate: f64,
         h: f64,
     ) {
+        let Acceptance {
+            range,
+            interval_shift,
+            bound_shift,
+            bound_width,
+        } = *rule;
         self.verdict = match estimate {
             None => Verdict::Disabled,
-            Some(e) if !e.ok => Verdict::NotOk,
-            Some(e) if !e.value.is_finite() || !e.ci95.is_finite() => Verdict::NotFinite,
+            Some(e) if !e.value.is_finite() || !e.ci95.is_finite() => {
+                if e.ok {
+                    Verdict::NotFinite
+                } else {
+                    Verdict::NotOk
+                }
+            }
+            Some(e) if !e.ok => {
+                // The value taken is the edge, not the estimate: the edge must be in the
+                // acceptance range (an estimate below it, as errors in variables make a
+                // noisy halved B_lat, may still bound the value from above).
+                let q = e.value / self.apriori;
+                let half = bound_shift * (e.ci95 / self.apriori).abs();
+                let (low, high) = (q - half, q + half);
+                let t = self.target / self.apriori;
+                let usable = bound_shift > 0.0
+                    && e.ci95 > 0.0
+                    && e.ci95.abs() <= bound_width * e.value.abs()
+                    && q > 0.0;
+                let edge = if high < t { high } else { low };
+                if usable && (high < t || low > t) && (range.0..=range.1).contains(&edge) {
+                    self.target = self.apriori * edge;
+                    Verdict::Bounded
+                } else {
+                    Verdict::NotOk
+                }
+            }
             Some(e) => {
                 let q = e.value / self.apriori;
                 if q > 0.0 && q <= range.1 && q >= range.0 {
@@ -132,20 +198,56 @@ mod tests {
     #[test]
     fn only_valid_plausible_estimates_move_the_value() {
         let mut g = Gate::new(35.0);
-        g.update(est(20.0, false), (0.25, 4.0), 0.0, 0.0, 0.0, 0.02);
+        g.update(
+            est(20.0, false),
+            &Acceptance::within((0.25, 4.0)),
+            0.0,
+            0.0,
+            0.02,
+        );
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotOk));
-        g.update(est(f64::NAN, true), (0.25, 4.0), 0.0, 0.0, 0.0, 0.02);
+        g.update(
+            est(f64::NAN, true),
+            &Acceptance::within((0.25, 4.0)),
+            0.0,
+            0.0,
+            0.02,
+        );
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotFinite));
-        g.update(est(-20.0, true), (0.25, 4.0), 0.0, 0.0, 0.0, 0.02);
+        g.update(
+            est(-20.0, true),
+            &Acceptance::within((0.25, 4.0)),
+            0.0,
+            0.0,
+            0.02,
+        );
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::Implausible));
-        g.update(est(200.0, true), (0.25, 4.0), 0.0, 0.0, 0.0, 0.02);
+        g.update(
+            est(200.0, true),
+            &Acceptance::within((0.25, 4.0)),
+            0.0,
+            0.0,
+            0.02,
+        );
         assert_eq!(g.verdict(), Verdict::Implausible);
-        g.update(est(17.5, true), (0.25, 4.0), 0.0, 0.0, 0.0, 0.02);
+        g.update(
+            est(17.5, true),
+            &Acceptance::within((0.25, 4.0)),
+            0.0,
+            0.0,
+            0.02,
+        );
         assert_eq!((g.value(), g.verdict()), (17.5, Verdict::Accepted));
         // The last good value is kept when the estimator stops.
-        g.update(est(0.0, false), (0.25, 4.0), 0.0, 0.0, 0.0, 0.02);
+        g.update(
+            est(0.0, false),
+            &Acceptance::within((0.25, 4.0)),
+            0.0,
+            0.0,
+            0.02,
+        );
         assert_eq!(g.value(), 17.5);
-        g.update(None, (0.25, 4.0), 0.0, 0.0, 0.0, 0.02);
+        g.update(None, &Acceptance::within((0.25, 4.0)), 0.0, 0.0, 0.02);
         assert_eq!(g.value(), 17.5);
     }
 
@@ -155,11 +257,23 @@ mod tests {
         let rate = std::f64::consts::LN_2;
         // An estimate of a quarter, taken at once (tau 0): 50 steps = 1 s only halve it.
         for _ in 0..50 {
-            g.update(est(8.75, true), (0.25, 4.0), 0.0, 0.0, rate, 0.02);
+            g.update(
+                est(8.75, true),
+                &Acceptance::within((0.25, 4.0)),
+                0.0,
+                rate,
+                0.02,
+            );
         }
         assert!((g.value() - 17.5).abs() < 1e-9, "{}", g.value());
         // Rising (a lower loop gain) is not limited.
-        g.update(est(35.0, true), (0.25, 4.0), 0.0, 0.0, rate, 0.02);
+        g.update(
+            est(35.0, true),
+            &Acceptance::within((0.25, 4.0)),
+            0.0,
+            rate,
+            0.02,
+        );
         assert_eq!(g.value(), 35.0);
     }
 
@@ -167,7 +281,13 @@ mod tests {
     fn the_value_lags_with_the_time_constant() {
         let mut g = Gate::new(10.0);
         for _ in 0..25 {
-            g.update(est(20.0, true), (0.25, 4.0), 0.0, 0.5, 0.0, 0.02);
+            g.update(
+                est(20.0, true),
+                &Acceptance::within((0.25, 4.0)),
+                0.5,
+                0.0,
+                0.02,
+            );
         }
         let expected = 20.0 - 10.0 * (-1.0f64).exp();
         assert!((g.value() - expected).abs() < 1e-9, "{}", g.value());
@@ -182,29 +302,124 @@ mod tests {
                 ci95,
             })
         };
+        let whole = Acceptance {
+            interval_shift: 1.0,
+            ..Acceptance::within((0.45, 3.0))
+        };
+        let take = |g: &mut Gate, e, rule: &Acceptance| g.update(e, rule, 0.0, 0.0, 0.02);
         // An undershoot of a quarter, its interval 6 wide: the inversion takes 32.
         let mut g = Gate::new(35.0);
-        g.update(with_interval(26.0, 6.0), (0.45, 3.0), 1.0, 0.0, 0.0, 0.02);
+        take(&mut g, with_interval(26.0, 6.0), &whole);
         assert!((g.value() - 32.0).abs() < 1e-12, "{}", g.value());
         // The same for a negative derivative: toward the larger magnitude.
         let mut g = Gate::new(-35.0);
-        g.update(with_interval(-26.0, 6.0), (0.45, 3.0), 1.0, 0.0, 0.0, 0.02);
+        take(&mut g, with_interval(-26.0, 6.0), &whole);
         assert!((g.value() + 32.0).abs() < 1e-12, "{}", g.value());
         // Never beyond the accepted range; without a shift, the estimate itself.
         let mut g = Gate::new(35.0);
-        g.update(with_interval(100.0, 20.0), (0.45, 3.0), 1.0, 0.0, 0.0, 0.02);
+        take(&mut g, with_interval(100.0, 20.0), &whole);
         assert_eq!(g.value(), 105.0);
-        g.update(with_interval(26.0, 6.0), (0.45, 3.0), 0.0, 0.0, 0.0, 0.02);
+        take(
+            &mut g,
+            with_interval(26.0, 6.0),
+            &Acceptance::within((0.45, 3.0)),
+        );
         assert_eq!(g.value(), 26.0);
         // An interval that is not a number is not used, nor is its estimate.
+        take(&mut g, with_interval(30.0, f64::NAN), &whole);
+        assert_eq!((g.value(), g.verdict()), (26.0, Verdict::NotFinite));
+    }
+
+    /// An estimate that is not `.ok`: with the rule on (bound shift 1), a halved B_lat whose
+    /// interval is too wide for `.ok` but excludes the a priori value moves the target to
+    /// the interval's upper edge, and a doubled one to its lower edge; nothing moves when
+    /// the interval holds the value in use, when it is not reported (0: not connected) or
+    /// wider than half the value, or when the edge is outside the acceptance range.
+    #[test]
+    fn an_interval_that_rules_out_the_value_in_use_moves_it_to_its_edge() {
+        let not_ok = |value: f64, ci95: f64| {
+            Some(Estimate {
+                value,
+                ok: false,
+                ci95,
+            })
+        };
+        let step = |g: &mut Gate, e, bound_shift| {
+            g.update(
+                e,
+                &Acceptance {
+                    range: (0.45, 3.0),
+                    interval_shift: 0.5,
+                    bound_shift,
+                    bound_width: 0.5,
+                },
+                0.0,
+                0.0,
+                0.02,
+            );
+        };
+        let expect = |g: &Gate, value: f64, verdict: Verdict| {
+            assert!(
+                (g.value() - value).abs() < 1e-12,
+                "{} for {value}",
+                g.value()
+            );
+            assert_eq!(g.verdict(), verdict);
+        };
+        let mut g = Gate::new(35.0);
+        step(&mut g, not_ok(20.0, 9.0), 0.0);
+        expect(&g, 35.0, Verdict::NotOk);
+        step(&mut g, not_ok(20.0, 9.0), 1.0);
+        expect(&g, 29.0, Verdict::Bounded);
+        // Held there while the interval allows it; lowered again when it narrows.
+        step(&mut g, not_ok(22.0, 9.0), 1.0);
+        expect(&g, 29.0, Verdict::NotOk);
+        step(&mut g, not_ok(19.0, 6.0), 1.0);
+        expect(&g, 25.0, Verdict::Bounded);
+        // An estimate below the acceptance floor bounds the value if its edge is above it
+        // (the edge is what is taken); never one whose edge is below the floor, one of the
+        // other sign, or one without an interval.
+        step(&mut g, not_ok(14.0, 3.0), 1.0);
+        expect(&g, 17.0, Verdict::Bounded);
+        let mut g = Gate::new(35.0);
+        // Nor one whose interval is wider than half its value (bound_width 0.5): an estimate
+        // of 17 ± 15 says nothing the a priori value has to yield to.
+        for e in [
+            not_ok(10.0, 1.0),
+            not_ok(-20.0, 1.0),
+            not_ok(20.0, 0.0),
+            not_ok(17.0, 15.0),
+        ] {
+            step(&mut g, e, 1.0);
+            expect(&g, 35.0, Verdict::NotOk);
+        }
+        // A doubled control power, not yet `.ok`: raised to the interval's lower edge (the
+        // loop gain falls); not beyond the acceptance range.
+        step(&mut g, not_ok(70.0, 12.0), 1.0);
+        expect(&g, 58.0, Verdict::Bounded);
+        step(&mut g, not_ok(140.0, 20.0), 1.0);
+        expect(&g, 58.0, Verdict::NotOk);
+        // A negative derivative: toward the larger magnitude as well.
+        let mut g = Gate::new(-35.0);
+        step(&mut g, not_ok(-20.0, 9.0), 1.0);
+        expect(&g, -29.0, Verdict::Bounded);
+        // A `.ok` estimate replaces the bound as before.
         g.update(
-            with_interval(30.0, f64::NAN),
-            (0.45, 3.0),
-            1.0,
+            Some(Estimate {
+                value: -17.5,
+                ok: true,
+                ci95: 1.0,
+            }),
+            &Acceptance {
+                range: (0.45, 3.0),
+                interval_shift: 0.5,
+                bound_shift: 1.0,
+                bound_width: 0.5,
+            },
             0.0,
             0.0,
             0.02,
         );
-        assert_eq!((g.value(), g.verdict()), (26.0, Verdict::NotFinite));
+        expect(&g, -18.0, Verdict::Accepted);
     }
 }

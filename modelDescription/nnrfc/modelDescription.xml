@@ -134,10 +134,10 @@
     <ScalarVariable name="B_lat.ok" valueReference="35" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="L_b1.ci95_fit" valueReference="40" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+    <ScalarVariable name="L_b1.ci95_fit" valueReference="40" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further" causality="input" variability="discrete">
       <Real unit="1/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="M_a1.ci95_fit" valueReference="41" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+    <ScalarVariable name="M_a1.ci95_fit" valueReference="41" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further" causality="input" variability="discrete">
       <Real unit="1/s2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="A_a1.ci95_fit" valueReference="42" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
@@ -146,10 +146,10 @@
     <ScalarVariable name="B_b1.ci95_fit" valueReference="43" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="A_lon.ci95_fit" valueReference="44" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+    <ScalarVariable name="A_lon.ci95_fit" valueReference="44" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="B_lat.ci95_fit" valueReference="45" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude" causality="input" variability="discrete">
+    <ScalarVariable name="B_lat.ci95_fit" valueReference="45" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="trim_speed" valueReference="100" description="forward speed of the flight condition the a priori model is trimmed at" causality="parameter" variability="fixed">
@@ -231,6 +231,12 @@
       <Real unit="1" min="0.01" max="1" start="0.45"/>
     </ScalarVariable>
     <ScalarVariable name="interval_shift" valueReference="126" description="an accepted estimate of L_b1, M_a1, A_lon or B_lat is moved by this many of its ci95_fit half-widths (the estimator's fit interval, before the errors-in-variables allowance of its .ci95) toward the larger magnitude, the side where the loop gain falls (0.5: about one standard error; 1: the end of its 95% interval; 0: the estimate itself)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound_shift" valueReference="127" description="an estimate of L_b1, M_a1, A_lon or B_lat that is not .ok, of the a priori sign, with a ci95_fit reported (&gt; 0) and at most bound_width of its value, keeps the value in use within the estimate plus or minus this many ci95_fit half-widths: a value in use outside moves to the nearer edge if that edge is within the acceptance range (estimate_floor to estimate_ratio of a priori) (0, the default: estimates that are not .ok are ignored; 1: its 95% interval; off because the fit interval leaves out the errors-in-variables bias and from states trained in turbulence the 100 ms delay margin was lost, README)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bound_width" valueReference="128" description="an estimate that is not .ok bounds the value in use (bound_shift) only if its ci95_fit half-width is at most this fraction of its value (0.5: twice the quarter estimator.fmu's .ok allows)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="10" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="trim.phi" valueReference="150" description="roll angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
@@ -326,45 +332,43 @@
     <ScalarVariable name="model.B_lat" valueReference="225" description="the value the inversion uses" causality="output" variability="discrete" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="from_estimate.L_b1" valueReference="230" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="from_estimate.L_b1" valueReference="230" description="whether the latest estimate moved the value in use: taken (.ok, plausible) or, not .ok, its interval ruling that value out (bound_shift)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="from_estimate.M_a1" valueReference="231" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="from_estimate.M_a1" valueReference="231" description="whether the latest estimate moved the value in use: taken (.ok, plausible) or, not .ok, its interval ruling that value out (bound_shift)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="from_estimate.A_a1" valueReference="232" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="from_estimate.A_a1" valueReference="232" description="whether the latest estimate moved the value in use: taken (.ok, plausible) or, not .ok, its interval ruling that value out (bound_shift)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="from_estimate.B_b1" valueReference="233" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="from_estimate.B_b1" valueReference="233" description="whether the latest estimate moved the value in use: taken (.ok, plausible) or, not .ok, its interval ruling that value out (bound_shift)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="from_estimate.A_lon" valueReference="234" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="from_estimate.A_lon" valueReference="234" description="whether the latest estimate moved the value in use: taken (.ok, plausible) or, not .ok, its interval ruling that value out (bound_shift)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="from_estimate.B_lat" valueReference="235" description="whether the latest estimate was taken" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="from_estimate.B_lat" valueReference="235" description="whether the latest estimate moved the value in use: taken (.ok, plausible) or, not .ok, its interval ruling that value out (bound_shift)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 8 10 11"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 9 12"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 8 10 11"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 9 12"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 8 10"/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6"/>
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
@@ -375,10 +379,10 @@
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
@@ -414,6 +418,8 @@
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -25,7 +25,7 @@ fn variant(name: &str) -> Variant {
 #[test]
 fn after_each_fault_the_nn_rfc_halves_the_error_of_plain_inversion() {
     let dir = tempfile::tempdir().expect("temporary directory");
-    // The goal, at most half (measured 0.17, 0.23, 0.49 and 0.33). The hub-stiffness
+    // The goal, at most half (measured 0.22, 0.37, 0.50 and 0.34). The hub-stiffness
     // case is at the edge: plain DI does not notice that fault (0.194 deg before, 0.195
     // after), so its ratio is the two controllers' nominal tracking; the runs are bit for bit
     // repeatable, so the edge is the same in every run.

@@ -244,7 +244,7 @@ fn build() -> NnrfcVariables {
             .describe(if FLAPPING_TERMS.contains(&k) {
                 "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead"
             } else {
-                "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude"
+                "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further"
             })
             .non_finite_allowed(),
             Slot::EstimateCi95(k),
@@ -474,7 +474,7 @@ fn build() -> NnrfcVariables {
             )
             .of_type(VarType::Boolean)
             .initial(Initial::Calculated)
-            .describe("whether the latest estimate was taken")
+            .describe("whether the latest estimate moved the value in use: taken (.ok, plausible) or, not .ok, its interval ruling that value out (bound_shift)")
             .depends_on(&[]),
             Slot::FromEstimate(k),
         );
