@@ -134,10 +134,10 @@
     <ScalarVariable name="B_lat.ok" valueReference="35" description="whether the estimate is valid (estimator.fmu's .ok)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="L_b1.ci95_fit" valueReference="40" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further" causality="input" variability="discrete">
+    <ScalarVariable name="L_b1.ci95_fit" valueReference="40" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; with bound_shift (off by default) one that is not .ok keeps the value in use within bound_shift of these of it" causality="input" variability="discrete">
       <Real unit="1/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="M_a1.ci95_fit" valueReference="41" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further" causality="input" variability="discrete">
+    <ScalarVariable name="M_a1.ci95_fit" valueReference="41" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; with bound_shift (off by default) one that is not .ok keeps the value in use within bound_shift of these of it" causality="input" variability="discrete">
       <Real unit="1/s2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="A_a1.ci95_fit" valueReference="42" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
@@ -146,10 +146,10 @@
     <ScalarVariable name="B_b1.ci95_fit" valueReference="43" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="A_lon.ci95_fit" valueReference="44" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further" causality="input" variability="discrete">
+    <ScalarVariable name="A_lon.ci95_fit" valueReference="44" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; with bound_shift (off by default) one that is not .ok keeps the value in use within bound_shift of these of it" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="B_lat.ci95_fit" valueReference="45" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further" causality="input" variability="discrete">
+    <ScalarVariable name="B_lat.ci95_fit" valueReference="45" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; with bound_shift (off by default) one that is not .ok keeps the value in use within bound_shift of these of it" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="trim_speed" valueReference="100" description="forward speed of the flight condition the a priori model is trimmed at" causality="parameter" variability="fixed">

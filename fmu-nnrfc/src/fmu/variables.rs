@@ -244,7 +244,7 @@ fn build() -> NnrfcVariables {
             .describe(if FLAPPING_TERMS.contains(&k) {
                 "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead"
             } else {
-                "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; one that is not .ok lowers the magnitude in use to bound_shift of these beyond it when the value in use lies further"
+                "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; with bound_shift (off by default) one that is not .ok keeps the value in use within bound_shift of these of it"
             })
             .non_finite_allowed(),
             Slot::EstimateCi95(k),
