@@ -60,7 +60,7 @@ pub struct Acceptance {
 
 impl Acceptance {
     /// Within `range`, the estimate itself, nothing from estimates that are not `.ok`.
-    pub fn within(range: (f64, f64)) -> Self {
+    pub const fn within(range: (f64, f64)) -> Self {
         Self {
             range,
             interval_shift: 0.0,
@@ -142,7 +142,7 @@ impl Gate {
                 let t = self.target / self.apriori;
                 let usable = bound_shift > 0.0
                     && e.ci95 > 0.0
-                    && e.ci95.abs() <= bound_width * e.value.abs()
+                    && e.ci95 <= bound_width * e.value.abs()
                     && q > 0.0;
                 let edge = if high < t { high } else { low };
                 if usable && (high < t || low > t) && (range.0..=range.1).contains(&edge) {
@@ -187,6 +187,9 @@ impl Gate {
 mod tests {
     use super::*;
 
+    /// Estimates taken from a quarter to four times a priori, as they come.
+    const WIDE: Acceptance = Acceptance::within((0.25, 4.0));
+
     fn est(value: f64, ok: bool) -> Option<Estimate> {
         Some(Estimate {
             value,
@@ -198,56 +201,20 @@ mod tests {
     #[test]
     fn only_valid_plausible_estimates_move_the_value() {
         let mut g = Gate::new(35.0);
-        g.update(
-            est(20.0, false),
-            &Acceptance::within((0.25, 4.0)),
-            0.0,
-            0.0,
-            0.02,
-        );
+        g.update(est(20.0, false), &WIDE, 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotOk));
-        g.update(
-            est(f64::NAN, true),
-            &Acceptance::within((0.25, 4.0)),
-            0.0,
-            0.0,
-            0.02,
-        );
+        g.update(est(f64::NAN, true), &WIDE, 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::NotFinite));
-        g.update(
-            est(-20.0, true),
-            &Acceptance::within((0.25, 4.0)),
-            0.0,
-            0.0,
-            0.02,
-        );
+        g.update(est(-20.0, true), &WIDE, 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (35.0, Verdict::Implausible));
-        g.update(
-            est(200.0, true),
-            &Acceptance::within((0.25, 4.0)),
-            0.0,
-            0.0,
-            0.02,
-        );
+        g.update(est(200.0, true), &WIDE, 0.0, 0.0, 0.02);
         assert_eq!(g.verdict(), Verdict::Implausible);
-        g.update(
-            est(17.5, true),
-            &Acceptance::within((0.25, 4.0)),
-            0.0,
-            0.0,
-            0.02,
-        );
+        g.update(est(17.5, true), &WIDE, 0.0, 0.0, 0.02);
         assert_eq!((g.value(), g.verdict()), (17.5, Verdict::Accepted));
         // The last good value is kept when the estimator stops.
-        g.update(
-            est(0.0, false),
-            &Acceptance::within((0.25, 4.0)),
-            0.0,
-            0.0,
-            0.02,
-        );
+        g.update(est(0.0, false), &WIDE, 0.0, 0.0, 0.02);
         assert_eq!(g.value(), 17.5);
-        g.update(None, &Acceptance::within((0.25, 4.0)), 0.0, 0.0, 0.02);
+        g.update(None, &WIDE, 0.0, 0.0, 0.02);
         assert_eq!(g.value(), 17.5);
     }
 
@@ -257,23 +224,11 @@ mod tests {
         let rate = std::f64::consts::LN_2;
         // An estimate of a quarter, taken at once (tau 0): 50 steps = 1 s only halve it.
         for _ in 0..50 {
-            g.update(
-                est(8.75, true),
-                &Acceptance::within((0.25, 4.0)),
-                0.0,
-                rate,
-                0.02,
-            );
+            g.update(est(8.75, true), &WIDE, 0.0, rate, 0.02);
         }
         assert!((g.value() - 17.5).abs() < 1e-9, "{}", g.value());
         // Rising (a lower loop gain) is not limited.
-        g.update(
-            est(35.0, true),
-            &Acceptance::within((0.25, 4.0)),
-            0.0,
-            rate,
-            0.02,
-        );
+        g.update(est(35.0, true), &WIDE, 0.0, rate, 0.02);
         assert_eq!(g.value(), 35.0);
     }
 
@@ -281,13 +236,7 @@ mod tests {
     fn the_value_lags_with_the_time_constant() {
         let mut g = Gate::new(10.0);
         for _ in 0..25 {
-            g.update(
-                est(20.0, true),
-                &Acceptance::within((0.25, 4.0)),
-                0.5,
-                0.0,
-                0.02,
-            );
+            g.update(est(20.0, true), &WIDE, 0.5, 0.0, 0.02);
         }
         let expected = 20.0 - 10.0 * (-1.0f64).exp();
         assert!((g.value() - expected).abs() < 1e-9, "{}", g.value());
