@@ -267,6 +267,8 @@ fn settings_out_of_range_are_refused() {
         ("cyclic_limit", 0.0),
         ("roll.zeta", -1.0),
         ("roll.learning_rate", f64::NAN),
+        ("bound_shift", -1.0),
+        ("bound_width", f64::NAN),
     ] {
         let mut inst = import
             .instantiate_cs("nnrfc", false, true)
