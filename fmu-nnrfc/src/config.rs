@@ -95,6 +95,17 @@ pub struct Config {
     /// The flapping terms A_a1, B_b1 (−1/τ_e, rotor properties no fault here changes) are
     /// accepted only within this tighter factor of a priori (1).
     pub rotor_ratio: f64,
+    /// ... and only when the estimate lies more than this many of its `.ci95_fit`
+    /// half-widths from the a priori value (1: its 95% interval excludes a priori),
+    /// otherwise the a priori value is used (0: any estimate within the ratio). A test of
+    /// the a priori value as the hypothesis: from a state trained in turbulence without
+    /// excitation an A_a1 of -6.86 +- 1.61 (truth -8.35, inside the ratio) was taken and
+    /// kept, and a doubled longitudinal control power then cycled the pitch loop (1.34 deg
+    /// RMS); at 1 every trained state holds k 0.5-2.5 at both actuators, the Monte Carlo's
+    /// fault goals are met as often (lateral 439, longitudinal 448 of 450 over nine seeds,
+    /// 441 and 448 at 0), and the pitch error before the fault is below plain DI's in 1298
+    /// of 1350 pairs (1330 at 0; median ratio 0.824 against 0.820).
+    pub rotor_significance: f64,
     /// The fastest the loop gain may rise through a derivative in use falling (a
     /// logarithmic rate, 1/s: ln 2 lets it double in no less than a second; 0: no limit).
     pub gain_rise_rate: f64,
@@ -125,11 +136,11 @@ pub struct Config {
     /// is within the acceptance range (0, off: an estimate that is not `.ok` is ignored; 1:
     /// its 95% interval). Off because it costs margins: flown at 1 it met the lateral and
     /// longitudinal fault goals in all 450 Monte Carlo flights of nine seeds each (441 and
-    /// 448 off), the halved B_lat no longer waiting 20-30 s for `.ok`, but in noisy closed
-    /// loop without excitation the estimate undershoots B_lat (errors in variables, which the
-    /// fit interval leaves out) and the value in use follows it down: a 100 ms lateral delay
-    /// was lost from four of the twelve states trained in turbulence (README, nnrfc.fmu,
-    /// "Derivatives").
+    /// 448 off; both with `rotor_significance` 0), the halved B_lat no longer waiting
+    /// 20-30 s for `.ok`, but in noisy closed loop without excitation the estimate
+    /// undershoots B_lat (errors in variables, which the fit interval leaves out) and the
+    /// value in use follows it down: a 100 ms lateral delay was lost from four of the twelve
+    /// states trained in turbulence (README, nnrfc.fmu, "Derivatives").
     pub bound_shift: f64,
     /// ... only if its `.ci95_fit` half-width is at most this fraction of its value (1):
     /// 0.5, twice the quarter `.ok` allows. Without it, in the loop that a 100 ms actuator
@@ -179,6 +190,7 @@ impl Default for Config {
             estimate_ratio: 3.0,
             estimate_floor: 0.45,
             rotor_ratio: 1.3,
+            rotor_significance: 1.0,
             adaptive_bandwidth: 30.0,
             gain_rise_rate: 0.0,
             interval_shift: 0.5,
@@ -434,6 +446,14 @@ pub const SETTINGS: &[Field<Config>] = &[
         0.0..=10.0,
         "1",
         "an estimate that is not .ok bounds the value in use (bound_shift) only if its ci95_fit half-width is at most this fraction of its value (0.5: twice the quarter estimator.fmu's .ok allows)"
+    ),
+    field!(
+        Config,
+        "rotor_significance",
+        rotor_significance,
+        0.0..=10.0,
+        "1",
+        "a .ok estimate of A_a1 or B_b1 within rotor_ratio is used only if it lies more than this many of its ci95_fit half-widths from the a priori value, else the a priori value is used (1, the default: its 95% interval must exclude a priori; 0: any estimate within rotor_ratio)"
     ),
 ];
 

@@ -487,13 +487,17 @@ impl Controller {
         for (k, (g, e)) in self.gates.iter_mut().zip(estimates).enumerate() {
             let e = if cfg.use_estimates { *e } else { None };
             let rule = if FLAPPING_TERMS.contains(&k) {
-                Acceptance::within((1.0 / cfg.rotor_ratio, cfg.rotor_ratio))
+                Acceptance {
+                    significance: cfg.rotor_significance,
+                    ..Acceptance::within((1.0 / cfg.rotor_ratio, cfg.rotor_ratio))
+                }
             } else {
                 Acceptance {
                     range: (cfg.estimate_floor, cfg.estimate_ratio),
                     interval_shift: cfg.interval_shift,
                     bound_shift: cfg.bound_shift,
                     bound_width: cfg.bound_width,
+                    significance: 0.0,
                 }
             };
             g.update(e, &rule, cfg.estimate_tau, cfg.gain_rise_rate, h);

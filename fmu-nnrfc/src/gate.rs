@@ -10,7 +10,8 @@
 //! is not `.ok` is not taken, but where asked its interval still counts as evidence against
 //! the value in use: when that value lies outside the interval (a derivative that has just
 //! changed, whose interval is still too wide for `.ok`), the value moves to the interval's
-//! nearer edge.
+//! nearer edge. Where asked, a `.ok` estimate whose interval holds the a priori value is no
+//! evidence against it, and the a priori value stays in use (a significance test).
 
 use serde::{Deserialize, Serialize};
 
@@ -38,6 +39,8 @@ pub enum Verdict {
     /// `.ok` is false, but the interval rules out the value in use, which moved to the
     /// interval's nearer edge.
     Bounded,
+    /// `.ok`, but within the significance band of the a priori value, which is kept.
+    Consistent,
     /// NaN or infinite.
     NotFinite,
     /// The opposite sign of the a priori value, or beyond the ratio.
@@ -56,6 +59,9 @@ pub struct Acceptance {
     pub bound_shift: f64,
     /// ... if its half-width is at most this fraction of its value.
     pub bound_width: f64,
+    /// A `.ok` estimate within this many half-widths of the a priori value is not evidence
+    /// against it: the target is the a priori value (0: never).
+    pub significance: f64,
 }
 
 impl Acceptance {
@@ -66,6 +72,7 @@ impl Acceptance {
             interval_shift: 0.0,
             bound_shift: 0.0,
             bound_width: 0.0,
+            significance: 0.0,
         }
     }
 }
@@ -105,7 +112,8 @@ impl Gate {
     /// rate: ln 2 halves it in no less than a second; 0 or infinite: no limit). A `.ok`
     /// estimate within the acceptance range is taken, its target the estimate moved
     /// `interval_shift` half-widths (`ci95`) toward the larger magnitude, kept within the
-    /// range. An estimate of the a priori sign that is not `.ok` but reports an interval no
+    /// range, unless it lies within `significance` half-widths of the a priori value: then
+    /// the target is the a priori value. An estimate of the a priori sign that is not `.ok` but reports an interval no
     /// wider than `bound_width` of its value, with the target outside the estimate ±
     /// `bound_shift` half-widths, moves the target to that band's nearer edge if the edge is
     /// in the range.
@@ -122,6 +130,7 @@ impl Gate {
             interval_shift,
             bound_shift,
             bound_width,
+            significance,
         } = *rule;
         self.verdict = match estimate {
             None => Verdict::Disabled,
@@ -154,7 +163,15 @@ impl Gate {
             }
             Some(e) => {
                 let q = e.value / self.apriori;
-                if q > 0.0 && q <= range.1 && q >= range.0 {
+                if q > 0.0
+                    && q <= range.1
+                    && q >= range.0
+                    && significance > 0.0
+                    && (e.value - self.apriori).abs() <= significance * e.ci95
+                {
+                    self.target = self.apriori;
+                    Verdict::Consistent
+                } else if q > 0.0 && q <= range.1 && q >= range.0 {
                     let shifted = q * (1.0 + interval_shift * (e.ci95 / e.value).abs());
                     self.target = self.apriori * shifted.clamp(range.0, range.1);
                     Verdict::Accepted
@@ -301,6 +318,7 @@ mod tests {
                     interval_shift: 0.5,
                     bound_shift,
                     bound_width: 0.5,
+                    significance: 0.0,
                 },
                 0.0,
                 0.0,
@@ -364,11 +382,45 @@ mod tests {
                 interval_shift: 0.5,
                 bound_shift: 1.0,
                 bound_width: 0.5,
+                significance: 0.0,
             },
             0.0,
             0.0,
             0.02,
         );
         expect(&g, -18.0, Verdict::Accepted);
+    }
+
+    /// With a significance of 1, a `.ok` flapping estimate whose interval holds the a priori
+    /// value leaves (or puts) the a priori value in use; one whose interval excludes it is
+    /// taken; a significance of 0 takes both.
+    #[test]
+    fn an_estimate_whose_interval_holds_the_apriori_value_is_not_taken() {
+        let ok = |value: f64, ci95: f64| {
+            Some(Estimate {
+                value,
+                ok: true,
+                ci95,
+            })
+        };
+        let rule = |significance| Acceptance {
+            significance,
+            ..Acceptance::within((1.0 / 1.3, 1.3))
+        };
+        let mut g = Gate::new(-8.35);
+        // The trained hover state that lost k = 2: -6.86 +- 1.61 holds -8.35.
+        g.update(ok(-6.86, 1.61), &rule(1.0), 0.0, 0.0, 0.02);
+        assert_eq!((g.value(), g.verdict()), (-8.35, Verdict::Consistent));
+        g.update(ok(-6.86, 1.61), &rule(0.0), 0.0, 0.0, 0.02);
+        assert_eq!((g.value(), g.verdict()), (-6.86, Verdict::Accepted));
+        // Back to a priori once an estimate is consistent with it again.
+        g.update(ok(-8.0, 0.5), &rule(1.0), 0.0, 0.0, 0.02);
+        assert_eq!((g.value(), g.verdict()), (-8.35, Verdict::Consistent));
+        // A time constant 20% longer, identified to +-0.5: taken.
+        g.update(ok(-6.96, 0.5), &rule(1.0), 0.0, 0.0, 0.02);
+        assert_eq!((g.value(), g.verdict()), (-6.96, Verdict::Accepted));
+        // Without an interval (not connected) nothing is consistent but a priori itself.
+        g.update(ok(-8.0, 0.0), &rule(1.0), 0.0, 0.0, 0.02);
+        assert_eq!((g.value(), g.verdict()), (-8.0, Verdict::Accepted));
     }
 }

@@ -140,10 +140,10 @@
     <ScalarVariable name="M_a1.ci95_fit" valueReference="41" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; with bound_shift (off by default) one that is not .ok keeps the value in use within bound_shift of these of it" causality="input" variability="discrete">
       <Real unit="1/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="A_a1.ci95_fit" valueReference="42" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
+    <ScalarVariable name="A_a1.ci95_fit" valueReference="42" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit; 0 when not connected): a .ok estimate of this flapping term is used only if the a priori value lies more than rotor_significance of these from it" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="B_b1.ci95_fit" valueReference="43" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead" causality="input" variability="discrete">
+    <ScalarVariable name="B_b1.ci95_fit" valueReference="43" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit; 0 when not connected): a .ok estimate of this flapping term is used only if the a priori value lies more than rotor_significance of these from it" causality="input" variability="discrete">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="A_lon.ci95_fit" valueReference="44" description="half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; with bound_shift (off by default) one that is not .ok keeps the value in use within bound_shift of these of it" causality="input" variability="discrete">
@@ -238,6 +238,9 @@
     </ScalarVariable>
     <ScalarVariable name="bound_width" valueReference="128" description="an estimate that is not .ok bounds the value in use (bound_shift) only if its ci95_fit half-width is at most this fraction of its value (0.5: twice the quarter estimator.fmu's .ok allows)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_significance" valueReference="129" description="a .ok estimate of A_a1 or B_b1 within rotor_ratio is used only if it lies more than this many of its ci95_fit half-widths from the a priori value, else the a priori value is used (1, the default: its 95% interval must exclude a priori; 0: any estimate within rotor_ratio)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="10" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="trim.phi" valueReference="150" description="roll angle at trim of the a priori model" causality="calculatedParameter" variability="fixed">
       <Real unit="rad"/>
@@ -354,22 +357,21 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 8 10 11"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 9 12"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 8 10 11"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 9 12"/>
       <Unknown index="73" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="76" dependencies=""/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 8 10"/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 9"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 8 10"/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 9"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 8 10"/>
+      <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="85" dependencies=""/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6"/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
@@ -381,9 +383,9 @@
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
@@ -420,6 +422,7 @@
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
+      <Unknown index="97"/>
     </InitialUnknowns>
   </ModelStructure>
 

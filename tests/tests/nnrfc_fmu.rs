@@ -173,8 +173,9 @@ fn an_accepted_estimate_is_moved_half_its_interval_toward_the_lower_loop_gain() 
     // The estimator's .ci95 wired in as closed_loop.ssp wires it: at the default
     // interval_shift of 0.5, an accepted B_lat of 0.75 of a priori with a half-width of 0.2
     // is used as 0.85 (the loop gain raised by 18%, not by a third); the flapping term A_a1
-    // is used as estimated (held within rotor_ratio instead); a NaN half-width claiming to
-    // be valid is not taken.
+    // is not moved by its interval but taken only if the interval excludes the a priori value
+    // (rotor_significance 1): 1.1 times a priori +- 0.2 is not, +- 0.05 is; a NaN half-width
+    // claiming to be valid is not taken.
     let (import, vr) = import();
     let mut inst = initialized(&import, &[(vr["estimate_tau"], 0.0)]);
     let ins: Vec<u32> = INPUTS.iter().map(|n| vr[*n]).collect();
@@ -201,13 +202,10 @@ fn an_accepted_estimate_is_moved_half_its_interval_toward_the_lower_loop_gain() 
         "{used} of {b_lat}"
     );
     let used = real(&mut inst, vr["model.A_a1"]);
-    assert!(
-        (used - 1.1 * a_a1).abs() < 1e-9 * a_a1.abs(),
-        "{used} of {a_a1}"
-    );
+    assert_eq!(used, a_a1, "the interval holds a priori");
     inst.set_real(
-        &[vr["B_lat"], vr["B_lat.ci95_fit"]],
-        &[0.6 * b_lat, f64::NAN],
+        &[vr["B_lat"], vr["B_lat.ci95_fit"], vr["A_a1.ci95_fit"]],
+        &[0.6 * b_lat, f64::NAN, 0.05 * a_a1.abs()],
     )
     .expect("estimate");
     CoSimulation::do_step(&inst, STEP, STEP, true).expect("step");
@@ -215,6 +213,11 @@ fn an_accepted_estimate_is_moved_half_its_interval_toward_the_lower_loop_gain() 
     assert!(
         (used - 0.85 * b_lat).abs() < 1e-9 * b_lat,
         "{used} of {b_lat}"
+    );
+    let used = real(&mut inst, vr["model.A_a1"]);
+    assert!(
+        (used - 1.1 * a_a1).abs() < 1e-9 * a_a1.abs(),
+        "{used} of {a_a1}"
     );
     let mut from = [1];
     inst.get_boolean(&[vr["from_estimate.B_lat"]], &mut from)

@@ -55,22 +55,21 @@ fn roll_rms_after(spec: &RunSpec) -> f64 {
         .expect("the metric has a value")
 }
 
-/// Seed 20261224, samples 1 and 2 (sensor noise 4.9% and 4.4%, light turbulence): the two
-/// worst lateral flights of nine seeds at the defaults (0.747 and 0.742 of plain DI's roll
-/// error after the fault, goal at most ½), where the gate keeps the a priori B_lat, twice the
-/// plant's, while the estimate is not `.ok`. With `bound_shift` 1 (off by default: it costs
-/// margins from trained states, README) the interval's edge is taken and both meet the goal.
+/// Seed 20261224, sample 43 (sensor noise 5.0%, W20 7.2 m/s, the fault at 21.6 s): the
+/// worst lateral flight of that seed at the defaults (0.696 of plain DI's roll error after
+/// the fault, goal at most ½), where the gate keeps the a priori B_lat, twice the plant's,
+/// while the estimate is not `.ok`. With `bound_shift` 1 (off by default: it costs margins
+/// from trained states, README) the interval's edge is taken and it meets the goal (0.193).
 #[test]
 fn a_halved_b_lat_too_uncertain_for_ok_is_flown_at_its_intervals_edge_only_when_asked() {
     let runs = runs(20261224);
-    for sample in [1, 2] {
-        let di = roll_rms_after(lateral(&runs, sample, "plain_di"));
-        let nnrfc = lateral(&runs, sample, "nnrfc");
-        let shipped = roll_rms_after(nnrfc) / di;
-        let bounded = roll_rms_after(&with_bound_shift(nnrfc, 1.0)) / di;
-        assert!(
-            shipped > 0.5 && bounded <= 0.5,
-            "sample {sample}: NN-RFC / plain DI {shipped:.3} shipped, {bounded:.3} with the bound"
-        );
-    }
+    let sample = 43;
+    let di = roll_rms_after(lateral(&runs, sample, "plain_di"));
+    let nnrfc = lateral(&runs, sample, "nnrfc");
+    let shipped = roll_rms_after(nnrfc) / di;
+    let bounded = roll_rms_after(&with_bound_shift(nnrfc, 1.0)) / di;
+    assert!(
+        shipped > 0.5 && bounded <= 0.5,
+        "sample {sample}: NN-RFC / plain DI {shipped:.3} shipped, {bounded:.3} with the bound"
+    );
 }

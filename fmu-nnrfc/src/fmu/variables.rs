@@ -242,7 +242,7 @@ fn build() -> NnrfcVariables {
             .start(Start::Real(0.0))
             .unit(unit)
             .describe(if FLAPPING_TERMS.contains(&k) {
-                "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit): not used, this flapping term is held within rotor_ratio instead"
+                "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit; 0 when not connected): a .ok estimate of this flapping term is used only if the a priori value lies more than rotor_significance of these from it"
             } else {
                 "half-width of the estimator's fit interval (estimator.fmu's .ci95_fit: its 95% interval before the errors-in-variables allowance; 0 when not connected): an accepted estimate is moved interval_shift of these toward the larger magnitude; with bound_shift (off by default) one that is not .ok keeps the value in use within bound_shift of these of it"
             })
