@@ -167,6 +167,11 @@ pub struct FlightPlan {
     /// (true) or only the sensed accelerations they identify (false: a hypothesis of the
     /// reproduction, the states then noise-free).
     pub noisy_states: bool,
+    /// Whether the sensor noise reaches the flapping angles and their rates (true) or only
+    /// the variables thesis 4.1.4 lists as recorded by the flight-test instrumentation
+    /// (false: attitude, rates, accelerations and velocities; a1, b1, a1', b1' taken from
+    /// the simulation noise-free, a hypothesis of the reproduction).
+    pub noisy_flapping: bool,
     /// The additive part of the sensor noise as a multiple of the plant's (1; 0: the noise
     /// multiplicative only, a hypothesis of the reproduction: the thesis gives "a mixture of
     /// additive and multiplicative noise" without the shares).
@@ -185,6 +190,7 @@ impl FlightPlan {
             sensor_noise: NOISY_SENSOR_NOISE,
         },
         noisy_states: true,
+        noisy_flapping: true,
         additive_noise: 1.0,
     };
 
@@ -222,7 +228,12 @@ pub fn simulate_planned(
     };
     fly_plant(
         SPEEDS[speed_index],
-        (plan.air(case), plan.noisy_states, plan.additive_noise),
+        (
+            plan.air(case),
+            plan.noisy_states,
+            plan.noisy_flapping,
+            plan.additive_noise,
+        ),
         seed,
         flight.gyro,
         plan.steps,
@@ -241,7 +252,7 @@ pub fn simulate_schedule(
 ) -> Result<FlightData, EvalError> {
     fly_plant(
         speed,
-        (FlightPlan::EVALUATION.air(case), true, 1.0),
+        (FlightPlan::EVALUATION.air(case), true, true, 1.0),
         seed,
         true,
         steps,
@@ -268,10 +279,11 @@ impl Air {
 
 /// Flies the plant at `speed` (m/s) in `air` for `steps` steps with `controls(t)`, the
 /// networks' state inputs sensed with the noise when `noisy_states`, noise-free otherwise,
-/// the noise's additive part `additive_noise` times the plant's.
+/// the flapping angles and rates noise-free unless `noisy_flapping`, the noise's additive
+/// part `additive_noise` times the plant's.
 fn fly_plant(
     speed: f64,
-    (air, noisy_states, additive_noise): (Air, bool, f64),
+    (air, noisy_states, noisy_flapping, additive_noise): (Air, bool, bool, f64),
     seed: u64,
     gyro_on: bool,
     steps: usize,
@@ -309,12 +321,14 @@ fn fly_plant(
         let outputs = plant.outputs();
         let s = &outputs.sensed;
         let q = if noisy_states { s } else { &outputs.truth };
+        let f = if noisy_flapping { q } else { &outputs.truth };
+        let g = if noisy_flapping { s } else { &outputs.truth };
         // Sensed order: u v w phi theta psi p q r a1 b1 ax ay az p_dot q_dot r_dot a1_dot b1_dot.
         let inputs = [
-            q[0], q[1], q[2], q[6], q[7], q[8], q[3], q[4], q[9], q[10], c[0], c[1], c[2], c[3],
+            q[0], q[1], q[2], q[6], q[7], q[8], q[3], q[4], f[9], f[10], c[0], c[1], c[2], c[3],
             c[4],
         ];
-        let channels = [s[11], s[12], s[13], s[14], s[15], s[16], s[17], s[18]];
+        let channels = [s[11], s[12], s[13], s[14], s[15], s[16], g[17], g[18]];
         samples.push((inputs, channels));
         plant.controls = Controls::from_array(c);
         plant

@@ -60,3 +60,29 @@ fn stack_150_reproduces_the_study_s_hover_counts_where_it_counts_many() {
     assert!(md.contains("### Z_col at 0 m/s, thesis Table 4.9"), "{md}");
     assert!(md.contains("/ 351(397)"), "{md}");
 }
+
+/// The noisy flight with the flapping noise-free (`--flapping-noise-free`) differs from the
+/// noisy flight only in a1, b1 and their rates: the other inputs and channels carry the same
+/// noise, bit for bit (the same turbulence and noise draws), the flapping signals none.
+#[test]
+fn the_flapping_noise_free_hypothesis_changes_only_the_flapping_signals() {
+    use evaluation::estimation::{FlightPlan, simulate_planned};
+    let plan = FlightPlan::EVALUATION;
+    let clean = FlightPlan {
+        noisy_flapping: false,
+        ..plan
+    };
+    let noisy = simulate_planned(0, Case::Noisy, 3, plan).expect("noisy flight");
+    let quiet = simulate_planned(0, Case::Noisy, 3, clean).expect("flapping noise-free");
+    let mut moved = 0;
+    for ((xa, ya), (xb, yb)) in noisy.samples.iter().zip(&quiet.samples) {
+        for i in (0..xa.len()).filter(|&i| i != 8 && i != 9) {
+            assert_eq!(xa[i].to_bits(), xb[i].to_bits(), "input {i}");
+        }
+        for c in 0..6 {
+            assert_eq!(ya[c].to_bits(), yb[c].to_bits(), "channel {c}");
+        }
+        moved += usize::from(xa[8] != xb[8] && ya[6] != yb[6]);
+    }
+    assert!(moved > noisy.samples.len() / 2, "{moved} steps");
+}

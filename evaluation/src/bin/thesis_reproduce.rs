@@ -82,6 +82,10 @@ struct Options {
     /// the networks take as inputs noise-free (to measure a hypothesis).
     #[arg(long)]
     noise_on_outputs_only: bool,
+    /// In the noisy case keep the flapping angles and their rates noise-free, the noise on
+    /// the variables thesis 4.1.4 lists as recorded only (to measure a hypothesis).
+    #[arg(long)]
+    flapping_noise_free: bool,
     /// Pad the window with zeros, a Simulink Buffer block's default initial condition,
     /// instead of the trim sample (to measure a hypothesis).
     #[arg(long)]
@@ -129,6 +133,7 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.set_additive_noise(o.additive_noise)?;
     grid.set_references(&o.reference)?;
     grid.plan.noisy_states = !o.noise_on_outputs_only;
+    grid.plan.noisy_flapping = !o.flapping_noise_free;
     grid.shipped = o.shipped;
     grid.appendix_c_rows = o.appendix_c_rows;
     let counts = fly(&grid)?;
@@ -216,6 +221,9 @@ fn departures(grid: &Grid) -> String {
     }
     if !grid.plan.noisy_states {
         d.push("the sensor noise on the accelerations only".to_string());
+    }
+    if !grid.plan.noisy_flapping {
+        d.push("the flapping angles and rates noise-free".to_string());
     }
     for &(k, value) in &grid.references {
         d.push(format!(
