@@ -172,6 +172,10 @@ pub struct FlightPlan {
     /// (false: attitude, rates, accelerations and velocities; a1, b1, a1', b1' taken from
     /// the simulation noise-free, a hypothesis of the reproduction).
     pub noisy_flapping: bool,
+    /// Steps each sensor-noise draw is held for (1: a fresh draw every step; 5: held 0.1 s,
+    /// as a Simulink Band-Limited White Noise block's default sample time would hold it, a
+    /// hypothesis of the reproduction).
+    pub noise_hold: usize,
     /// The additive part of the sensor noise as a multiple of the plant's (1; 0: the noise
     /// multiplicative only, a hypothesis of the reproduction: the thesis gives "a mixture of
     /// additive and multiplicative noise" without the shares).
@@ -191,6 +195,7 @@ impl FlightPlan {
         },
         noisy_states: true,
         noisy_flapping: true,
+        noise_hold: 1,
         additive_noise: 1.0,
     };
 
@@ -228,12 +233,13 @@ pub fn simulate_planned(
     };
     fly_plant(
         SPEEDS[speed_index],
-        (
-            plan.air(case),
-            plan.noisy_states,
-            plan.noisy_flapping,
-            plan.additive_noise,
-        ),
+        Sensing {
+            air: plan.air(case),
+            noisy_states: plan.noisy_states,
+            noisy_flapping: plan.noisy_flapping,
+            noise_hold: plan.noise_hold,
+            additive_noise: plan.additive_noise,
+        },
         seed,
         flight.gyro,
         plan.steps,
@@ -252,7 +258,13 @@ pub fn simulate_schedule(
 ) -> Result<FlightData, EvalError> {
     fly_plant(
         speed,
-        (FlightPlan::EVALUATION.air(case), true, true, 1.0),
+        Sensing {
+            air: FlightPlan::EVALUATION.air(case),
+            noisy_states: true,
+            noisy_flapping: true,
+            noise_hold: 1,
+            additive_noise: 1.0,
+        },
         seed,
         true,
         steps,
@@ -277,18 +289,37 @@ impl Air {
     };
 }
 
-/// Flies the plant at `speed` (m/s) in `air` for `steps` steps with `controls(t)`, the
-/// networks' state inputs sensed with the noise when `noisy_states`, noise-free otherwise,
-/// the flapping angles and rates noise-free unless `noisy_flapping`, the noise's additive
-/// part `additive_noise` times the plant's.
+/// How a flight's signals are sensed: its air, and where and how the sensor noise enters.
+#[derive(Debug, Clone, Copy)]
+struct Sensing {
+    air: Air,
+    /// The networks' state inputs with the noise (else noise-free).
+    noisy_states: bool,
+    /// The flapping angles and rates with the noise (else noise-free).
+    noisy_flapping: bool,
+    /// Steps each noise draw is held for (at least 1).
+    noise_hold: usize,
+    /// The noise's additive part as a multiple of the plant's.
+    additive_noise: f64,
+}
+
+/// Flies the plant at `speed` (m/s) for `steps` steps with `controls(t)`, sensed as
+/// `sensing` says.
 fn fly_plant(
     speed: f64,
-    (air, noisy_states, noisy_flapping, additive_noise): (Air, bool, bool, f64),
+    sensing: Sensing,
     seed: u64,
     gyro_on: bool,
     steps: usize,
     controls: impl Fn(f64) -> [f64; 5],
 ) -> Result<FlightData, EvalError> {
+    let Sensing {
+        air,
+        noisy_states,
+        noisy_flapping,
+        noise_hold,
+        additive_noise,
+    } = sensing;
     let config = PlantConfig {
         trim_speed: speed,
         turbulence_w20: air.turbulence_w20,
@@ -315,11 +346,27 @@ fn fly_plant(
         *r = find(d.name)?;
     }
     let mut samples = Vec::with_capacity(steps);
+    let mut held = [0.0; xcell::sensors::N_SENSED];
     for k in 0..steps {
         let t = k as f64 * STEP;
         let c = controls(t);
         let outputs = plant.outputs();
-        let s = &outputs.sensed;
+        if k % noise_hold.max(1) == 0 {
+            for (h, (s, t)) in held
+                .iter_mut()
+                .zip(outputs.sensed.iter().zip(&outputs.truth))
+            {
+                *h = s - t;
+            }
+        }
+        let sensed: [f64; xcell::sensors::N_SENSED] =
+            std::array::from_fn(|i| outputs.truth[i] + held[i]);
+        // A draw step senses as the plant does; between draws the held noise stands in.
+        let s = if k % noise_hold.max(1) == 0 {
+            &outputs.sensed
+        } else {
+            &sensed
+        };
         let q = if noisy_states { s } else { &outputs.truth };
         let f = if noisy_flapping { q } else { &outputs.truth };
         let g = if noisy_flapping { s } else { &outputs.truth };

@@ -86,3 +86,23 @@ fn the_flapping_noise_free_hypothesis_changes_only_the_flapping_signals() {
     }
     assert!(moved > noisy.samples.len() / 2, "{moved} steps");
 }
+
+/// With each noise draw held for five steps (`--noise-hold 5`) the noisy flight is the
+/// plain noisy flight at every fifth step, where a draw is taken, and differs in between,
+/// where the held draw stands in for the fresh one.
+#[test]
+fn a_held_noise_draw_is_the_fresh_one_at_every_fifth_step_only() {
+    use evaluation::estimation::{FlightPlan, simulate_planned};
+    let plan = FlightPlan::EVALUATION;
+    let held = FlightPlan {
+        noise_hold: 5,
+        ..plan
+    };
+    let fresh = simulate_planned(0, Case::Noisy, 0, plan).expect("noisy flight");
+    let slow = simulate_planned(0, Case::Noisy, 0, held).expect("noise held");
+    for (k, ((xa, ya), (xb, yb))) in fresh.samples.iter().zip(&slow.samples).enumerate() {
+        let same = xa.iter().zip(xb).all(|(a, b)| a.to_bits() == b.to_bits())
+            && ya.iter().zip(yb).all(|(a, b)| a.to_bits() == b.to_bits());
+        assert_eq!(same, k % 5 == 0, "step {k}");
+    }
+}

@@ -86,6 +86,11 @@ struct Options {
     /// the variables thesis 4.1.4 lists as recorded only (to measure a hypothesis).
     #[arg(long)]
     flapping_noise_free: bool,
+    /// In the noisy case hold each sensor-noise draw for this many 20 ms steps (1: a fresh
+    /// draw every step; 5: 0.1 s, a Simulink Band-Limited White Noise block's default
+    /// sample time; to measure a hypothesis).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=500))]
+    noise_hold: u64,
     /// Pad the window with zeros, a Simulink Buffer block's default initial condition,
     /// instead of the trim sample (to measure a hypothesis).
     #[arg(long)]
@@ -134,6 +139,7 @@ fn reproduce(o: &Options) -> Result<(), EvalError> {
     grid.set_references(&o.reference)?;
     grid.plan.noisy_states = !o.noise_on_outputs_only;
     grid.plan.noisy_flapping = !o.flapping_noise_free;
+    grid.plan.noise_hold = o.noise_hold as usize;
     grid.shipped = o.shipped;
     grid.appendix_c_rows = o.appendix_c_rows;
     let counts = fly(&grid)?;
@@ -224,6 +230,12 @@ fn departures(grid: &Grid) -> String {
     }
     if !grid.plan.noisy_flapping {
         d.push("the flapping angles and rates noise-free".to_string());
+    }
+    if grid.plan.noise_hold > 1 {
+        d.push(format!(
+            "each sensor-noise draw held for {} steps",
+            grid.plan.noise_hold
+        ));
     }
     for &(k, value) in &grid.references {
         d.push(format!(
