@@ -206,6 +206,17 @@ impl FlightPlan {
             Case::Noisy => self.noisy,
         }
     }
+
+    /// How this plan senses a flight in `case`.
+    fn sensing(&self, case: Case) -> Sensing {
+        Sensing {
+            air: self.air(case),
+            noisy_states: self.noisy_states,
+            noisy_flapping: self.noisy_flapping,
+            noise_hold: self.noise_hold,
+            additive_noise: self.additive_noise,
+        }
+    }
 }
 
 /// Flies `flight` at `speed` in `case` with the plant library.
@@ -233,13 +244,7 @@ pub fn simulate_planned(
     };
     fly_plant(
         SPEEDS[speed_index],
-        Sensing {
-            air: plan.air(case),
-            noisy_states: plan.noisy_states,
-            noisy_flapping: plan.noisy_flapping,
-            noise_hold: plan.noise_hold,
-            additive_noise: plan.additive_noise,
-        },
+        plan.sensing(case),
         seed,
         flight.gyro,
         plan.steps,
@@ -258,13 +263,7 @@ pub fn simulate_schedule(
 ) -> Result<FlightData, EvalError> {
     fly_plant(
         speed,
-        Sensing {
-            air: FlightPlan::EVALUATION.air(case),
-            noisy_states: true,
-            noisy_flapping: true,
-            noise_hold: 1,
-            additive_noise: 1.0,
-        },
+        FlightPlan::EVALUATION.sensing(case),
         seed,
         true,
         steps,
@@ -351,21 +350,14 @@ fn fly_plant(
         let t = k as f64 * STEP;
         let c = controls(t);
         let outputs = plant.outputs();
-        if k % noise_hold.max(1) == 0 {
-            for (h, (s, t)) in held
-                .iter_mut()
-                .zip(outputs.sensed.iter().zip(&outputs.truth))
-            {
-                *h = s - t;
-            }
-        }
-        let sensed: [f64; xcell::sensors::N_SENSED] =
-            std::array::from_fn(|i| outputs.truth[i] + held[i]);
         // A draw step senses as the plant does; between draws the held noise stands in.
+        let between: [f64; xcell::sensors::N_SENSED];
         let s = if k % noise_hold.max(1) == 0 {
+            held = std::array::from_fn(|i| outputs.sensed[i] - outputs.truth[i]);
             &outputs.sensed
         } else {
-            &sensed
+            between = std::array::from_fn(|i| outputs.truth[i] + held[i]);
+            &between
         };
         let q = if noisy_states { s } else { &outputs.truth };
         let f = if noisy_flapping { q } else { &outputs.truth };

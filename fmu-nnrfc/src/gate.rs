@@ -113,10 +113,10 @@ impl Gate {
     /// estimate within the acceptance range is taken, its target the estimate moved
     /// `interval_shift` half-widths (`ci95`) toward the larger magnitude, kept within the
     /// range, unless it lies within `significance` half-widths of the a priori value: then
-    /// the target is the a priori value. An estimate of the a priori sign that is not `.ok` but reports an interval no
-    /// wider than `bound_width` of its value, with the target outside the estimate ±
-    /// `bound_shift` half-widths, moves the target to that band's nearer edge if the edge is
-    /// in the range.
+    /// the target is the a priori value. An estimate of the a priori sign that is not `.ok`
+    /// but reports an interval no wider than `bound_width` of its value, with the target
+    /// outside the estimate ± `bound_shift` half-widths, moves the target to that band's
+    /// nearer edge if the edge is in the range.
     pub fn update(
         &mut self,
         estimate: Option<Estimate>,
@@ -163,20 +163,17 @@ impl Gate {
             }
             Some(e) => {
                 let q = e.value / self.apriori;
-                if q > 0.0
-                    && q <= range.1
-                    && q >= range.0
-                    && significance > 0.0
+                if !(q > 0.0 && q <= range.1 && q >= range.0) {
+                    Verdict::Implausible
+                } else if significance > 0.0
                     && (e.value - self.apriori).abs() <= significance * e.ci95
                 {
                     self.target = self.apriori;
                     Verdict::Consistent
-                } else if q > 0.0 && q <= range.1 && q >= range.0 {
+                } else {
                     let shifted = q * (1.0 + interval_shift * (e.ci95 / e.value).abs());
                     self.target = self.apriori * shifted.clamp(range.0, range.1);
                     Verdict::Accepted
-                } else {
-                    Verdict::Implausible
                 }
             }
         };
