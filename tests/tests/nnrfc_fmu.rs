@@ -272,6 +272,9 @@ fn settings_out_of_range_are_refused() {
         ("roll.learning_rate", f64::NAN),
         ("bound_shift", -1.0),
         ("bound_width", f64::NAN),
+        ("rotor_significance", -0.5),
+        ("rotor_significance", 11.0),
+        ("rotor_significance", f64::NAN),
     ] {
         let mut inst = import
             .instantiate_cs("nnrfc", false, true)
