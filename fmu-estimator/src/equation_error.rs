@@ -27,7 +27,7 @@
 //! standard errors, not wrong confident ones: the Cholesky factorization reports a pivot
 //! that vanishes against its column, and that coefficient's error is infinite.
 
-use crate::ols::{dot, lag_products};
+use crate::lanes::{dot, lag_products};
 use crate::signals::N_INPUTS;
 
 /// Most regressors: every input and an intercept.

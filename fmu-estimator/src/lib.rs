@@ -10,6 +10,7 @@ pub mod equation_error;
 pub mod estimator;
 pub mod extract;
 pub mod fmu;
+pub mod lanes;
 pub mod ols;
 pub mod prefilter;
 pub mod rbf;

@@ -14,6 +14,8 @@
 //! All storage is sized once for the largest problem ([`OlsWorkspace::new`]); a selection
 //! allocates nothing.
 
+use crate::lanes::{self, Job, Lanes};
+
 /// Error reduction ratios below this are rounding, not information: a double carries about
 /// 16 digits, and the bookkeeping of a selection loses a few.
 pub const MIN_ERR: f64 = 1e-13;
@@ -171,7 +173,7 @@ impl OlsWorkspace {
             return None;
         }
         let d = &d[..rows];
-        let dd = dot(d, d);
+        let dd = lanes::dot(d, d);
         if !(dd > 0.0 && dd.is_finite()) {
             return None;
         }
@@ -186,15 +188,13 @@ impl OlsWorkspace {
         self.chosen.clear();
         self.g.clear();
         self.residuals.clear();
-        for j in 0..columns {
-            let column = &mut self.q[j * rows..(j + 1) * rows];
-            column.copy_from_slice(&candidates[j * rows..(j + 1) * rows]);
-            let (e, cd) = dot_pair(column, d);
-            self.energy[j] = e;
-            self.energy0[j] = e;
-            self.qd[j] = cd;
-            self.alive[j] = e > 0.0 && e.is_finite();
-        }
+        lanes::run(Load {
+            ws: self,
+            candidates,
+            rows,
+            columns,
+            d,
+        });
         let limit = stop.max_regressors.min(columns).min(rows);
         let mut residual = dd;
         let mut best = (0, f64::INFINITY);
@@ -291,88 +291,14 @@ impl OlsWorkspace {
         d: &[f64],
         collinearity: f64,
     ) {
-        let k = self.chosen.len() - 1;
-        let h = self.energy[j];
-        let wd = self.qd[j];
-        let Self {
-            q,
-            w,
-            energy,
-            energy0,
-            qd,
-            alive,
-            alpha_by_candidate,
-            max_columns,
-            ..
-        } = self;
-        // The chosen column is copied out so that the others can be updated in place. Each
-        // column's update reads only w and itself, so updating four at a time (w loaded once
-        // for four columns) gives exactly the numbers of one at a time.
-        let w = &mut w[..rows];
-        w.copy_from_slice(&q[j * rows..(j + 1) * rows]);
-        let w = &*w;
-        let alpha = &mut alpha_by_candidate[k * *max_columns..k * *max_columns + columns];
-        let mut others = q[..columns * rows]
-            .chunks_exact_mut(rows)
-            .zip(alive.iter_mut())
-            .enumerate()
-            .filter(|(_, (_, alive))| **alive)
-            .map(|(i, (column, alive))| Candidate { i, column, alive });
-        let mut update = |c: Candidate<'_>, a: f64| {
-            let i = c.i;
-            alpha[i] = a;
-            // |q - a w|^2 = |q|^2 - a^2 h and (q - a w)'d = q'd - a w'd, since w'q = a h;
-            // recomputed from the column when most of its energy went (the subtraction
-            // would then lose the digits the collinearity test needs).
-            let mut e = energy[i] - a * a * h;
-            if e < 1e-3 * energy[i] {
-                (e, qd[i]) = dot_pair(c.column, d);
-            } else {
-                qd[i] -= a * wd;
-            }
-            energy[i] = e;
-            // A NaN energy ends the candidate too.
-            *c.alive = e > collinearity * energy0[i];
-        };
-        loop {
-            match std::array::from_fn(|_| others.next()) {
-                [Some(c0), Some(c1), Some(c2), Some(c3)] => {
-                    let mut group = [c0, c1, c2, c3];
-                    let a = dot4(
-                        w,
-                        [
-                            group[0].column,
-                            group[1].column,
-                            group[2].column,
-                            group[3].column,
-                        ],
-                    )
-                    .map(|p| p / h);
-                    let [g0, g1, g2, g3] = &mut group;
-                    axpy4(
-                        a,
-                        w,
-                        [
-                            &mut *g0.column,
-                            &mut *g1.column,
-                            &mut *g2.column,
-                            &mut *g3.column,
-                        ],
-                    );
-                    for (c, a) in group.into_iter().zip(a) {
-                        update(c, a);
-                    }
-                }
-                rest => {
-                    for c in rest.into_iter().flatten() {
-                        let a = dot(w, c.column) / h;
-                        axpy(-a, w, c.column);
-                        update(c, a);
-                    }
-                    break;
-                }
-            }
-        }
+        lanes::run(Orthogonalize {
+            ws: self,
+            j,
+            rows,
+            columns,
+            d,
+            collinearity,
+        });
     }
 
     /// Mean square error at the held-out samples of the model chosen so far.
@@ -388,13 +314,13 @@ impl OlsWorkspace {
         // sample; the buffer holds as many samples as a selection may have.
         let rows = h.rows.min(fitted.len());
         let fitted = &mut fitted[..rows];
-        fitted.fill(0.0);
-        for (&t, &j) in theta.iter().zip(chosen.iter()) {
-            let column = &h.candidates[j * h.rows..j * h.rows + rows];
-            for (y, &p) in fitted.iter_mut().zip(column) {
-                *y += t * p;
-            }
-        }
+        lanes::run(Fitted {
+            fitted,
+            chosen,
+            theta,
+            candidates: h.candidates,
+            stride: h.rows,
+        });
         let mut sse = 0.0;
         for (y, &target) in fitted.iter().zip(h.d) {
             let e = y - target;
@@ -418,89 +344,6 @@ impl OlsWorkspace {
     }
 }
 
-/// The dot product of two slices (over the shorter length), summed in four lanes so that
-/// it vectorizes.
-pub fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len().min(b.len());
-    let (a, b) = (&a[..n], &b[..n]);
-    let mut lanes = [0.0; 4];
-    let (ac, bc) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ar, br) = (ac.remainder(), bc.remainder());
-    for (x, y) in ac.zip(bc) {
-        for l in 0..4 {
-            lanes[l] += x[l] * y[l];
-        }
-    }
-    let tail: f64 = ar.iter().zip(br).map(|(x, y)| x * y).sum();
-    lane_sum(lanes, tail)
-}
-
-/// The four lanes of a sum and its tail, added in the one order every sum of this module
-/// uses: the kernels below give [`dot`]'s bits only because they all add this way.
-fn lane_sum(lanes: [f64; 4], tail: f64) -> f64 {
-    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
-}
-
-/// `out[l]` = [`dot`]`(&x[..n - l], &x[l..])` for every lag `l < out.len()` (`n` the length
-/// of `x`, lags beyond it left alone): a series' lag products, four lags at a time sharing
-/// the loads of `x`, each summed exactly as [`dot`] sums it.
-pub fn lag_products(x: &[f64], out: &mut [f64]) {
-    let n = x.len();
-    let lags = out.len().min(n);
-    let mut l0 = 0;
-    while l0 + 4 <= lags {
-        let len = |j: usize| n - l0 - j;
-        let shared = len(3) / 4;
-        let mut lanes = [[0.0; 4]; 4];
-        for m in 0..shared {
-            let xq = &x[4 * m..4 * m + 4];
-            for (j, lane) in lanes.iter_mut().enumerate() {
-                let yq = &x[l0 + j + 4 * m..l0 + j + 4 * m + 4];
-                for i in 0..4 {
-                    lane[i] += xq[i] * yq[i];
-                }
-            }
-        }
-        for (j, lane) in lanes.iter_mut().enumerate() {
-            let quads = len(j) / 4;
-            for m in shared..quads {
-                let (xq, yq) = (&x[4 * m..4 * m + 4], &x[l0 + j + 4 * m..l0 + j + 4 * m + 4]);
-                for i in 0..4 {
-                    lane[i] += xq[i] * yq[i];
-                }
-            }
-            let tail: f64 = x[4 * quads..len(j)]
-                .iter()
-                .zip(&x[l0 + j + 4 * quads..])
-                .map(|(a, b)| a * b)
-                .sum();
-            out[l0 + j] = lane_sum(*lane, tail);
-        }
-        l0 += 4;
-    }
-    for (l, o) in out.iter_mut().enumerate().take(lags).skip(l0) {
-        *o = dot(&x[..n - l], &x[l..]);
-    }
-}
-
-/// (x'x, x'd) in one pass, each summed exactly as [`dot`] sums it.
-fn dot_pair(x: &[f64], d: &[f64]) -> (f64, f64) {
-    let n = x.len().min(d.len());
-    let (x, d) = (&x[..n], &d[..n]);
-    let (mut xx, mut xd) = ([0.0; 4], [0.0; 4]);
-    for (xq, dq) in x.chunks_exact(4).zip(d.chunks_exact(4)) {
-        for l in 0..4 {
-            xx[l] += xq[l] * xq[l];
-            xd[l] += xq[l] * dq[l];
-        }
-    }
-    let quads = 4 * (n / 4);
-    let (xt, dt) = (&x[quads..], &d[quads..]);
-    let xx_tail: f64 = xt.iter().map(|v| v * v).sum();
-    let xd_tail: f64 = xt.iter().zip(dt).map(|(a, b)| a * b).sum();
-    (lane_sum(xx, xx_tail), lane_sum(xd, xd_tail))
-}
-
 /// An alive candidate during an update: its index, its orthogonalized column and its flag.
 struct Candidate<'a> {
     i: usize,
@@ -508,107 +351,191 @@ struct Candidate<'a> {
     alive: &'a mut bool,
 }
 
-/// [`dot`] of `w` with each of four columns, each summed exactly as [`dot`] sums it (one
-/// accumulator array per column, so that each column's four lanes stay in registers of
-/// their own).
-fn dot4(w: &[f64], columns: [&[f64]; 4]) -> [f64; 4] {
-    let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
-    let [c0, c1, c2, c3] = columns.map(|c| &c[..n]);
-    let w = &w[..n];
-    let (mut a0, mut a1, mut a2, mut a3) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
-    let quads = w
-        .chunks_exact(4)
-        .zip(c0.chunks_exact(4))
-        .zip(c1.chunks_exact(4))
-        .zip(c2.chunks_exact(4))
-        .zip(c3.chunks_exact(4));
-    for ((((wq, q0), q1), q2), q3) in quads {
-        for l in 0..4 {
-            a0[l] += wq[l] * q0[l];
-        }
-        for l in 0..4 {
-            a1[l] += wq[l] * q1[l];
-        }
-        for l in 0..4 {
-            a2[l] += wq[l] * q2[l];
-        }
-        for l in 0..4 {
-            a3[l] += wq[l] * q3[l];
-        }
-    }
-    let rest = 4 * (n / 4);
-    let finish = |lanes: [f64; 4], c: &[f64]| {
-        let tail: f64 = w[rest..].iter().zip(&c[rest..]).map(|(x, y)| x * y).sum();
-        lane_sum(lanes, tail)
-    };
-    [
-        finish(a0, c0),
-        finish(a1, c1),
-        finish(a2, c2),
-        finish(a3, c3),
-    ]
+/// The start of a selection as a [`Job`]: the candidates copied into the workspace, with
+/// their energies and correlations with the target.
+struct Load<'a> {
+    ws: &'a mut OlsWorkspace,
+    candidates: &'a [f64],
+    rows: usize,
+    columns: usize,
+    d: &'a [f64],
 }
 
-/// y_k -= a_k w for four columns y_k, each exactly as [`axpy`] with −a_k.
-fn axpy4(a: [f64; 4], w: &[f64], columns: [&mut [f64]; 4]) {
-    let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
-    let a = a.map(|a| -a);
-    let [c0, c1, c2, c3] = columns;
-    let (c0, c1, c2, c3) = (&mut c0[..n], &mut c1[..n], &mut c2[..n], &mut c3[..n]);
-    for (r, &wr) in w[..n].iter().enumerate() {
-        c0[r] += a[0] * wr;
-        c1[r] += a[1] * wr;
-        c2[r] += a[2] * wr;
-        c3[r] += a[3] * wr;
+impl Job for Load<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<K: Lanes>(self, lanes: K) {
+        let Self {
+            ws,
+            candidates,
+            rows,
+            columns,
+            d,
+        } = self;
+        for j in 0..columns {
+            let column = &mut ws.q[j * rows..(j + 1) * rows];
+            column.copy_from_slice(&candidates[j * rows..(j + 1) * rows]);
+            let (e, cd) = lanes.dot_pair(column, d);
+            ws.energy[j] = e;
+            ws.energy0[j] = e;
+            ws.qd[j] = cd;
+            ws.alive[j] = e > 0.0 && e.is_finite();
+        }
     }
 }
 
-/// y += a x.
-fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
-    for (yi, xi) in y.iter_mut().zip(x) {
-        *yi += a * xi;
-    }
+/// [`OlsWorkspace::orthogonalize`] as a [`Job`].
+struct Orthogonalize<'a> {
+    ws: &'a mut OlsWorkspace,
+    j: usize,
+    rows: usize,
+    columns: usize,
+    d: &'a [f64],
+    collinearity: f64,
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+impl Job for Orthogonalize<'_> {
+    type Output = ();
 
-    /// Four columns updated together carry exactly the bits of four updated one at a time,
-    /// whatever the length's remainder after the four lanes.
-    #[test]
-    fn four_columns_at_a_time_give_the_bits_of_one_at_a_time() {
-        for n in [1, 3, 4, 149, 150] {
-            let value = |k: usize, c: usize| ((k * 31 + c * 7 + 1) as f64 * 0.377).sin() * 1e3;
-            let w: Vec<f64> = (0..n).map(|k| value(k, 9)).collect();
-            let mut columns: Vec<Vec<f64>> = (0..4)
-                .map(|c| (0..n).map(|k| value(k, c)).collect())
-                .collect();
-            let mut single = columns.clone();
-            let [c0, c1, c2, c3] = &mut columns[..] else {
-                panic!("four columns");
-            };
-            let a = dot4(&w, [c0, c1, c2, c3]);
-            axpy4(a, &w, [c0, c1, c2, c3]);
-            for (c, column) in single.iter_mut().enumerate() {
-                let one = dot(&w, column);
-                assert_eq!(one.to_bits(), a[c].to_bits(), "dot, n {n}, column {c}");
-                axpy(-one, &w, column);
+    #[inline(always)]
+    fn run<K: Lanes>(self, lanes: K) {
+        let Self {
+            ws,
+            j,
+            rows,
+            columns,
+            d,
+            collinearity,
+        } = self;
+        let k = ws.chosen.len() - 1;
+        let (h, wd) = (ws.energy[j], ws.qd[j]);
+        let OlsWorkspace {
+            q,
+            w,
+            energy,
+            energy0,
+            qd,
+            alive,
+            alpha_by_candidate,
+            max_columns,
+            ..
+        } = ws;
+        // The chosen column is copied out so that the others can be updated in place. Each
+        // column's update reads only w and itself, so updating four at a time (w loaded once
+        // for four columns) gives exactly the numbers of one at a time.
+        let w = &mut w[..rows];
+        w.copy_from_slice(&q[j * rows..(j + 1) * rows]);
+        let w = &*w;
+        let mut update = Update {
+            alpha: &mut alpha_by_candidate[k * *max_columns..k * *max_columns + columns],
+            energy,
+            energy0,
+            qd,
+            h,
+            wd,
+            d,
+            collinearity,
+        };
+        let mut others = q[..columns * rows]
+            .chunks_exact_mut(rows)
+            .zip(alive.iter_mut())
+            .enumerate()
+            .filter(|(_, (_, alive))| **alive)
+            .map(|(i, (column, alive))| Candidate { i, column, alive });
+        loop {
+            match std::array::from_fn(|_| others.next()) {
+                [Some(c0), Some(c1), Some(c2), Some(c3)] => {
+                    let mut group = [c0, c1, c2, c3];
+                    let a = lanes
+                        .dot4(w, std::array::from_fn(|g| &*group[g].column))
+                        .map(|p| p / h);
+                    let [g0, g1, g2, g3] = &mut group;
+                    lanes.axpy4(
+                        a,
+                        w,
+                        [
+                            &mut *g0.column,
+                            &mut *g1.column,
+                            &mut *g2.column,
+                            &mut *g3.column,
+                        ],
+                    );
+                    for (c, a) in group.into_iter().zip(a) {
+                        update.apply(lanes, c, a);
+                    }
+                }
+                rest => {
+                    for c in rest.into_iter().flatten() {
+                        let a = lanes.dot(w, c.column) / h;
+                        lanes.axpy(a, w, c.column);
+                        update.apply(lanes, c, a);
+                    }
+                    break;
+                }
             }
-            let mut lagged = vec![0.0; n + 2];
-            lag_products(&w, &mut lagged);
-            for (l, v) in lagged.iter().enumerate().take(n) {
-                assert_eq!(
-                    v.to_bits(),
-                    dot(&w[..n - l], &w[l..]).to_bits(),
-                    "lag {l}, n {n}"
-                );
-            }
-            let (xx, xd) = dot_pair(&columns[0], &w);
-            assert_eq!(xx.to_bits(), dot(&columns[0], &columns[0]).to_bits());
-            assert_eq!(xd.to_bits(), dot(&columns[0], &w).to_bits());
-            for (together, alone) in columns.iter().flatten().zip(single.iter().flatten()) {
-                assert_eq!(together.to_bits(), alone.to_bits(), "axpy, n {n}");
+        }
+    }
+}
+
+/// What an orthogonalization updates besides the columns.
+struct Update<'a> {
+    alpha: &'a mut [f64],
+    energy: &'a mut [f64],
+    energy0: &'a [f64],
+    qd: &'a mut [f64],
+    /// The chosen regressor's energy w'w and correlation w'd.
+    h: f64,
+    wd: f64,
+    d: &'a [f64],
+    collinearity: f64,
+}
+
+impl Update<'_> {
+    /// Records candidate `c`, just orthogonalized with coefficient `a`: α, its energy, its
+    /// correlation with the target and whether it is still alive.
+    #[inline(always)]
+    fn apply<K: Lanes>(&mut self, lanes: K, c: Candidate<'_>, a: f64) {
+        let i = c.i;
+        self.alpha[i] = a;
+        // |q - a w|^2 = |q|^2 - a^2 h and (q - a w)'d = q'd - a w'd, since w'q = a h;
+        // recomputed from the column when most of its energy went (the subtraction would
+        // then lose the digits the collinearity test needs).
+        let mut e = self.energy[i] - a * a * self.h;
+        if e < 1e-3 * self.energy[i] {
+            (e, self.qd[i]) = lanes.dot_pair(c.column, self.d);
+        } else {
+            self.qd[i] -= a * self.wd;
+        }
+        self.energy[i] = e;
+        // A NaN energy ends the candidate too.
+        *c.alive = e > self.collinearity * self.energy0[i];
+    }
+}
+
+/// The model's values at the held-out samples as a [`Job`]: each sample's sum over the
+/// chosen columns in their order (independent samples, so the compiler may take several at
+/// a time without changing a sum).
+struct Fitted<'a> {
+    fitted: &'a mut [f64],
+    chosen: &'a [usize],
+    theta: &'a [f64],
+    candidates: &'a [f64],
+    /// Samples per candidate column.
+    stride: usize,
+}
+
+impl Job for Fitted<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<K: Lanes>(self, _: K) {
+        let rows = self.fitted.len();
+        self.fitted.fill(0.0);
+        for (&t, &j) in self.theta.iter().zip(self.chosen) {
+            let column = &self.candidates[j * self.stride..j * self.stride + rows];
+            for (y, &p) in self.fitted.iter_mut().zip(column) {
+                *y += t * p;
             }
         }
     }

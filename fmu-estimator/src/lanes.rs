@@ -1,0 +1,526 @@
+//! The estimator's sums, each added in four lanes in one fixed order, and the same sums on
+//! the AVX2 unit of the x86-64 CPUs that have one.
+//!
+//! Every product sum of the estimator is summed in four lanes: lane l adds the products of
+//! the entries 4m + l in order of m, then [`lane_sum`] adds the lanes and the tail. The
+//! portable kernels ([`Portable`]) write that with arrays of four, which the compiler maps
+//! onto two SSE2 registers. The AVX2 kernels ([`Avx2`]) hold the four lanes in one 256-bit
+//! register and do the same multiplications and additions (no fused multiply-add, which
+//! would round once instead of twice), so both give the same bits: an estimate does not
+//! depend on the CPU that computed it. [`run`] picks AVX2 when the CPU has it (detected
+//! once) unless [`set_portable_only`] says not to; the detection and the switch into code
+//! compiled for AVX2 are the `pulp` crate's, so this crate stays free of `unsafe`.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Whether [`run`] is held to the portable kernels.
+static PORTABLE_ONLY: AtomicBool = AtomicBool::new(false);
+
+/// Holds every later [`run`] of this process to the portable kernels (`true`) or lets it use
+/// AVX2 where the CPU has it (`false`, the default): for benchmarks and tests that compare
+/// the two. The results are the same bits either way.
+pub fn set_portable_only(portable_only: bool) {
+    PORTABLE_ONLY.store(portable_only, Ordering::Relaxed);
+}
+
+/// Whether [`run`] uses the AVX2 kernels now (the CPU has AVX2 and they are not switched
+/// off).
+pub fn uses_avx2() -> bool {
+    !PORTABLE_ONLY.load(Ordering::Relaxed) && Avx2::detect().is_some()
+}
+
+/// The kernels a computation may use: the same sums, bit for bit, whichever implements them.
+pub trait Lanes: Copy {
+    /// The dot product of two slices over the shorter length.
+    fn dot(self, a: &[f64], b: &[f64]) -> f64;
+    /// (x'x, x'd) in one pass, each as [`Lanes::dot`] sums it.
+    fn dot_pair(self, x: &[f64], d: &[f64]) -> (f64, f64);
+    /// [`Lanes::dot`] of `w` with each of four columns.
+    fn dot4(self, w: &[f64], columns: [&[f64]; 4]) -> [f64; 4];
+    /// y_k −= a_k w for four columns y_k (over the shortest length).
+    fn axpy4(self, a: [f64; 4], w: &[f64], columns: [&mut [f64]; 4]);
+    /// y −= a w (over the shorter length), each entry as [`Lanes::axpy4`] updates it.
+    #[inline(always)]
+    fn axpy(self, a: f64, w: &[f64], y: &mut [f64]) {
+        for (yi, wi) in y.iter_mut().zip(w) {
+            *yi += -a * wi;
+        }
+    }
+    /// `out[l]` = [`Lanes::dot`]`(&x[..n - l], &x[l..])` for every lag `l < out.len()`
+    /// (`n` the length of `x`; lags from `n` on are left alone).
+    fn lag_products(self, x: &[f64], out: &mut [f64]);
+}
+
+/// A computation generic over its kernels, run by [`run`] with the best the CPU has.
+pub trait Job {
+    /// What it returns.
+    type Output;
+    /// Runs it with `lanes`. Implementations mark this `#[inline(always)]`: only code
+    /// inlined into the AVX2 entry point is compiled for AVX2.
+    fn run<K: Lanes>(self, lanes: K) -> Self::Output;
+}
+
+/// Runs `job` with the AVX2 kernels if the CPU has them (and they are not switched off),
+/// else with the portable ones.
+#[inline]
+pub fn run<J: Job>(job: J) -> J::Output {
+    if !PORTABLE_ONLY.load(Ordering::Relaxed)
+        && let Some(avx2) = Avx2::detect()
+    {
+        return avx2.run(job);
+    }
+    job.run(Portable)
+}
+
+/// The dot product of two slices (over the shorter length), summed in four lanes.
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    /// [`dot`] as a job.
+    struct Dot<'a>(&'a [f64], &'a [f64]);
+    impl Job for Dot<'_> {
+        type Output = f64;
+        #[inline(always)]
+        fn run<K: Lanes>(self, lanes: K) -> f64 {
+            lanes.dot(self.0, self.1)
+        }
+    }
+    run(Dot(a, b))
+}
+
+/// [`Lanes::lag_products`] with the best kernels the CPU has.
+pub fn lag_products(x: &[f64], out: &mut [f64]) {
+    /// [`lag_products`] as a job.
+    struct LagProducts<'a>(&'a [f64], &'a mut [f64]);
+    impl Job for LagProducts<'_> {
+        type Output = ();
+        #[inline(always)]
+        fn run<K: Lanes>(self, lanes: K) {
+            lanes.lag_products(self.0, self.1)
+        }
+    }
+    run(LagProducts(x, out))
+}
+
+/// The four lanes of a sum and its tail, added in the one order every sum here uses: the
+/// kernels give [`Lanes::dot`]'s bits only because they all add this way.
+#[inline(always)]
+fn lane_sum(lanes: [f64; 4], tail: f64) -> f64 {
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
+}
+
+/// The sum of the products of the entries from `from` on (the tail after the lanes).
+#[inline(always)]
+fn tail_dot(a: &[f64], b: &[f64], from: usize) -> f64 {
+    a[from..].iter().zip(&b[from..]).map(|(x, y)| x * y).sum()
+}
+
+/// The kernels as plain Rust over arrays of four (SSE2 on x86-64, whatever the target has
+/// elsewhere): the reference the AVX2 kernels are tested against.
+#[derive(Debug, Clone, Copy)]
+pub struct Portable;
+
+impl Lanes for Portable {
+    #[inline(always)]
+    fn dot(self, a: &[f64], b: &[f64]) -> f64 {
+        let n = a.len().min(b.len());
+        let (a, b) = (&a[..n], &b[..n]);
+        let mut lanes = [0.0; 4];
+        for (x, y) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
+            for l in 0..4 {
+                lanes[l] += x[l] * y[l];
+            }
+        }
+        lane_sum(lanes, tail_dot(a, b, 4 * (n / 4)))
+    }
+
+    #[inline(always)]
+    fn dot_pair(self, x: &[f64], d: &[f64]) -> (f64, f64) {
+        let n = x.len().min(d.len());
+        let (x, d) = (&x[..n], &d[..n]);
+        let (mut xx, mut xd) = ([0.0; 4], [0.0; 4]);
+        for (xq, dq) in x.chunks_exact(4).zip(d.chunks_exact(4)) {
+            for l in 0..4 {
+                xx[l] += xq[l] * xq[l];
+                xd[l] += xq[l] * dq[l];
+            }
+        }
+        let quads = 4 * (n / 4);
+        (
+            lane_sum(xx, tail_dot(x, x, quads)),
+            lane_sum(xd, tail_dot(x, d, quads)),
+        )
+    }
+
+    #[inline(always)]
+    fn dot4(self, w: &[f64], columns: [&[f64]; 4]) -> [f64; 4] {
+        let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
+        let [c0, c1, c2, c3] = columns.map(|c| &c[..n]);
+        let w = &w[..n];
+        // One accumulator array per column, so that each column's lanes stay in registers
+        // of their own.
+        let (mut a0, mut a1, mut a2, mut a3) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+        let quads = w
+            .chunks_exact(4)
+            .zip(c0.chunks_exact(4))
+            .zip(c1.chunks_exact(4))
+            .zip(c2.chunks_exact(4))
+            .zip(c3.chunks_exact(4));
+        for ((((wq, q0), q1), q2), q3) in quads {
+            for l in 0..4 {
+                a0[l] += wq[l] * q0[l];
+            }
+            for l in 0..4 {
+                a1[l] += wq[l] * q1[l];
+            }
+            for l in 0..4 {
+                a2[l] += wq[l] * q2[l];
+            }
+            for l in 0..4 {
+                a3[l] += wq[l] * q3[l];
+            }
+        }
+        let rest = 4 * (n / 4);
+        [
+            lane_sum(a0, tail_dot(w, c0, rest)),
+            lane_sum(a1, tail_dot(w, c1, rest)),
+            lane_sum(a2, tail_dot(w, c2, rest)),
+            lane_sum(a3, tail_dot(w, c3, rest)),
+        ]
+    }
+
+    #[inline(always)]
+    fn axpy4(self, a: [f64; 4], w: &[f64], columns: [&mut [f64]; 4]) {
+        let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
+        let a = a.map(|a| -a);
+        let [c0, c1, c2, c3] = columns;
+        let (c0, c1, c2, c3) = (&mut c0[..n], &mut c1[..n], &mut c2[..n], &mut c3[..n]);
+        for (r, &wr) in w[..n].iter().enumerate() {
+            c0[r] += a[0] * wr;
+            c1[r] += a[1] * wr;
+            c2[r] += a[2] * wr;
+            c3[r] += a[3] * wr;
+        }
+    }
+
+    #[inline(always)]
+    fn lag_products(self, x: &[f64], out: &mut [f64]) {
+        let n = x.len();
+        let lags = out.len().min(n);
+        let mut l0 = 0;
+        // Four lags at a time, sharing the loads of x.
+        while l0 + 4 <= lags {
+            let len = |j: usize| n - l0 - j;
+            let shared = len(3) / 4;
+            let mut lanes = [[0.0; 4]; 4];
+            for m in 0..shared {
+                let xq = &x[4 * m..4 * m + 4];
+                for (j, lane) in lanes.iter_mut().enumerate() {
+                    let yq = &x[l0 + j + 4 * m..l0 + j + 4 * m + 4];
+                    for i in 0..4 {
+                        lane[i] += xq[i] * yq[i];
+                    }
+                }
+            }
+            for (j, lane) in lanes.iter_mut().enumerate() {
+                let quads = len(j) / 4;
+                for m in shared..quads {
+                    let (xq, yq) = (&x[4 * m..4 * m + 4], &x[l0 + j + 4 * m..l0 + j + 4 * m + 4]);
+                    for i in 0..4 {
+                        lane[i] += xq[i] * yq[i];
+                    }
+                }
+                let tail = tail_dot(&x[..len(j)], &x[l0 + j..], 4 * quads);
+                out[l0 + j] = lane_sum(*lane, tail);
+            }
+            l0 += 4;
+        }
+        for (l, o) in out.iter_mut().enumerate().take(lags).skip(l0) {
+            *o = self.dot(&x[..n - l], &x[l..]);
+        }
+    }
+}
+
+/// The AVX2 kernels: the four lanes of a sum in one 256-bit register. A value of this type
+/// exists only on a CPU that has AVX2 ([`Avx2::detect`]).
+#[cfg(target_arch = "x86_64")]
+#[derive(Debug, Clone, Copy)]
+pub struct Avx2(pulp::x86::V3);
+
+/// No AVX2 off x86-64: a type without values.
+#[cfg(not(target_arch = "x86_64"))]
+#[derive(Debug, Clone, Copy)]
+pub enum Avx2 {}
+
+#[cfg(not(target_arch = "x86_64"))]
+impl Avx2 {
+    /// Never: there is no AVX2 off x86-64.
+    pub fn detect() -> Option<Self> {
+        None
+    }
+
+    fn run<J: Job>(self, _job: J) -> J::Output {
+        match self {}
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+impl Lanes for Avx2 {
+    fn dot(self, _: &[f64], _: &[f64]) -> f64 {
+        match self {}
+    }
+    fn dot_pair(self, _: &[f64], _: &[f64]) -> (f64, f64) {
+        match self {}
+    }
+    fn dot4(self, _: &[f64], _: [&[f64]; 4]) -> [f64; 4] {
+        match self {}
+    }
+    fn axpy4(self, _: [f64; 4], _: &[f64], _: [&mut [f64]; 4]) {
+        match self {}
+    }
+    fn lag_products(self, _: &[f64], _: &mut [f64]) {
+        match self {}
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::{Avx2, Job, Lanes, lane_sum, tail_dot};
+    use pulp::f64x4;
+
+    /// The four entries from `s[i]` as one register (one bounds check, one load).
+    #[inline(always)]
+    fn load(s: &[f64], i: usize) -> f64x4 {
+        let q = &s[i..i + 4];
+        f64x4(q[0], q[1], q[2], q[3])
+    }
+
+    /// A job and the kernels to run it with, as pulp's entry point into AVX2 code takes it.
+    struct Entry<J>(J, Avx2);
+
+    impl<J: Job> pulp::NullaryFnOnce for Entry<J> {
+        type Output = J::Output;
+        #[inline(always)]
+        fn call(self) -> J::Output {
+            self.0.run(self.1)
+        }
+    }
+
+    impl Avx2 {
+        /// The AVX2 kernels, if this CPU has AVX2 (and the other x86-64-v3 features).
+        pub fn detect() -> Option<Self> {
+            pulp::x86::V3::try_new().map(Avx2)
+        }
+
+        /// Runs `job` compiled for AVX2.
+        pub(super) fn run<J: Job>(self, job: J) -> J::Output {
+            self.0.vectorize(Entry(job, self))
+        }
+
+        /// The [`Lanes::dot`] of `w` with each of `G` columns, one register per column.
+        #[inline(always)]
+        fn dots<const G: usize>(self, w: &[f64], columns: [&[f64]; G]) -> [f64; G] {
+            let simd = self.0;
+            let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
+            let (w, columns) = (&w[..n], columns.map(|c| &c[..n]));
+            let mut acc = [simd.splat_f64x4(0.0); G];
+            for m in 0..n / 4 {
+                let wq = load(w, 4 * m);
+                for (a, c) in acc.iter_mut().zip(&columns) {
+                    *a = simd.add_f64x4(*a, simd.mul_f64x4(wq, load(c, 4 * m)));
+                }
+            }
+            let rest = 4 * (n / 4);
+            let mut out = [0.0; G];
+            for ((o, a), c) in out.iter_mut().zip(acc).zip(&columns) {
+                *o = lane_sum(pulp::cast(a), tail_dot(w, c, rest));
+            }
+            out
+        }
+    }
+
+    impl Lanes for Avx2 {
+        #[inline(always)]
+        fn dot(self, a: &[f64], b: &[f64]) -> f64 {
+            let [v] = self.dots(a, [b]);
+            v
+        }
+
+        #[inline(always)]
+        fn dot_pair(self, x: &[f64], d: &[f64]) -> (f64, f64) {
+            let simd = self.0;
+            let n = x.len().min(d.len());
+            let (x, d) = (&x[..n], &d[..n]);
+            let (mut xx, mut xd) = (simd.splat_f64x4(0.0), simd.splat_f64x4(0.0));
+            for m in 0..n / 4 {
+                let (xq, dq) = (load(x, 4 * m), load(d, 4 * m));
+                xx = simd.add_f64x4(xx, simd.mul_f64x4(xq, xq));
+                xd = simd.add_f64x4(xd, simd.mul_f64x4(xq, dq));
+            }
+            let quads = 4 * (n / 4);
+            (
+                lane_sum(pulp::cast(xx), tail_dot(x, x, quads)),
+                lane_sum(pulp::cast(xd), tail_dot(x, d, quads)),
+            )
+        }
+
+        #[inline(always)]
+        fn dot4(self, w: &[f64], columns: [&[f64]; 4]) -> [f64; 4] {
+            self.dots(w, columns)
+        }
+
+        #[inline(always)]
+        fn axpy4(self, a: [f64; 4], w: &[f64], columns: [&mut [f64]; 4]) {
+            let simd = self.0;
+            let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
+            let a = a.map(|a| -a);
+            let av = a.map(|a| simd.splat_f64x4(a));
+            let mut columns = columns.map(|c| &mut c[..n]);
+            for m in 0..n / 4 {
+                let wq = load(w, 4 * m);
+                for (c, &ac) in columns.iter_mut().zip(&av) {
+                    let q = &mut c[4 * m..4 * m + 4];
+                    let v: [f64; 4] =
+                        pulp::cast(simd.add_f64x4(load(q, 0), simd.mul_f64x4(ac, wq)));
+                    q.copy_from_slice(&v);
+                }
+            }
+            for r in 4 * (n / 4)..n {
+                for (c, &ac) in columns.iter_mut().zip(&a) {
+                    c[r] += ac * w[r];
+                }
+            }
+        }
+
+        #[inline(always)]
+        fn lag_products(self, x: &[f64], out: &mut [f64]) {
+            let simd = self.0;
+            let n = x.len();
+            let lags = out.len().min(n);
+            let mut l0 = 0;
+            while l0 + 4 <= lags {
+                let len = |j: usize| n - l0 - j;
+                let shared = len(3) / 4;
+                let mut lanes = [simd.splat_f64x4(0.0); 4];
+                for m in 0..shared {
+                    let xq = load(x, 4 * m);
+                    for (j, lane) in lanes.iter_mut().enumerate() {
+                        let yq = load(x, l0 + j + 4 * m);
+                        *lane = simd.add_f64x4(*lane, simd.mul_f64x4(xq, yq));
+                    }
+                }
+                for (j, lane) in lanes.iter_mut().enumerate() {
+                    let quads = len(j) / 4;
+                    for m in shared..quads {
+                        let (xq, yq) = (load(x, 4 * m), load(x, l0 + j + 4 * m));
+                        *lane = simd.add_f64x4(*lane, simd.mul_f64x4(xq, yq));
+                    }
+                    let tail = tail_dot(&x[..len(j)], &x[l0 + j..], 4 * quads);
+                    out[l0 + j] = lane_sum(pulp::cast(*lane), tail);
+                }
+                l0 += 4;
+            }
+            for (l, o) in out.iter_mut().enumerate().take(lags).skip(l0) {
+                *o = self.dot(&x[..n - l], &x[l..]);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Deterministic test values of all magnitudes and both signs.
+    fn values(n: usize, seed: usize) -> Vec<f64> {
+        (0..n)
+            .map(|k| {
+                ((k * 31 + seed * 7 + 1) as f64 * 0.377).sin() * 10f64.powi((k % 7) as i32 - 3)
+            })
+            .collect()
+    }
+
+    /// Every kernel of `lanes` gives the bits of [`Portable::dot`] (the grouped ones) and of
+    /// `Portable`'s own kernel, whatever the length's remainder after the lanes.
+    fn same_bits_as_portable<K: Lanes>(lanes: K) {
+        let p = Portable;
+        for n in [1, 2, 3, 4, 5, 7, 8, 74, 75, 149, 150] {
+            let w = values(n, 9);
+            let mut columns: Vec<Vec<f64>> = (0..4).map(|c| values(n, c)).collect();
+            let mut reference = columns.clone();
+            let d = values(n, 5);
+            let bits = |v: f64| v.to_bits();
+            assert_eq!(bits(lanes.dot(&w, &d)), bits(p.dot(&w, &d)), "dot, n {n}");
+            let (xx, xd) = lanes.dot_pair(&w, &d);
+            assert_eq!(
+                (bits(xx), bits(xd)),
+                (bits(p.dot(&w, &w)), bits(p.dot(&w, &d))),
+                "dot_pair, n {n}"
+            );
+            let [c0, c1, c2, c3] = &mut columns[..] else {
+                panic!("four columns");
+            };
+            let a = lanes.dot4(&w, [c0, c1, c2, c3]);
+            lanes.axpy4(a, &w, [c0, c1, c2, c3]);
+            for (c, column) in reference.iter_mut().enumerate() {
+                let one = p.dot(&w, column);
+                assert_eq!(bits(a[c]), bits(one), "dot4, n {n}, column {c}");
+                for (y, x) in column.iter_mut().zip(&w) {
+                    *y += -one * x;
+                }
+            }
+            for (together, alone) in columns.iter().flatten().zip(reference.iter().flatten()) {
+                assert_eq!(bits(*together), bits(*alone), "axpy4, n {n}");
+            }
+            let mut single = values(n, 2);
+            let mut expected = single.clone();
+            lanes.axpy(a[1], &w, &mut single);
+            for (y, x) in expected.iter_mut().zip(&w) {
+                *y += -a[1] * x;
+            }
+            assert_eq!(single, expected, "axpy, n {n}");
+            let mut lagged = vec![0.0; n + 2];
+            lanes.lag_products(&w, &mut lagged);
+            for (l, v) in lagged.iter().enumerate() {
+                let expected = if l < n {
+                    p.dot(&w[..n - l], &w[l..])
+                } else {
+                    0.0
+                };
+                assert_eq!(bits(*v), bits(expected), "lag {l}, n {n}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_portable_kernels_sum_as_dot_does() {
+        same_bits_as_portable(Portable);
+    }
+
+    #[test]
+    fn the_avx2_kernels_give_the_portable_bits() {
+        match Avx2::detect() {
+            Some(avx2) => {
+                /// The check, compiled for AVX2.
+                struct Check;
+                impl Job for Check {
+                    type Output = ();
+                    #[inline(always)]
+                    fn run<K: Lanes>(self, lanes: K) {
+                        same_bits_as_portable(lanes);
+                    }
+                }
+                avx2.run(Check);
+                // And called from code not compiled for AVX2.
+                same_bits_as_portable(avx2);
+            }
+            None => eprintln!("this CPU has no AVX2: only the portable kernels are checked"),
+        }
+    }
+
+    #[test]
+    fn the_switch_holds_run_to_the_portable_kernels() {
+        set_portable_only(true);
+        assert!(!uses_avx2());
+        set_portable_only(false);
+        assert_eq!(uses_avx2(), Avx2::detect().is_some());
+    }
+}
