@@ -168,6 +168,9 @@ pub struct Trainer {
     /// Per spread of the last hold-out training: (b, fit matrix on the even samples,
     /// the same columns at the odd samples).
     halves: Vec<(f64, Vec<f64>, Vec<f64>)>,
+    /// Whether each spread slot's matrices hold every Gaussian's own exponential (not a
+    /// power of a wider spread's), so that the full matrix of that width can take them.
+    direct: [bool; MAX_SPREADS],
     half_d: Vec<f64>,
     check_d: Vec<f64>,
     ols: OlsWorkspace,
@@ -236,6 +239,7 @@ impl Trainer {
             built_b: 0.0,
             candidates: vec![0.0; max_samples * columns],
             halves: Vec::with_capacity(MAX_SPREADS),
+            direct: [false; MAX_SPREADS],
             half_d: vec![0.0; half],
             check_d: vec![0.0; half],
             ols: OlsWorkspace::new(max_samples, columns.max(half_columns)),
@@ -297,6 +301,7 @@ impl Trainer {
         for h in &mut self.halves {
             h.0 = 0.0;
         }
+        self.direct = [false; MAX_SPREADS];
         true
     }
 
@@ -348,31 +353,53 @@ impl Trainer {
     /// Builds the full candidate matrix (centres at every loaded sample) for width `b`;
     /// returns its column count.
     pub fn build(&mut self, b: f64) -> usize {
+        let slot = (0..self.halves.len()).find(|&si| self.direct[si] && self.halves[si].0 == b);
+        self.build_reusing(b, slot)
+    }
+
+    /// [`Trainer::build`], taking the Gaussians the hold-out matrices of spread slot `slot`
+    /// hold (three in four: every entry with an even sample or an even centre) instead of
+    /// computing their exponentials again. They are the same numbers: both are
+    /// [`Trainer::gaussian`] of the same samples and width, and a sample's distance to a
+    /// centre is the centre's to the sample, bit for bit.
+    fn build_reusing(&mut self, b: f64, slot: Option<usize>) -> usize {
         let (rows, tail) = (self.rows, self.tail);
         let columns = 1 + tail + rows;
         if self.built_b == b {
             return columns;
         }
-        self.candidates[..rows].fill(1.0);
+        let mut candidates = std::mem::take(&mut self.candidates);
+        candidates[..rows].fill(1.0);
         for i in 0..tail {
             for s in 0..rows {
-                self.candidates[(1 + i) * rows + s] = self.scaled[s * self.n + i];
+                candidates[(1 + i) * rows + s] = self.scaled[s * self.n + i];
             }
         }
         let b2 = b * b;
+        let (ne, no) = (rows.div_ceil(2), rows / 2);
+        let halves = slot.map(|si| (&self.halves[si].1, &self.halves[si].2));
         for c in 0..rows {
             let col = (1 + tail + c) * rows;
             for s in 0..rows {
-                self.candidates[col + s] = if s == c {
+                candidates[col + s] = if s == c {
                     1.0
                 } else if s < c {
                     // Symmetric: sample s at centre c equals sample c at centre s.
-                    self.candidates[(1 + tail + s) * rows + c]
+                    candidates[(1 + tail + s) * rows + c]
                 } else {
-                    self.gaussian(s, c, b2)
+                    match (halves, s % 2, c % 2) {
+                        // Sample and centre even: the fit matrix.
+                        (Some((fit, _)), 0, 0) => fit[(1 + tail + c / 2) * ne + s / 2],
+                        // An odd sample at an even centre: the check matrix.
+                        (Some((_, check)), 1, 0) => check[(1 + tail + c / 2) * no + s / 2],
+                        // An even sample at an odd centre: the odd one at the even one.
+                        (Some((_, check)), 0, 1) => check[(1 + tail + s / 2) * no + c / 2],
+                        _ => self.gaussian(s, c, b2),
+                    }
                 };
             }
         }
+        self.candidates = candidates;
         self.built_b = b;
         columns
     }
@@ -457,6 +484,7 @@ impl Trainer {
         if !doubling {
             for si in 0..spreads.len() {
                 self.fill_half(si, b(si), fit_rows, check_rows);
+                self.direct[si] = true;
             }
             return;
         }
@@ -500,6 +528,8 @@ impl Trainer {
         }
         for (si, (fit, check)) in matrices.into_iter().enumerate().take(spreads.len()) {
             self.halves[si] = (b(si), fit, check);
+            // Only the widest spread's entries are exponentials; the others are its powers.
+            self.direct[si] = si == widest;
         }
     }
 
@@ -640,6 +670,31 @@ impl Trainer {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The full matrix built on the hold-out matrices' Gaussians is the one built from its
+    /// own exponentials, bit for bit, for an even and an odd number of samples, and only
+    /// the spreads whose Gaussians are exponentials are reused.
+    #[test]
+    fn the_full_matrix_takes_the_hold_out_gaussians_bit_for_bit() {
+        let n = 3;
+        for rows in [61, 60] {
+            let samples: Vec<f64> = (0..rows * n)
+                .map(|k| ((k * 11 + 5) as f64 * 0.43).cos() * (1.0 + (k % 3) as f64))
+                .collect();
+            let mut trainer = Trainer::new(rows, n);
+            assert!(trainer.load(&samples, n, rows, &[0, 1, 2], &Scaling::identity(n), true));
+            let mut own = trainer.clone();
+            let spreads = [0.4, 0.8, 1.6, 3.2];
+            trainer.prepare_holdout(&spreads);
+            assert_eq!(trainer.direct, [false, false, false, true]);
+            let b = SQRT_LN2 / spreads[3];
+            let columns = trainer.build(b);
+            assert_eq!(own.build_reusing(b, None), columns);
+            let (a, _, _) = trainer.candidates();
+            let (e, _, _) = own.candidates();
+            assert!(a.iter().zip(e).all(|(x, y)| x.to_bits() == y.to_bits()));
+        }
+    }
 
     /// The hold-out matrices of doubling spreads derived from one exponential agree with
     /// each spread's own exponentials to rounding (and are zero only where those are
