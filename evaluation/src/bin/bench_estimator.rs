@@ -6,10 +6,13 @@
 //!    the collective, pedal, longitudinal and lateral cyclic), ideal and noisy, simulated
 //!    once and replayed to the estimator: all eight channels; the FMU's defaults
 //!    (`fmu_estimator::fmu::default_config`, what users fly: adaptive MDM, window 100), the
-//!    same at window 150, then every mode, DM and MDM, at window 150; the wall time of each
+//!    same at window 150 and again on the portable kernels, then every mode, DM and MDM, at
+//!    window 150; the wall time of each
 //!    `step` (median, 99th percentile, worst, mean) and the real-time factor 20 ms / mean on
 //!    one core; then the shipped mean at window 150 in means of the equation-error peer (DM)
-//!    of the same run, the figure that does not move with the machine's speed.
+//!    of the same run, the figure that does not move with the machine's speed, and over the
+//!    same replay on the portable kernels (`fmu_estimator::lanes`: the AVX2 kernels' peer,
+//!    the same bits).
 //! 2. The selection of 20 regressors from the 150 x 166 candidate matrix of
 //!    `evaluation::estimation::frols_problem`: this crate's OLS against
 //!    `FROLS.error_reduction_ratio` (sysidentpy 0.9.0, numpy), medians of repeated runs.
@@ -122,16 +125,15 @@ fn bench() -> Result<(), EvalError> {
         let samples = fly(noisy)?;
         // The FMU's defaults first (what users fly: adaptive MDM, window 100), the same at
         // window 150, then every mode and method at window 150.
+        let w150 = Config {
+            window: 150,
+            ..shipped.clone()
+        };
         let mut configs = vec![
             ("shipped".to_owned(), "w 100", shipped.clone()),
-            (
-                "shipped".to_owned(),
-                "w 150",
-                Config {
-                    window: 150,
-                    ..shipped.clone()
-                },
-            ),
+            ("shipped".to_owned(), "w 150", w150.clone()),
+            // The same on the portable kernels (SSE2), the peer of the AVX2 ones.
+            ("portable".to_owned(), "w 150", w150),
         ];
         for mode in MODES {
             for (method, name) in [(Method::Delta, "DM"), (Method::ModifiedDelta, "MDM")] {
@@ -145,7 +147,10 @@ fn bench() -> Result<(), EvalError> {
             }
         }
         for (mode, name, config) in &configs {
-            let mut t = replay(&samples, config)?;
+            fmu_estimator::lanes::set_portable_only(mode == "portable");
+            let t = replay(&samples, config);
+            fmu_estimator::lanes::set_portable_only(false);
+            let mut t = t?;
             let mean = t.iter().sum::<f64>() / t.len() as f64;
             t.sort_by(f64::total_cmp);
             let case = if noisy { "noisy" } else { "ideal" };
@@ -189,6 +194,28 @@ fn bench() -> Result<(), EvalError> {
     report.insert(
         "shipped_w150_in_peer_means".into(),
         serde_json::Value::Object(in_peer_means),
+    );
+    // The kernels' own peer: the shipped mean on the kernels this CPU picks over the same on
+    // the portable ones (1 where the CPU has no AVX2: the same kernels twice).
+    let avx2 = fmu_estimator::lanes::uses_avx2();
+    let mut kernel_ratio = serde_json::Map::new();
+    for case in ["ideal", "noisy"] {
+        if let (Some(shipped), Some(portable)) = (
+            mean_of(case, "shipped", "w 150"),
+            mean_of(case, "portable", "w 150"),
+        ) {
+            println!(
+                "   {case:6} shipped at window 150 on {} kernels: {:.2} of the portable kernels' mean",
+                if avx2 { "AVX2" } else { "portable" },
+                shipped / portable
+            );
+            kernel_ratio.insert(case.into(), serde_json::json!(shipped / portable));
+        }
+    }
+    report.insert("avx2".into(), serde_json::json!(avx2));
+    report.insert(
+        "shipped_w150_over_portable".into(),
+        serde_json::Value::Object(kernel_ratio),
     );
     report.insert("step".into(), serde_json::Value::Array(steps));
 
