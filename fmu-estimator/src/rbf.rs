@@ -8,6 +8,7 @@
 //! s(x) is an affine scaling of each input (the identity in the thesis's mode). Optionally the
 //! scaled inputs themselves are candidates too (a linear tail), chosen by the same OLS.
 
+use crate::lanes::{self, Job, Lanes};
 use crate::ols::{HoldOut, OlsWorkspace, Stop};
 
 /// sqrt(ln 2): b = this / spread.
@@ -503,27 +504,34 @@ impl Trainer {
                 self.fill_linear(out, rows);
             }
             let b2 = b(widest) * b(widest);
+            let gaussians = (1 + self.tail) * m..(1 + self.tail + fit_rows.len()) * m;
+            // The widest spread's Gaussians, one exponential each.
+            let (fit, check) = &mut matrices[widest];
+            let out = if first { fit } else { check };
             for (c, &centre) in fit_rows.iter().enumerate() {
                 let col = (1 + self.tail + c) * m;
                 for (k, &r) in rows.iter().enumerate() {
-                    if first && k < c {
+                    out[col + k] = if first && k < c {
                         // The fit matrix is symmetric (its rows are its centres): sample k
                         // at centre c is sample c at centre k, already computed.
-                        for (fit, _) in matrices.iter_mut().take(spreads.len()) {
-                            fit[col + k] = fit[(1 + self.tail + k) * m + c];
-                        }
-                        continue;
-                    }
-                    let mut g = self.gaussian(r, centre, b2);
-                    for si in (0..=widest).rev() {
-                        let (fit, check) = &mut matrices[si];
-                        let out = if first { fit } else { check };
-                        out[col + k] = g;
-                        // Below 1e-76 the fourth power would be subnormal (slow, and
-                        // nothing a selection can use): zero instead.
-                        g = if g < 1e-76 { 0.0 } else { (g * g) * (g * g) };
-                    }
+                        out[(1 + self.tail + k) * m + c]
+                    } else {
+                        self.gaussian(r, centre, b2)
+                    };
                 }
+            }
+            // Each narrower spread's, the fourth powers of the next wider one's.
+            for si in (0..widest).rev() {
+                let (narrower, wider) = matrices.split_at_mut(si + 1);
+                let (to, from) = if first {
+                    (&mut narrower[si].0, &wider[0].0)
+                } else {
+                    (&mut narrower[si].1, &wider[0].1)
+                };
+                lanes::run(FourthPowers {
+                    to: &mut to[gaussians.clone()],
+                    from: &from[gaussians.clone()],
+                });
             }
         }
         for (si, (fit, check)) in matrices.into_iter().enumerate().take(spreads.len()) {
@@ -663,6 +671,26 @@ impl Trainer {
                     .extend_from_slice(&self.scaled[s * n..(s + 1) * n]);
                 net.weights.push(w);
             }
+        }
+    }
+}
+
+/// The Gaussians of half the spread: each entry's fourth power, exp(−4b²r²) = exp(−b²r²)⁴,
+/// as a [`Job`] (entry by entry, so the compiler may take several at a time).
+struct FourthPowers<'a> {
+    to: &'a mut [f64],
+    from: &'a [f64],
+}
+
+impl Job for FourthPowers<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<K: Lanes>(self, _: K) {
+        for (t, &g) in self.to.iter_mut().zip(self.from) {
+            // Below 1e-76 the fourth power would be subnormal (slow, and nothing a selection
+            // can use): zero instead.
+            *t = if g < 1e-76 { 0.0 } else { (g * g) * (g * g) };
         }
     }
 }
