@@ -29,16 +29,102 @@ pub fn uses_avx2() -> bool {
     !PORTABLE_ONLY.load(Ordering::Relaxed) && Avx2::detect().is_some()
 }
 
-/// The kernels a computation may use: the same sums, bit for bit, whichever implements them.
+/// Four lanes of arithmetic, and the estimator's sums written once on them: whichever
+/// implements the lanes, the same multiplications and additions in the same order, so the
+/// same bits.
 pub trait Lanes: Copy {
+    /// Four values, one per lane.
+    type Quad: Copy;
+    /// Four lanes of `v`.
+    fn splat(self, v: f64) -> Self::Quad;
+    /// `s[i..i + 4]`.
+    fn load(self, s: &[f64], i: usize) -> Self::Quad;
+    /// Lane by lane a + b.
+    fn add(self, a: Self::Quad, b: Self::Quad) -> Self::Quad;
+    /// Lane by lane a × b.
+    fn mul(self, a: Self::Quad, b: Self::Quad) -> Self::Quad;
+    /// The four lanes, in order.
+    fn lanes(self, q: Self::Quad) -> [f64; 4];
+
+    /// `s[i..i + 4]` = q.
+    #[inline(always)]
+    fn store(self, q: Self::Quad, s: &mut [f64], i: usize) {
+        s[i..i + 4].copy_from_slice(&self.lanes(q));
+    }
+
+    /// The dot product of `w` with each of `G` columns over the shortest length, one
+    /// accumulator per column (so that each column's lanes stay in registers of their own).
+    #[inline(always)]
+    fn dots<const G: usize>(self, w: &[f64], columns: [&[f64]; G]) -> [f64; G] {
+        let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
+        let (w, columns) = (&w[..n], columns.map(|c| &c[..n]));
+        let mut acc = [self.splat(0.0); G];
+        for m in 0..n / 4 {
+            let wq = self.load(w, 4 * m);
+            for (a, c) in acc.iter_mut().zip(&columns) {
+                *a = self.add(*a, self.mul(wq, self.load(c, 4 * m)));
+            }
+        }
+        let rest = 4 * (n / 4);
+        let mut out = [0.0; G];
+        for ((o, a), c) in out.iter_mut().zip(acc).zip(&columns) {
+            *o = lane_sum(self.lanes(a), tail_dot(w, c, rest));
+        }
+        out
+    }
+
     /// The dot product of two slices over the shorter length.
-    fn dot(self, a: &[f64], b: &[f64]) -> f64;
+    #[inline(always)]
+    fn dot(self, a: &[f64], b: &[f64]) -> f64 {
+        let [v] = self.dots(a, [b]);
+        v
+    }
+
     /// (x'x, x'd) in one pass, each as [`Lanes::dot`] sums it.
-    fn dot_pair(self, x: &[f64], d: &[f64]) -> (f64, f64);
+    #[inline(always)]
+    fn dot_pair(self, x: &[f64], d: &[f64]) -> (f64, f64) {
+        let n = x.len().min(d.len());
+        let (x, d) = (&x[..n], &d[..n]);
+        let (mut xx, mut xd) = (self.splat(0.0), self.splat(0.0));
+        for m in 0..n / 4 {
+            let (xq, dq) = (self.load(x, 4 * m), self.load(d, 4 * m));
+            xx = self.add(xx, self.mul(xq, xq));
+            xd = self.add(xd, self.mul(xq, dq));
+        }
+        let quads = 4 * (n / 4);
+        (
+            lane_sum(self.lanes(xx), tail_dot(x, x, quads)),
+            lane_sum(self.lanes(xd), tail_dot(x, d, quads)),
+        )
+    }
+
     /// [`Lanes::dot`] of `w` with each of four columns.
-    fn dot4(self, w: &[f64], columns: [&[f64]; 4]) -> [f64; 4];
+    #[inline(always)]
+    fn dot4(self, w: &[f64], columns: [&[f64]; 4]) -> [f64; 4] {
+        self.dots(w, columns)
+    }
+
     /// y_k −= a_k w for four columns y_k (over the shortest length).
-    fn axpy4(self, a: [f64; 4], w: &[f64], columns: [&mut [f64]; 4]);
+    #[inline(always)]
+    fn axpy4(self, a: [f64; 4], w: &[f64], columns: [&mut [f64]; 4]) {
+        let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
+        let a = a.map(|a| -a);
+        let av = a.map(|a| self.splat(a));
+        let mut columns = columns.map(|c| &mut c[..n]);
+        for m in 0..n / 4 {
+            let wq = self.load(w, 4 * m);
+            for (c, &ac) in columns.iter_mut().zip(&av) {
+                let q = self.add(self.load(c, 4 * m), self.mul(ac, wq));
+                self.store(q, c, 4 * m);
+            }
+        }
+        for r in 4 * (n / 4)..n {
+            for (c, &ac) in columns.iter_mut().zip(&a) {
+                c[r] += ac * w[r];
+            }
+        }
+    }
+
     /// y −= a w (over the shorter length), each entry as [`Lanes::axpy4`] updates it.
     #[inline(always)]
     fn axpy(self, a: f64, w: &[f64], y: &mut [f64]) {
@@ -46,9 +132,40 @@ pub trait Lanes: Copy {
             *yi += -a * wi;
         }
     }
+
     /// `out[l]` = [`Lanes::dot`]`(&x[..n - l], &x[l..])` for every lag `l < out.len()`
-    /// (`n` the length of `x`; lags from `n` on are left alone).
-    fn lag_products(self, x: &[f64], out: &mut [f64]);
+    /// (`n` the length of `x`; lags from `n` on are left alone), four lags at a time
+    /// sharing the loads of x.
+    #[inline(always)]
+    fn lag_products(self, x: &[f64], out: &mut [f64]) {
+        let n = x.len();
+        let lags = out.len().min(n);
+        let mut l0 = 0;
+        while l0 + 4 <= lags {
+            let len = |j: usize| n - l0 - j;
+            let shared = len(3) / 4;
+            let mut acc = [self.splat(0.0); 4];
+            for m in 0..shared {
+                let xq = self.load(x, 4 * m);
+                for (j, a) in acc.iter_mut().enumerate() {
+                    *a = self.add(*a, self.mul(xq, self.load(x, l0 + j + 4 * m)));
+                }
+            }
+            for (j, a) in acc.iter_mut().enumerate() {
+                let quads = len(j) / 4;
+                for m in shared..quads {
+                    let (xq, yq) = (self.load(x, 4 * m), self.load(x, l0 + j + 4 * m));
+                    *a = self.add(*a, self.mul(xq, yq));
+                }
+                let tail = tail_dot(&x[..len(j)], &x[l0 + j..], 4 * quads);
+                out[l0 + j] = lane_sum(self.lanes(*a), tail);
+            }
+            l0 += 4;
+        }
+        for (l, o) in out.iter_mut().enumerate().take(lags).skip(l0) {
+            *o = self.dot(&x[..n - l], &x[l..]);
+        }
+    }
 }
 
 /// A computation generic over its kernels, run by [`run`] with the best the CPU has.
@@ -113,80 +230,42 @@ fn tail_dot(a: &[f64], b: &[f64], from: usize) -> f64 {
     a[from..].iter().zip(&b[from..]).map(|(x, y)| x * y).sum()
 }
 
-/// The kernels as plain Rust over arrays of four (SSE2 on x86-64, whatever the target has
-/// elsewhere): the reference the AVX2 kernels are tested against.
+/// The lanes as plain Rust arrays of four (SSE2 on x86-64, whatever the target has
+/// elsewhere): the reference the AVX2 lanes are tested against.
 #[derive(Debug, Clone, Copy)]
 pub struct Portable;
 
 impl Lanes for Portable {
+    type Quad = [f64; 4];
+
     #[inline(always)]
-    fn dot(self, a: &[f64], b: &[f64]) -> f64 {
-        let n = a.len().min(b.len());
-        let (a, b) = (&a[..n], &b[..n]);
-        let mut lanes = [0.0; 4];
-        for (x, y) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
-            for l in 0..4 {
-                lanes[l] += x[l] * y[l];
-            }
-        }
-        lane_sum(lanes, tail_dot(a, b, 4 * (n / 4)))
+    fn splat(self, v: f64) -> [f64; 4] {
+        [v; 4]
     }
 
     #[inline(always)]
-    fn dot_pair(self, x: &[f64], d: &[f64]) -> (f64, f64) {
-        let n = x.len().min(d.len());
-        let (x, d) = (&x[..n], &d[..n]);
-        let (mut xx, mut xd) = ([0.0; 4], [0.0; 4]);
-        for (xq, dq) in x.chunks_exact(4).zip(d.chunks_exact(4)) {
-            for l in 0..4 {
-                xx[l] += xq[l] * xq[l];
-                xd[l] += xq[l] * dq[l];
-            }
-        }
-        let quads = 4 * (n / 4);
-        (
-            lane_sum(xx, tail_dot(x, x, quads)),
-            lane_sum(xd, tail_dot(x, d, quads)),
-        )
+    fn load(self, s: &[f64], i: usize) -> [f64; 4] {
+        let q = &s[i..i + 4];
+        [q[0], q[1], q[2], q[3]]
     }
 
     #[inline(always)]
-    fn dot4(self, w: &[f64], columns: [&[f64]; 4]) -> [f64; 4] {
-        let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
-        let [c0, c1, c2, c3] = columns.map(|c| &c[..n]);
-        let w = &w[..n];
-        // One accumulator array per column, so that each column's lanes stay in registers
-        // of their own.
-        let (mut a0, mut a1, mut a2, mut a3) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
-        let quads = w
-            .chunks_exact(4)
-            .zip(c0.chunks_exact(4))
-            .zip(c1.chunks_exact(4))
-            .zip(c2.chunks_exact(4))
-            .zip(c3.chunks_exact(4));
-        for ((((wq, q0), q1), q2), q3) in quads {
-            for l in 0..4 {
-                a0[l] += wq[l] * q0[l];
-            }
-            for l in 0..4 {
-                a1[l] += wq[l] * q1[l];
-            }
-            for l in 0..4 {
-                a2[l] += wq[l] * q2[l];
-            }
-            for l in 0..4 {
-                a3[l] += wq[l] * q3[l];
-            }
-        }
-        let rest = 4 * (n / 4);
-        [
-            lane_sum(a0, tail_dot(w, c0, rest)),
-            lane_sum(a1, tail_dot(w, c1, rest)),
-            lane_sum(a2, tail_dot(w, c2, rest)),
-            lane_sum(a3, tail_dot(w, c3, rest)),
-        ]
+    fn add(self, a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+        [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]]
     }
 
+    #[inline(always)]
+    fn mul(self, a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+        [a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]]
+    }
+
+    #[inline(always)]
+    fn lanes(self, q: [f64; 4]) -> [f64; 4] {
+        q
+    }
+
+    /// [`Lanes::axpy4`] row by row across the four columns, which the compiler maps onto
+    /// SSE2 better than quads (the whole step 6% faster on this machine): the same updates.
     #[inline(always)]
     fn axpy4(self, a: [f64; 4], w: &[f64], columns: [&mut [f64]; 4]) {
         let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
@@ -200,46 +279,9 @@ impl Lanes for Portable {
             c3[r] += a[3] * wr;
         }
     }
-
-    #[inline(always)]
-    fn lag_products(self, x: &[f64], out: &mut [f64]) {
-        let n = x.len();
-        let lags = out.len().min(n);
-        let mut l0 = 0;
-        // Four lags at a time, sharing the loads of x.
-        while l0 + 4 <= lags {
-            let len = |j: usize| n - l0 - j;
-            let shared = len(3) / 4;
-            let mut lanes = [[0.0; 4]; 4];
-            for m in 0..shared {
-                let xq = &x[4 * m..4 * m + 4];
-                for (j, lane) in lanes.iter_mut().enumerate() {
-                    let yq = &x[l0 + j + 4 * m..l0 + j + 4 * m + 4];
-                    for i in 0..4 {
-                        lane[i] += xq[i] * yq[i];
-                    }
-                }
-            }
-            for (j, lane) in lanes.iter_mut().enumerate() {
-                let quads = len(j) / 4;
-                for m in shared..quads {
-                    let (xq, yq) = (&x[4 * m..4 * m + 4], &x[l0 + j + 4 * m..l0 + j + 4 * m + 4]);
-                    for i in 0..4 {
-                        lane[i] += xq[i] * yq[i];
-                    }
-                }
-                let tail = tail_dot(&x[..len(j)], &x[l0 + j..], 4 * quads);
-                out[l0 + j] = lane_sum(*lane, tail);
-            }
-            l0 += 4;
-        }
-        for (l, o) in out.iter_mut().enumerate().take(lags).skip(l0) {
-            *o = self.dot(&x[..n - l], &x[l..]);
-        }
-    }
 }
 
-/// The AVX2 kernels: the four lanes of a sum in one 256-bit register. A value of this type
+/// The AVX2 lanes: the four lanes of a sum in one 256-bit register. A value of this type
 /// exists only on a CPU that has AVX2 ([`Avx2::detect`]).
 #[cfg(target_arch = "x86_64")]
 #[derive(Debug, Clone, Copy)]
@@ -264,36 +306,30 @@ impl Avx2 {
 
 #[cfg(not(target_arch = "x86_64"))]
 impl Lanes for Avx2 {
-    fn dot(self, _: &[f64], _: &[f64]) -> f64 {
+    type Quad = [f64; 4];
+    fn splat(self, _: f64) -> [f64; 4] {
         match self {}
     }
-    fn dot_pair(self, _: &[f64], _: &[f64]) -> (f64, f64) {
+    fn load(self, _: &[f64], _: usize) -> [f64; 4] {
         match self {}
     }
-    fn dot4(self, _: &[f64], _: [&[f64]; 4]) -> [f64; 4] {
+    fn add(self, _: [f64; 4], _: [f64; 4]) -> [f64; 4] {
         match self {}
     }
-    fn axpy4(self, _: [f64; 4], _: &[f64], _: [&mut [f64]; 4]) {
+    fn mul(self, _: [f64; 4], _: [f64; 4]) -> [f64; 4] {
         match self {}
     }
-    fn lag_products(self, _: &[f64], _: &mut [f64]) {
+    fn lanes(self, _: [f64; 4]) -> [f64; 4] {
         match self {}
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{Avx2, Job, Lanes, lane_sum, tail_dot};
+    use super::{Avx2, Job, Lanes};
     use pulp::f64x4;
 
-    /// The four entries from `s[i]` as one register (one bounds check, one load).
-    #[inline(always)]
-    fn load(s: &[f64], i: usize) -> f64x4 {
-        let q = &s[i..i + 4];
-        f64x4(q[0], q[1], q[2], q[3])
-    }
-
-    /// A job and the kernels to run it with, as pulp's entry point into AVX2 code takes it.
+    /// A job and the lanes to run it with, as pulp's entry point into AVX2 code takes it.
     struct Entry<J>(J, Avx2);
 
     impl<J: Job> pulp::NullaryFnOnce for Entry<J> {
@@ -305,7 +341,7 @@ mod avx2 {
     }
 
     impl Avx2 {
-        /// The AVX2 kernels, if this CPU has AVX2 (and the other x86-64-v3 features).
+        /// The AVX2 lanes, if this CPU has AVX2 (and the other x86-64-v3 features).
         pub fn detect() -> Option<Self> {
             pulp::x86::V3::try_new().map(Avx2)
         }
@@ -314,113 +350,36 @@ mod avx2 {
         pub(super) fn run<J: Job>(self, job: J) -> J::Output {
             self.0.vectorize(Entry(job, self))
         }
-
-        /// The [`Lanes::dot`] of `w` with each of `G` columns, one register per column.
-        #[inline(always)]
-        fn dots<const G: usize>(self, w: &[f64], columns: [&[f64]; G]) -> [f64; G] {
-            let simd = self.0;
-            let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
-            let (w, columns) = (&w[..n], columns.map(|c| &c[..n]));
-            let mut acc = [simd.splat_f64x4(0.0); G];
-            for m in 0..n / 4 {
-                let wq = load(w, 4 * m);
-                for (a, c) in acc.iter_mut().zip(&columns) {
-                    *a = simd.add_f64x4(*a, simd.mul_f64x4(wq, load(c, 4 * m)));
-                }
-            }
-            let rest = 4 * (n / 4);
-            let mut out = [0.0; G];
-            for ((o, a), c) in out.iter_mut().zip(acc).zip(&columns) {
-                *o = lane_sum(pulp::cast(a), tail_dot(w, c, rest));
-            }
-            out
-        }
     }
 
     impl Lanes for Avx2 {
+        type Quad = f64x4;
+
         #[inline(always)]
-        fn dot(self, a: &[f64], b: &[f64]) -> f64 {
-            let [v] = self.dots(a, [b]);
-            v
+        fn splat(self, v: f64) -> f64x4 {
+            self.0.splat_f64x4(v)
         }
 
         #[inline(always)]
-        fn dot_pair(self, x: &[f64], d: &[f64]) -> (f64, f64) {
-            let simd = self.0;
-            let n = x.len().min(d.len());
-            let (x, d) = (&x[..n], &d[..n]);
-            let (mut xx, mut xd) = (simd.splat_f64x4(0.0), simd.splat_f64x4(0.0));
-            for m in 0..n / 4 {
-                let (xq, dq) = (load(x, 4 * m), load(d, 4 * m));
-                xx = simd.add_f64x4(xx, simd.mul_f64x4(xq, xq));
-                xd = simd.add_f64x4(xd, simd.mul_f64x4(xq, dq));
-            }
-            let quads = 4 * (n / 4);
-            (
-                lane_sum(pulp::cast(xx), tail_dot(x, x, quads)),
-                lane_sum(pulp::cast(xd), tail_dot(x, d, quads)),
-            )
+        fn load(self, s: &[f64], i: usize) -> f64x4 {
+            // One bounds check, then one load.
+            let q = &s[i..i + 4];
+            f64x4(q[0], q[1], q[2], q[3])
         }
 
         #[inline(always)]
-        fn dot4(self, w: &[f64], columns: [&[f64]; 4]) -> [f64; 4] {
-            self.dots(w, columns)
+        fn add(self, a: f64x4, b: f64x4) -> f64x4 {
+            self.0.add_f64x4(a, b)
         }
 
         #[inline(always)]
-        fn axpy4(self, a: [f64; 4], w: &[f64], columns: [&mut [f64]; 4]) {
-            let simd = self.0;
-            let n = columns.iter().fold(w.len(), |n, c| n.min(c.len()));
-            let a = a.map(|a| -a);
-            let av = a.map(|a| simd.splat_f64x4(a));
-            let mut columns = columns.map(|c| &mut c[..n]);
-            for m in 0..n / 4 {
-                let wq = load(w, 4 * m);
-                for (c, &ac) in columns.iter_mut().zip(&av) {
-                    let q = &mut c[4 * m..4 * m + 4];
-                    let v: [f64; 4] =
-                        pulp::cast(simd.add_f64x4(load(q, 0), simd.mul_f64x4(ac, wq)));
-                    q.copy_from_slice(&v);
-                }
-            }
-            for r in 4 * (n / 4)..n {
-                for (c, &ac) in columns.iter_mut().zip(&a) {
-                    c[r] += ac * w[r];
-                }
-            }
+        fn mul(self, a: f64x4, b: f64x4) -> f64x4 {
+            self.0.mul_f64x4(a, b)
         }
 
         #[inline(always)]
-        fn lag_products(self, x: &[f64], out: &mut [f64]) {
-            let simd = self.0;
-            let n = x.len();
-            let lags = out.len().min(n);
-            let mut l0 = 0;
-            while l0 + 4 <= lags {
-                let len = |j: usize| n - l0 - j;
-                let shared = len(3) / 4;
-                let mut lanes = [simd.splat_f64x4(0.0); 4];
-                for m in 0..shared {
-                    let xq = load(x, 4 * m);
-                    for (j, lane) in lanes.iter_mut().enumerate() {
-                        let yq = load(x, l0 + j + 4 * m);
-                        *lane = simd.add_f64x4(*lane, simd.mul_f64x4(xq, yq));
-                    }
-                }
-                for (j, lane) in lanes.iter_mut().enumerate() {
-                    let quads = len(j) / 4;
-                    for m in shared..quads {
-                        let (xq, yq) = (load(x, 4 * m), load(x, l0 + j + 4 * m));
-                        *lane = simd.add_f64x4(*lane, simd.mul_f64x4(xq, yq));
-                    }
-                    let tail = tail_dot(&x[..len(j)], &x[l0 + j..], 4 * quads);
-                    out[l0 + j] = lane_sum(pulp::cast(*lane), tail);
-                }
-                l0 += 4;
-            }
-            for (l, o) in out.iter_mut().enumerate().take(lags).skip(l0) {
-                *o = self.dot(&x[..n - l], &x[l..]);
-            }
+        fn lanes(self, q: f64x4) -> [f64; 4] {
+            pulp::cast(q)
         }
     }
 }
@@ -438,21 +397,39 @@ mod tests {
             .collect()
     }
 
-    /// Every kernel of `lanes` gives the bits of [`Portable::dot`] (the grouped ones) and of
-    /// `Portable`'s own kernel, whatever the length's remainder after the lanes.
-    fn same_bits_as_portable<K: Lanes>(lanes: K) {
-        let p = Portable;
+    /// The four-lane sum written out plainly: lane l adds a[4m + l] b[4m + l] in order of m,
+    /// then (lane 0 + lane 1) + (lane 2 + lane 3) + the tail's sum.
+    fn reference_dot(a: &[f64], b: &[f64]) -> f64 {
+        let n = a.len().min(b.len());
+        let quads = n / 4;
+        let mut lane = [0.0; 4];
+        for (l, v) in lane.iter_mut().enumerate() {
+            for m in 0..quads {
+                *v += a[4 * m + l] * b[4 * m + l];
+            }
+        }
+        let tail: f64 = (4 * quads..n).map(|k| a[k] * b[k]).sum();
+        (lane[0] + lane[1]) + (lane[2] + lane[3]) + tail
+    }
+
+    /// Every sum of `lanes` gives the bits of [`reference_dot`], and every update the bits
+    /// of y + (−a) w entry by entry, whatever the length's remainder after the lanes.
+    fn same_bits_as_the_reference<K: Lanes>(lanes: K) {
         for n in [1, 2, 3, 4, 5, 7, 8, 74, 75, 149, 150] {
             let w = values(n, 9);
-            let mut columns: Vec<Vec<f64>> = (0..4).map(|c| values(n, c)).collect();
-            let mut reference = columns.clone();
             let d = values(n, 5);
+            let mut columns: Vec<Vec<f64>> = (0..4).map(|c| values(n, c)).collect();
+            let before = columns.clone();
             let bits = |v: f64| v.to_bits();
-            assert_eq!(bits(lanes.dot(&w, &d)), bits(p.dot(&w, &d)), "dot, n {n}");
+            assert_eq!(
+                bits(lanes.dot(&w, &d)),
+                bits(reference_dot(&w, &d)),
+                "dot, n {n}"
+            );
             let (xx, xd) = lanes.dot_pair(&w, &d);
             assert_eq!(
                 (bits(xx), bits(xd)),
-                (bits(p.dot(&w, &w)), bits(p.dot(&w, &d))),
+                (bits(reference_dot(&w, &w)), bits(reference_dot(&w, &d))),
                 "dot_pair, n {n}"
             );
             let [c0, c1, c2, c3] = &mut columns[..] else {
@@ -460,28 +437,31 @@ mod tests {
             };
             let a = lanes.dot4(&w, [c0, c1, c2, c3]);
             lanes.axpy4(a, &w, [c0, c1, c2, c3]);
-            for (c, column) in reference.iter_mut().enumerate() {
-                let one = p.dot(&w, column);
-                assert_eq!(bits(a[c]), bits(one), "dot4, n {n}, column {c}");
-                for (y, x) in column.iter_mut().zip(&w) {
-                    *y += -one * x;
+            for c in 0..4 {
+                assert_eq!(
+                    bits(a[c]),
+                    bits(reference_dot(&w, &before[c])),
+                    "dot4, n {n}"
+                );
+                for r in 0..n {
+                    let expected = before[c][r] + -a[c] * w[r];
+                    assert_eq!(bits(columns[c][r]), bits(expected), "axpy4, n {n}");
                 }
             }
-            for (together, alone) in columns.iter().flatten().zip(reference.iter().flatten()) {
-                assert_eq!(bits(*together), bits(*alone), "axpy4, n {n}");
-            }
-            let mut single = values(n, 2);
-            let mut expected = single.clone();
+            let mut single = before[2].clone();
             lanes.axpy(a[1], &w, &mut single);
-            for (y, x) in expected.iter_mut().zip(&w) {
-                *y += -a[1] * x;
+            for r in 0..n {
+                assert_eq!(
+                    bits(single[r]),
+                    bits(before[2][r] + -a[1] * w[r]),
+                    "axpy, n {n}"
+                );
             }
-            assert_eq!(single, expected, "axpy, n {n}");
             let mut lagged = vec![0.0; n + 2];
             lanes.lag_products(&w, &mut lagged);
             for (l, v) in lagged.iter().enumerate() {
                 let expected = if l < n {
-                    p.dot(&w[..n - l], &w[l..])
+                    reference_dot(&w[..n - l], &w[l..])
                 } else {
                     0.0
                 };
@@ -491,12 +471,12 @@ mod tests {
     }
 
     #[test]
-    fn the_portable_kernels_sum_as_dot_does() {
-        same_bits_as_portable(Portable);
+    fn the_portable_lanes_sum_as_the_reference() {
+        same_bits_as_the_reference(Portable);
     }
 
     #[test]
-    fn the_avx2_kernels_give_the_portable_bits() {
+    fn the_avx2_lanes_sum_as_the_reference() {
         match Avx2::detect() {
             Some(avx2) => {
                 /// The check, compiled for AVX2.
@@ -505,14 +485,14 @@ mod tests {
                     type Output = ();
                     #[inline(always)]
                     fn run<K: Lanes>(self, lanes: K) {
-                        same_bits_as_portable(lanes);
+                        same_bits_as_the_reference(lanes);
                     }
                 }
                 avx2.run(Check);
                 // And called from code not compiled for AVX2.
-                same_bits_as_portable(avx2);
+                same_bits_as_the_reference(avx2);
             }
-            None => eprintln!("this CPU has no AVX2: only the portable kernels are checked"),
+            None => eprintln!("this CPU has no AVX2: only the portable lanes are checked"),
         }
     }
 

@@ -170,53 +170,43 @@ fn bench() -> Result<(), EvalError> {
             }));
         }
     }
-    // The figure that does not move with the machine: the shipped mean in means of the
-    // equation-error peer (DM), the same flight and window, the same run.
+    // The figures that do not move with the machine: the shipped mean at window 150 over
+    // that of a peer of the same run, the same flight and window.
     let mean_of = |case: &str, mode: &str, method: &str| {
         steps
             .iter()
             .find(|s| s["case"] == case && s["mode"] == mode && s["method"] == method)
             .and_then(|s| s["mean_us"].as_f64())
     };
-    let mut in_peer_means = serde_json::Map::new();
-    for case in ["ideal", "noisy"] {
-        if let (Some(shipped), Some(peer)) = (
-            mean_of(case, "shipped", "w 150"),
-            mean_of(case, "equation_error", "DM"),
-        ) {
-            println!(
-                "   {case:6} shipped at window 150: {:.1} peer means (the equation-error DM's)",
-                shipped / peer
-            );
-            in_peer_means.insert(case.into(), serde_json::json!(shipped / peer));
+    let ratios = |peer: (&str, &str), say: &dyn Fn(&str, f64)| {
+        let mut by_case = serde_json::Map::new();
+        for case in ["ideal", "noisy"] {
+            if let (Some(shipped), Some(of_peer)) = (
+                mean_of(case, "shipped", "w 150"),
+                mean_of(case, peer.0, peer.1),
+            ) {
+                say(case, shipped / of_peer);
+                by_case.insert(case.into(), serde_json::json!(shipped / of_peer));
+            }
         }
-    }
-    report.insert(
-        "shipped_w150_in_peer_means".into(),
-        serde_json::Value::Object(in_peer_means),
-    );
-    // The kernels' own peer: the shipped mean on the kernels this CPU picks over the same on
-    // the portable ones (1 where the CPU has no AVX2: the same kernels twice).
+        serde_json::Value::Object(by_case)
+    };
+    // The estimator's peer, the equation-error DM.
+    let in_peer_means = ratios(("equation_error", "DM"), &|case, r| {
+        println!("   {case:6} shipped at window 150: {r:.1} peer means (the equation-error DM's)")
+    });
+    report.insert("shipped_w150_in_peer_means".into(), in_peer_means);
+    // The kernels' peer, the same replay on the portable ones (1 where the CPU has no AVX2:
+    // the same kernels twice).
     let avx2 = fmu_estimator::lanes::uses_avx2();
-    let mut kernel_ratio = serde_json::Map::new();
-    for case in ["ideal", "noisy"] {
-        if let (Some(shipped), Some(portable)) = (
-            mean_of(case, "shipped", "w 150"),
-            mean_of(case, "portable", "w 150"),
-        ) {
-            println!(
-                "   {case:6} shipped at window 150 on {} kernels: {:.2} of the portable kernels' mean",
-                if avx2 { "AVX2" } else { "portable" },
-                shipped / portable
-            );
-            kernel_ratio.insert(case.into(), serde_json::json!(shipped / portable));
-        }
-    }
+    let kernels = if avx2 { "AVX2" } else { "portable" };
+    let over_portable = ratios(("portable", "w 150"), &|case, r| {
+        println!(
+            "   {case:6} shipped at window 150 on {kernels} kernels: {r:.2} of the portable kernels' mean"
+        )
+    });
     report.insert("avx2".into(), serde_json::json!(avx2));
-    report.insert(
-        "shipped_w150_over_portable".into(),
-        serde_json::Value::Object(kernel_ratio),
-    );
+    report.insert("shipped_w150_over_portable".into(), over_portable);
     report.insert("step".into(), serde_json::Value::Array(steps));
 
     let (matrix, rows, columns, target) = frols_problem()?;
