@@ -485,7 +485,6 @@ impl Trainer {
         if !doubling {
             for si in 0..spreads.len() {
                 self.fill_half(si, b(si), fit_rows, check_rows);
-                self.direct[si] = true;
             }
             return;
         }
@@ -551,6 +550,9 @@ impl Trainer {
             self.fill(&mut fit, fit_rows, fit_rows, b);
             self.fill(&mut check, check_rows, fit_rows, b);
             self.halves[si] = (b, fit, check);
+            // Each entry its own exponential. A slot already at `b` keeps what it holds, and
+            // its flag with it (the powers of a doubling preparation are not exponentials).
+            self.direct[si] = true;
         }
     }
 
@@ -722,6 +724,28 @@ mod tests {
             let (e, _, _) = own.candidates();
             assert!(a.iter().zip(e).all(|(x, y)| x.to_bits() == y.to_bits()));
         }
+    }
+
+    /// A spread slot that a doubling preparation filled with powers is not refilled by a
+    /// later preparation of the same width, and the full matrix of that width does not take
+    /// its powers for exponentials.
+    #[test]
+    fn a_slot_of_powers_kept_by_a_later_preparation_is_not_reused() {
+        let (rows, n) = (40, 2);
+        let samples: Vec<f64> = (0..rows * n)
+            .map(|k| ((k * 13 + 3) as f64 * 0.57).sin() * (1.0 + (k % 4) as f64))
+            .collect();
+        let mut trainer = Trainer::new(rows, n);
+        assert!(trainer.load(&samples, n, rows, &[0, 1], &Scaling::identity(n), false));
+        let mut own = trainer.clone();
+        trainer.prepare_holdout(&[0.4, 0.8, 1.6, 3.2]);
+        trainer.prepare_holdout(&[0.4, 0.8, 1.6, 3.0]);
+        assert_eq!(trainer.direct, [false, false, false, true]);
+        let b = SQRT_LN2 / 0.8;
+        assert_eq!(trainer.build(b), own.build_reusing(b, None));
+        let (a, _, _) = trainer.candidates();
+        let (e, _, _) = own.candidates();
+        assert!(a.iter().zip(e).all(|(x, y)| x.to_bits() == y.to_bits()));
     }
 
     /// The hold-out matrices of doubling spreads derived from one exponential agree with
