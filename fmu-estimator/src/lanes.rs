@@ -26,7 +26,16 @@ pub fn set_portable_only(portable_only: bool) {
 /// Whether [`run`] uses the AVX2 kernels now (the CPU has AVX2 and they are not switched
 /// off).
 pub fn uses_avx2() -> bool {
-    !PORTABLE_ONLY.load(Ordering::Relaxed) && Avx2::detect().is_some()
+    chosen_avx2().is_some()
+}
+
+/// The AVX2 lanes if [`run`] is to use them: the CPU has AVX2 and they are not switched off.
+fn chosen_avx2() -> Option<Avx2> {
+    if PORTABLE_ONLY.load(Ordering::Relaxed) {
+        None
+    } else {
+        Avx2::detect()
+    }
 }
 
 /// Four lanes of arithmetic, and the estimator's sums written once on them: whichever
@@ -181,12 +190,10 @@ pub trait Job {
 /// else with the portable ones.
 #[inline]
 pub fn run<J: Job>(job: J) -> J::Output {
-    if !PORTABLE_ONLY.load(Ordering::Relaxed)
-        && let Some(avx2) = Avx2::detect()
-    {
-        return avx2.run(job);
+    match chosen_avx2() {
+        Some(avx2) => avx2.run(job),
+        None => job.run(Portable),
     }
-    job.run(Portable)
 }
 
 /// The dot product of two slices (over the shorter length), summed in four lanes.
@@ -231,7 +238,7 @@ fn tail_dot(a: &[f64], b: &[f64], from: usize) -> f64 {
 }
 
 /// The lanes as plain Rust arrays of four (SSE2 on x86-64, whatever the target has
-/// elsewhere): the reference the AVX2 lanes are tested against.
+/// elsewhere): what runs on a CPU without AVX2 or when [`set_portable_only`] says so.
 #[derive(Debug, Clone, Copy)]
 pub struct Portable;
 
